@@ -1,0 +1,728 @@
+"""Equations of motion of the roll-plane half-car: ``M(q) q_ddot + h(q, q_dot) = Q(q, q_dot, t)``.
+
+MODEL.md section 5 (the paper's Eq. 10-17), with the static equilibrium of section 6 and the two
+presets: ``exact`` (exact kinematics, exact sprung kinetic energy, full convective terms ``h``) and
+``paper`` (small-angle chassis, linearized spindle kinematics, the paper's sprung kinetic energy and
+``h = 0``).
+
+Generalized coordinates ``q = [z_s, phi_s, z_uL, z_uR]`` (roll-centre heave [m], chassis roll [rad],
+wheel-centre heaves [m]); state ``x = [q, q_dot]``. The compiled core works on one flat float64
+parameter vector per run, whose layout is the ``P_*`` / ``S_*`` indices below (positional access is
+confined to this module and the solver); :func:`parameter_vector` builds it from a
+:class:`~rollplane.vehicle.Vehicle` and the run's inputs.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from . import damper as damper_mod
+from . import kinematics as kin
+from .inputs import (LateralProfile, RoadProfile, RoundedPulse, RoundedStep, profile_elevation,
+                     rounded_pulse, rounded_step, series_value)
+from .tire import tire_lateral_force, tire_vertical_force
+
+PRESETS = ("exact", "paper")
+
+# --- parameter vector layout ---------------------------------------------------------------
+P_PRESET = 0          # 0 exact, 1 paper
+P_M_S = 1             # sprung mass [kg]
+P_I_X = 2             # roll inertia about the CG [kg m^2]
+P_G = 3               # gravity [m/s^2]
+P_K_TB = 4            # anti-roll-bar rate [N m/rad]
+P_L_T = 5             # anti-roll-bar lever [m]
+P_THETA0 = 6          # design lever-height difference (Ts_R - Tc_R) - (Ts_L - Tc_L) [m]
+P_G0Y, P_G0Z = 7, 8   # sprung CG at design [m]
+P_RC0Y, P_RC0Z = 9, 10  # roll centre at design [m]
+P_SPEED = 11          # forward speed [m/s]
+P_AY_KIND = 12        # 0 none, 1 rounded step (Eq. 20), 2 table
+P_AY_AMAX = 13        # [m/s^2]
+P_AY_SIGMA = 14       # [1/s]
+P_AY_T0 = 15          # start time [s]
+N_GLOBAL = 16
+
+S_GEO = 0                       # kinematics geometry block (kin.N_GEO entries)
+S_M_U = kin.N_GEO               # unsprung mass [kg]
+S_I_UX = S_M_U + 1              # spindle inertia [kg m^2]
+S_K_S = S_M_U + 2               # spring rate [N/m]
+S_K_T = S_M_U + 3               # tire vertical stiffness [N/m]
+S_C_T = S_M_U + 4               # tire vertical damping [N s/m]
+S_K_TL = S_M_U + 5              # tire lateral stiffness [N/m]
+S_L_FREE = S_M_U + 6            # spring free length [m]
+S_DELTA_U = S_M_U + 7           # static tire deflection [m]
+S_ROAD_KIND = S_M_U + 8         # 0 none, 1 rounded pulse, 2 profile table
+S_ROAD_AMP = S_M_U + 9          # pulse amplitude [m]
+S_ROAD_LENGTH = S_M_U + 10      # pulse x_d [m]
+S_ROAD_T0 = S_M_U + 11          # time the wheel reaches the road feature / profile start [s]
+S_DAMPER_N = S_M_U + 12         # number of damper table points
+S_DAMPER_V = S_DAMPER_N + 1     # damper table velocities [m/s]
+S_DAMPER_F = S_DAMPER_V + damper_mod.MAX_TABLE_POINTS   # damper table forces [N]
+N_SIDE = S_DAMPER_F + damper_mod.MAX_TABLE_POINTS
+SIDE_OFFSET = (N_GLOBAL, N_GLOBAL + N_SIDE)   # left, right
+N_PARAMS = N_GLOBAL + 2 * N_SIDE
+LEFT, RIGHT = 0, 1
+
+ROAD_NONE, ROAD_PULSE, ROAD_TABLE = 0, 1, 2
+LATERAL_NONE, LATERAL_STEP, LATERAL_TABLE = 0, 1, 2
+
+# status codes of the compiled model
+STATUS_OK = 0
+STATUS_NOT_ASSEMBLED = 1
+
+# --- output columns (one row per sample) -----------------------------------------------------
+OUTPUT_COLUMNS = (
+    ("t", "s", "time"),
+    ("z_s", "m", "roll-centre vertical displacement"),
+    ("phi_s", "rad", "chassis roll, right side down positive"),
+    ("z_uL", "m", "left wheel-centre vertical displacement"),
+    ("z_uR", "m", "right wheel-centre vertical displacement"),
+    ("z_s_dot", "m/s", "roll-centre vertical velocity"),
+    ("phi_s_dot", "rad/s", "roll rate"),
+    ("z_uL_dot", "m/s", "left wheel vertical velocity"),
+    ("z_uR_dot", "m/s", "right wheel vertical velocity"),
+    ("z_s_ddot", "m/s^2", "roll-centre (sprung-mass) vertical acceleration"),
+    ("roll_deg", "deg", "chassis roll"),
+    ("roll_rate_deg_s", "deg/s", "roll rate"),
+    ("camber_L_deg", "deg", "left camber variation, SAE (top out positive)"),
+    ("camber_R_deg", "deg", "right camber variation, SAE (top out positive)"),
+    ("y_uL", "m", "left wheel-centre lateral displacement"),
+    ("y_uR", "m", "right wheel-centre lateral displacement"),
+    ("s_L", "m", "left contact-patch lateral displacement"),
+    ("s_R", "m", "right contact-patch lateral displacement"),
+    ("dl_L", "m", "left strut deflection, compression positive"),
+    ("dl_R", "m", "right strut deflection, compression positive"),
+    ("dl_dot_L", "m/s", "left strut deflection rate, compression positive"),
+    ("dl_dot_R", "m/s", "right strut deflection rate, compression positive"),
+    ("f_spring_L", "N", "left spring force (with preload), compression positive"),
+    ("f_spring_R", "N", "right spring force (with preload), compression positive"),
+    ("f_damper_L", "N", "left damper force, resisting compression positive"),
+    ("f_damper_R", "N", "right damper force, resisting compression positive"),
+    ("theta_T", "rad", "anti-roll-bar twist"),
+    ("F_tL", "N", "left tire vertical force"),
+    ("F_tR", "N", "right tire vertical force"),
+    ("contact_L", "-", "left tire in contact (1) or lifted (0)"),
+    ("contact_R", "-", "right tire in contact (1) or lifted (0)"),
+    ("nlt", "-", "normalized load transfer |F_tR - F_tL| / (F_tR + F_tL)"),
+    ("z_0L", "m", "road elevation under the left wheel"),
+    ("z_0R", "m", "road elevation under the right wheel"),
+    ("a_y", "m/s^2", "lateral acceleration input"),
+    ("phi_s_ddot", "rad/s^2", "roll acceleration"),
+    ("z_uL_ddot", "m/s^2", "left wheel vertical acceleration"),
+    ("z_uR_ddot", "m/s^2", "right wheel vertical acceleration"),
+    ("z_G_ddot", "m/s^2", "sprung-mass CG vertical acceleration"),
+    ("y_G_ddot", "m/s^2", "sprung-mass CG lateral acceleration"),
+    ("phi_L", "rad", "left spindle angle (absolute, right side down positive)"),
+    ("phi_R", "rad", "right spindle angle (absolute, right side down positive)"),
+    ("F_yL", "N", "left tire lateral force on the contact patch"),
+    ("F_yR", "N", "right tire lateral force on the contact patch"),
+    ("d_tL", "m", "left tire deflection"),
+    ("d_tR", "m", "right tire deflection"),
+)
+N_OUTPUTS = len(OUTPUT_COLUMNS)
+COLUMN_INDEX = {name: i for i, (name, _, _) in enumerate(OUTPUT_COLUMNS)}
+# column indices, in the order of OUTPUT_COLUMNS (compile-time constants of the core)
+(COL_T, COL_Z_S, COL_PHI_S, COL_Z_UL, COL_Z_UR, COL_Z_S_DOT, COL_PHI_S_DOT, COL_Z_UL_DOT,
+ COL_Z_UR_DOT, COL_Z_S_DDOT, COL_ROLL_DEG, COL_ROLL_RATE_DEG_S, COL_CAMBER_L_DEG,
+ COL_CAMBER_R_DEG, COL_Y_UL, COL_Y_UR, COL_S_L, COL_S_R, COL_DL_L, COL_DL_R, COL_DL_DOT_L,
+ COL_DL_DOT_R, COL_F_SPRING_L, COL_F_SPRING_R, COL_F_DAMPER_L, COL_F_DAMPER_R, COL_THETA_T,
+ COL_F_TL, COL_F_TR, COL_CONTACT_L, COL_CONTACT_R, COL_NLT, COL_Z_0L, COL_Z_0R, COL_A_Y,
+ COL_PHI_S_DDOT, COL_Z_UL_DDOT, COL_Z_UR_DDOT, COL_Z_G_DDOT, COL_Y_G_DDOT, COL_PHI_L,
+ COL_PHI_R, COL_F_YL, COL_F_YR, COL_D_TL, COL_D_TR) = range(len(OUTPUT_COLUMNS))
+RAD2DEG = 180.0 / math.pi
+
+
+# --- compiled core ---------------------------------------------------------------------------
+
+@njit(cache=True)
+def road_input(t, p, road, side):
+    """Road elevation [m] and its rate [m/s] under one wheel at time ``t`` (MODEL.md 7)."""
+    off = N_GLOBAL + side * N_SIDE
+    kind = p[off + S_ROAD_KIND]
+    if kind == ROAD_PULSE:
+        return rounded_pulse(t - p[off + S_ROAD_T0], p[off + S_ROAD_AMP], p[off + S_ROAD_LENGTH],
+                             p[P_SPEED])
+    if kind == ROAD_TABLE:
+        speed = p[P_SPEED]
+        x = road[0, 0] + speed * (t - p[off + S_ROAD_T0])
+        z, slope = profile_elevation(x, road[0, 0], road[0, 1] - road[0, 0], road[1 + side],
+                                     road[3 + side])
+        return z, slope * speed
+    return 0.0, 0.0
+
+
+@njit(cache=True)
+def lateral_input(t, p, lateral):
+    """Lateral acceleration a_y [m/s^2] at time ``t`` (MODEL.md 7)."""
+    kind = p[P_AY_KIND]
+    if kind == LATERAL_STEP:
+        return rounded_step(t - p[P_AY_T0], p[P_AY_AMAX], p[P_AY_SIGMA])
+    if kind == LATERAL_TABLE:
+        return series_value(t - p[P_AY_T0], lateral[0, 0], lateral[0, 1] - lateral[0, 0],
+                            lateral[1])
+    return 0.0
+
+
+@njit(cache=True)
+def _add_outer(mass, factor, a0, a1, a2, k2):
+    """mass[i, j] += factor * a_i a_j over the side's coordinates (z_s, phi_s, z_u(k2))."""
+    idx = (0, 1, k2)
+    vals = (a0, a1, a2)
+    for i in range(3):
+        for j in range(3):
+            mass[idx[i], idx[j]] += factor * vals[i] * vals[j]
+
+
+@njit(cache=True)
+def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
+    """Assemble ``M(q)``, ``Q(q, q_dot, t)`` and ``h(q, q_dot)`` at one state (MODEL.md 5).
+
+    Parameters
+    ----------
+    t : float
+        Time [s].
+    x : ndarray
+        State ``[z_s, phi_s, z_uL, z_uR, and their rates]`` (SI).
+    p : ndarray
+        Parameter vector (:func:`parameter_vector`).
+    road, lateral : ndarray
+        Road-profile table (5 x n) and lateral-acceleration table (2 x n); dummies if unused.
+    mass : ndarray (4, 4)
+        Output: ``M(q)`` [kg, kg m, kg m^2].
+    force : ndarray (4,)
+        Output: ``Q`` [N, N m].
+    conv : ndarray (4,)
+        Output: ``h`` [N, N m] (zero for the paper preset).
+    row : ndarray
+        Output row of ``N_OUTPUTS`` measures, filled only if ``row.shape[0] == N_OUTPUTS``
+        (the accelerations are filled by :func:`evaluate`).
+
+    Returns
+    -------
+    int
+        ``STATUS_OK`` or ``STATUS_NOT_ASSEMBLED``.
+    """
+    exact = p[P_PRESET] == 0.0
+    z_s = x[0]
+    phi_s = x[1]
+    z_s_dot = x[4]
+    phi_s_dot = x[5]
+    g = p[P_G]
+    for i in range(4):
+        force[i] = 0.0
+        conv[i] = 0.0
+        for j in range(4):
+            mass[i, j] = 0.0
+    fill = row.shape[0] == N_OUTPUTS
+
+    # sprung mass: CG position from Eq. 1 / Eq. 3
+    m_s = p[P_M_S]
+    rcy = p[P_RC0Y]
+    rcz = p[P_RC0Z]
+    Gy, Gz, Gy_p, Gz_p = kin.chassis_point(p[P_G0Y], p[P_G0Z], rcy, rcz, z_s, phi_s, exact)
+    if exact:
+        mass[0, 0] += m_s
+        mass[0, 1] += m_s * Gz_p
+        mass[1, 0] += m_s * Gz_p
+        mass[1, 1] += m_s * (Gy_p * Gy_p + Gz_p * Gz_p) + p[P_I_X]
+        w2 = phi_s_dot * phi_s_dot
+        accGy = -(Gy - rcy) * w2
+        accGz = -(Gz - rcz - z_s) * w2
+        conv[0] += m_s * accGz
+        conv[1] += m_s * (Gy_p * accGy + Gz_p * accGz)
+    else:
+        dz = p[P_G0Z] - rcz
+        mass[0, 0] += m_s
+        mass[1, 1] += p[P_I_X] + m_s * dz * dz
+    a_y = lateral_input(t, p, lateral)
+    force[0] -= m_s * g
+    force[1] += -m_s * g * Gz_p + m_s * a_y * Gy_p
+
+    arb_height = 0.0
+    arb_zs = 0.0
+    arb_ph = 0.0
+    arb_zuL = 0.0
+    arb_zuR = 0.0
+    F_t = (0.0, 0.0)
+    for side in range(2):
+        off = N_GLOBAL + side * N_SIDE
+        k2 = 2 + side
+        z_u = x[k2]
+        z_u_dot = x[4 + k2]
+        (status, Cy, phi, dCy_zs, dCy_ph, dCy_zu, dph_zs, dph_ph, dph_zu,
+         length, dl_zs, dl_ph, dl_zu, hT, dhT_zs, dhT_ph, dhT_zu, s, ds_zs, ds_ph, ds_zu,
+         Cy_conv, phi_conv) = kin.side_kinematics(p[off:off + kin.N_GEO], z_s, phi_s, z_u,
+                                                   z_s_dot, phi_s_dot, z_u_dot, exact)
+        if status != kin.OK:
+            return STATUS_NOT_ASSEMBLED
+        m_u = p[off + S_M_U]
+        i_ux = p[off + S_I_UX]
+        # unsprung mass at C (lateral from the linkage, vertical = z_u) and spindle rotation
+        _add_outer(mass, m_u, dCy_zs, dCy_ph, dCy_zu, k2)
+        mass[k2, k2] += m_u
+        _add_outer(mass, i_ux, dph_zs, dph_ph, dph_zu, k2)
+        if exact:
+            conv[0] += m_u * dCy_zs * Cy_conv + i_ux * dph_zs * phi_conv
+            conv[1] += m_u * dCy_ph * Cy_conv + i_ux * dph_ph * phi_conv
+            conv[k2] += m_u * dCy_zu * Cy_conv + i_ux * dph_zu * phi_conv
+
+        # strut: spring and damper along the strut, dl = l_free - l (Eq. 5-6, 18)
+        dl = p[off + S_L_FREE] - length
+        dl_dot = -(dl_zs * z_s_dot + dl_ph * phi_s_dot + dl_zu * z_u_dot)
+        f_spring = p[off + S_K_S] * dl
+        n_table = int(p[off + S_DAMPER_N])
+        f_damper = damper_mod.damper_force(
+            dl_dot, p[off + S_DAMPER_V:off + S_DAMPER_V + n_table],
+            p[off + S_DAMPER_F:off + S_DAMPER_F + n_table], n_table)
+        f_strut = f_spring + f_damper
+        force[0] += f_strut * dl_zs
+        force[1] += f_strut * dl_ph
+        force[k2] += f_strut * dl_zu
+
+        # tire: vertical force with lift-off, lateral spring while in contact (Appendix II)
+        z0, z0_dot = road_input(t, p, road, side)
+        d_t = p[off + S_DELTA_U] + z0 - z_u
+        f_t, contact = tire_vertical_force(d_t, z0_dot - z_u_dot, p[off + S_K_T], p[off + S_C_T])
+        f_lat = tire_lateral_force(s, p[off + S_K_TL], contact)
+        force[k2] += f_t - m_u * g
+        force[0] += f_lat * ds_zs
+        force[1] += f_lat * ds_ph
+        force[k2] += f_lat * ds_zu
+
+        # anti-roll bar: twist from the difference of the lever heights (Eq. 7-9)
+        sign = 1.0 if side == RIGHT else -1.0
+        arb_height += sign * hT
+        arb_zs += sign * dhT_zs
+        arb_ph += sign * dhT_ph
+        if side == LEFT:
+            arb_zuL = -dhT_zu
+            F_t = (f_t, F_t[1])
+        else:
+            arb_zuR = dhT_zu
+            F_t = (F_t[0], f_t)
+        if fill:
+            row[COL_Z_UL + side] = z_u
+            row[COL_Z_UL_DOT + side] = z_u_dot
+            row[COL_CAMBER_L_DEG + side] = sign * phi * RAD2DEG
+            row[COL_Y_UL + side] = Cy - p[off + kin.GEO_C0Y]
+            row[COL_S_L + side] = s
+            row[COL_DL_L + side] = dl
+            row[COL_DL_DOT_L + side] = dl_dot
+            row[COL_F_SPRING_L + side] = f_spring
+            row[COL_F_DAMPER_L + side] = f_damper
+            row[COL_F_TL + side] = f_t
+            row[COL_CONTACT_L + side] = 1.0 if contact else 0.0
+            row[COL_Z_0L + side] = z0
+            row[COL_PHI_L + side] = phi
+            row[COL_F_YL + side] = f_lat
+            row[COL_D_TL + side] = d_t
+
+    l_t = p[P_L_T]
+    theta = (arb_height - p[P_THETA0]) / l_t
+    torque = p[P_K_TB] * theta / l_t
+    force[0] -= torque * arb_zs
+    force[1] -= torque * arb_ph
+    force[2] -= torque * arb_zuL
+    force[3] -= torque * arb_zuR
+
+    if fill:
+        row[COL_T] = t
+        row[COL_Z_S] = z_s
+        row[COL_PHI_S] = phi_s
+        row[COL_Z_S_DOT] = z_s_dot
+        row[COL_PHI_S_DOT] = phi_s_dot
+        row[COL_ROLL_DEG] = phi_s * RAD2DEG
+        row[COL_ROLL_RATE_DEG_S] = phi_s_dot * RAD2DEG
+        row[COL_THETA_T] = theta
+        total = F_t[0] + F_t[1]
+        row[COL_NLT] = abs(F_t[1] - F_t[0]) / total if total > 0.0 else 1.0
+        row[COL_A_Y] = a_y
+    return STATUS_OK
+
+
+@njit(cache=True)
+def solve_spd(mass, rhs, out):
+    """Solve ``mass @ out = rhs`` for a symmetric positive-definite 4x4 matrix (Cholesky)."""
+    n = 4
+    low = np.empty((4, 4))
+    for i in range(n):
+        for j in range(i + 1):
+            acc = mass[i, j]
+            for k in range(j):
+                acc -= low[i, k] * low[j, k]
+            if i == j:
+                low[i, i] = math.sqrt(acc) if acc > 0.0 else math.nan
+            else:
+                low[i, j] = acc / low[j, j]
+    for i in range(n):
+        acc = rhs[i]
+        for k in range(i):
+            acc -= low[i, k] * out[k]
+        out[i] = acc / low[i, i]
+    for i in range(n - 1, -1, -1):
+        acc = out[i]
+        for k in range(i + 1, n):
+            acc -= low[k, i] * out[k]
+        out[i] = acc / low[i, i]
+
+
+@njit(cache=True)
+def evaluate(t, x, p, road, lateral, xdot, work, row):
+    """State derivative ``x_dot = [q_dot, M^-1 (Q - h)]``, and optionally every output measure.
+
+    Parameters
+    ----------
+    t, x, p, road, lateral
+        As in :func:`equations_of_motion`.
+    xdot : ndarray (8,)
+        Output: the state derivative.
+    work : ndarray (24,)
+        Scratch space (so that the hot path allocates nothing).
+    row : ndarray
+        Output measures if ``row.shape[0] == N_OUTPUTS`` (an empty array skips them).
+
+    Returns
+    -------
+    int
+        Model status (``STATUS_OK`` when the state is valid).
+    """
+    mass = work[:16].reshape((4, 4))
+    force = work[16:20]
+    conv = work[20:24]
+    status = equations_of_motion(t, x, p, road, lateral, mass, force, conv, row)
+    if status != STATUS_OK:
+        return status
+    for i in range(4):
+        force[i] -= conv[i]
+    qdd = xdot[4:8]
+    solve_spd(mass, force, qdd)
+    for i in range(4):
+        xdot[i] = x[4 + i]
+    if row.shape[0] == N_OUTPUTS:
+        row[COL_Z_S_DDOT] = qdd[0]
+        row[COL_PHI_S_DDOT] = qdd[1]
+        row[COL_Z_UL_DDOT] = qdd[2]
+        row[COL_Z_UR_DDOT] = qdd[3]
+        exact = p[P_PRESET] == 0.0
+        Gy, Gz, Gy_p, Gz_p = kin.chassis_point(p[P_G0Y], p[P_G0Z], p[P_RC0Y], p[P_RC0Z], x[0],
+                                               x[1], exact)
+        w2 = x[5] * x[5] if exact else 0.0
+        row[COL_Z_G_DDOT] = qdd[0] + Gz_p * qdd[1] - (Gz - p[P_RC0Z] - x[0]) * w2
+        row[COL_Y_G_DDOT] = Gy_p * qdd[1] - (Gy - p[P_RC0Y]) * w2
+    return STATUS_OK
+
+
+@njit(cache=True)
+def energies(t, x, p, road):
+    """Kinetic and potential energy ``(T, U)`` [J] at one state (MODEL.md 5).
+
+    ``T = 1/2 q_dot^T M(q) q_dot``; ``U`` = strut springs + tire vertical springs (in contact) +
+    tire lateral springs (in contact) + anti-roll bar + gravity (``m_s G_z + sum m_u C_kz``).
+    """
+    exact = p[P_PRESET] == 0.0
+    mass = np.zeros((4, 4))
+    force = np.zeros(4)
+    conv = np.zeros(4)
+    row = np.zeros(N_OUTPUTS)
+    lateral = np.zeros((2, 2))
+    equations_of_motion(t, x, p, road, lateral, mass, force, conv, row)
+    kinetic = 0.0
+    for i in range(4):
+        for j in range(4):
+            kinetic += 0.5 * x[4 + i] * mass[i, j] * x[4 + j]
+    g = p[P_G]
+    Gy, Gz, Gy_p, Gz_p = kin.chassis_point(p[P_G0Y], p[P_G0Z], p[P_RC0Y], p[P_RC0Z], x[0], x[1],
+                                           exact)
+    potential = p[P_M_S] * g * Gz
+    for side in range(2):
+        off = N_GLOBAL + side * N_SIDE
+        dl = row[COL_DL_L + side]
+        potential += 0.5 * p[off + S_K_S] * dl * dl
+        potential += p[off + S_M_U] * g * (p[off + kin.GEO_C0Z] + x[2 + side])
+        d_t = row[COL_D_TL + side]
+        if d_t > 0.0:
+            s = row[COL_S_L + side]
+            potential += 0.5 * p[off + S_K_T] * d_t * d_t + 0.5 * p[off + S_K_TL] * s * s
+    theta = row[COL_THETA_T]
+    potential += 0.5 * p[P_K_TB] * theta * theta
+    return kinetic, potential
+
+
+# --- Python layer: parameters, statics, derived data -------------------------------------------
+
+@dataclass(frozen=True)
+class StaticEquilibrium:
+    """Static equilibrium at ``q = 0`` (MODEL.md 6), per side ``(left, right)``.
+
+    Attributes
+    ----------
+    strut_length : tuple    design strut length ``l_0`` [m]
+    spring_preload : tuple  spring force at rest ``K_s (l_free - l_0)`` [N]
+    spring_free_length : tuple  ``l_free`` [m]
+    tire_load : tuple       static tire force ``K_t delta_u`` [N]
+    tire_deflection : tuple ``delta_u`` [m]
+    motion_ratio : tuple    ``-dl/dz_u`` at design [-]
+    """
+
+    strut_length: tuple
+    spring_preload: tuple
+    spring_free_length: tuple
+    tire_load: tuple
+    tire_deflection: tuple
+    motion_ratio: tuple
+
+
+def side_geometries(vehicle):
+    """The kinematics geometry arrays ``(left, right)`` of a vehicle."""
+    rc = vehicle.roll_centre
+    return tuple(kin.side_geometry(vehicle.corner(side).hard_points, rc,
+                                   vehicle.corner(side).tire.radius)
+                 for side in ("left", "right"))
+
+
+def static_equilibrium(vehicle):
+    """Spring preloads and static tire deflections that make ``q = 0`` an equilibrium.
+
+    MODEL.md section 6: at rest the four equations of motion are linear in the two spring
+    preloads and the two static tire loads (the anti-roll bar and the lateral tire springs are
+    unloaded at design), so they are solved together; this also balances an off-centre CG. The
+    result is the same for both presets (their kinematics agree to first order at design).
+    """
+    geos = side_geometries(vehicle)
+    g = vehicle.gravity
+    m_s = vehicle.sprung.mass
+    rcy, rcz = vehicle.roll_centre
+    _, _, _, Gz_p = kin.chassis_point(vehicle.sprung.cg[0], vehicle.sprung.cg[1], rcy, rcz, 0.0,
+                                      0.0, True)
+    a = np.zeros((4, 4))
+    b = np.array([m_s * g, m_s * g * Gz_p, vehicle.left.unsprung_mass * g,
+                  vehicle.right.unsprung_mass * g])
+    lengths = []
+    ratios = []
+    for side, geo in enumerate(geos):
+        out = kin.side_kinematics(geo, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, True)
+        length, dl_zs, dl_ph, dl_zu = out[9:13]
+        lengths.append(length)
+        ratios.append(-dl_zu)
+        # Q = sum_k preload_k dl_k/dq + F_tk e_zuk - gravity = 0
+        a[0, side] = dl_zs
+        a[1, side] = dl_ph
+        a[2 + side, side] = dl_zu
+        a[2 + side, 2 + side] = 1.0
+    preload_l, preload_r, load_l, load_r = np.linalg.solve(a, b)
+    preloads = (float(preload_l), float(preload_r))
+    loads = (float(load_l), float(load_r))
+    corners = (vehicle.left, vehicle.right)
+    for side, name in enumerate(("left", "right")):
+        if not preloads[side] > 0:
+            raise ValueError(f"corners.{name}: the spring would have to pull ({preloads[side]:.1f} N)"
+                             " to hold the static design position")
+        if not loads[side] > 0:
+            raise ValueError(f"corners.{name}: the static tire load is not positive "
+                             f"({loads[side]:.1f} N): the vehicle would tip over")
+    return StaticEquilibrium(
+        strut_length=tuple(lengths),
+        spring_preload=preloads,
+        spring_free_length=tuple(lengths[k] + preloads[k] / corners[k].spring_rate
+                                 for k in range(2)),
+        tire_load=loads,
+        tire_deflection=tuple(loads[k] / corners[k].tire.vertical_stiffness for k in range(2)),
+        motion_ratio=tuple(ratios))
+
+
+def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, speed=0.0,
+                     tire_damping=True, dampers=None, statics=None):
+    """The compiled model's parameter vector for one run.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    preset : {"exact", "paper"}
+    road : RoundedPulse or RoadProfile or None
+        Road input (a pulse starts at ``t = 0`` under the wheel(s) it names; a profile starts at its
+        first sample at ``t = 0`` under both wheels).
+    lateral : RoundedStep or LateralProfile or None
+        Lateral acceleration input, starting at ``t = 0``.
+    speed : float
+        Forward speed [m/s] (used by road inputs).
+    tire_damping : bool
+        Include the tire vertical damping ``C_t``.
+    dampers : tuple of Damper, optional
+        ``(left, right)`` strut dampers; default: the vehicle's.
+    statics : StaticEquilibrium, optional
+        Precomputed statics (saves time in sweeps over dampers).
+
+    Returns
+    -------
+    ndarray
+        ``N_PARAMS`` float64 values.
+    """
+    if preset not in PRESETS:
+        raise ValueError(f"preset must be one of {PRESETS}, got {preset!r}")
+    statics = statics or static_equilibrium(vehicle)
+    geos = side_geometries(vehicle)
+    p = np.zeros(N_PARAMS)
+    p[P_PRESET] = PRESETS.index(preset)
+    p[P_M_S] = vehicle.sprung.mass
+    p[P_I_X] = vehicle.sprung.roll_inertia
+    p[P_G] = vehicle.gravity
+    p[P_K_TB] = vehicle.anti_roll_bar.stiffness
+    p[P_L_T] = vehicle.anti_roll_bar.lever_length
+    p[P_G0Y], p[P_G0Z] = vehicle.sprung.cg
+    p[P_RC0Y], p[P_RC0Z] = vehicle.roll_centre
+    p[P_SPEED] = speed
+    heights = [kin.side_kinematics(geo, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, True)[13] for geo in geos]
+    p[P_THETA0] = heights[RIGHT] - heights[LEFT]
+    dampers = dampers or (vehicle.corner_damper("left"), vehicle.corner_damper("right"))
+    for side, name in enumerate(("left", "right")):
+        corner = vehicle.corner(name)
+        off = SIDE_OFFSET[side]
+        p[off + S_GEO:off + S_GEO + kin.N_GEO] = geos[side]
+        p[off + S_M_U] = corner.unsprung_mass
+        p[off + S_I_UX] = corner.unsprung_roll_inertia
+        p[off + S_K_S] = corner.spring_rate
+        p[off + S_K_T] = corner.tire.vertical_stiffness
+        p[off + S_C_T] = corner.tire.vertical_damping if tire_damping else 0.0
+        p[off + S_K_TL] = corner.tire.lateral_stiffness
+        p[off + S_L_FREE] = statics.spring_free_length[side]
+        p[off + S_DELTA_U] = statics.tire_deflection[side]
+        set_damper(p, side, dampers[side])
+    set_road(p, road)
+    set_lateral(p, lateral)
+    return p
+
+
+def set_damper(p, side, damper):
+    """Write a :class:`~rollplane.damper.Damper` into side ``side`` (0 left, 1 right) of ``p``."""
+    v, f = damper.table()
+    off = SIDE_OFFSET[side]
+    p[off + S_DAMPER_N] = v.size
+    p[off + S_DAMPER_V:off + S_DAMPER_V + damper_mod.MAX_TABLE_POINTS] = 0.0
+    p[off + S_DAMPER_F:off + S_DAMPER_F + damper_mod.MAX_TABLE_POINTS] = 0.0
+    p[off + S_DAMPER_V:off + S_DAMPER_V + v.size] = v
+    p[off + S_DAMPER_F:off + S_DAMPER_F + v.size] = f
+
+
+def set_road(p, road):
+    """Write a road input (None, :class:`RoundedPulse` or :class:`RoadProfile`) into ``p``."""
+    for side, name in enumerate(("left", "right")):
+        off = SIDE_OFFSET[side]
+        p[off + S_ROAD_KIND] = ROAD_NONE
+        p[off + S_ROAD_AMP] = 0.0
+        p[off + S_ROAD_LENGTH] = 1.0
+        p[off + S_ROAD_T0] = 0.0
+        if isinstance(road, RoundedPulse):
+            if road.wheel in (name, "both"):
+                p[off + S_ROAD_KIND] = ROAD_PULSE
+                p[off + S_ROAD_AMP] = road.amplitude
+                p[off + S_ROAD_LENGTH] = road.length
+        elif isinstance(road, RoadProfile):
+            p[off + S_ROAD_KIND] = ROAD_TABLE
+        elif road is not None:
+            raise TypeError(f"road must be a RoundedPulse or RoadProfile, got {type(road).__name__}")
+
+
+def set_lateral(p, lateral):
+    """Write a lateral input (None, :class:`RoundedStep` or :class:`LateralProfile`) into ``p``."""
+    p[P_AY_KIND] = LATERAL_NONE
+    p[P_AY_AMAX] = 0.0
+    p[P_AY_SIGMA] = 1.0
+    p[P_AY_T0] = 0.0
+    if isinstance(lateral, RoundedStep):
+        p[P_AY_KIND] = LATERAL_STEP
+        p[P_AY_AMAX] = lateral.a_max
+        p[P_AY_SIGMA] = lateral.sigma
+    elif isinstance(lateral, LateralProfile):
+        p[P_AY_KIND] = LATERAL_TABLE
+    elif lateral is not None:
+        raise TypeError(f"lateral must be a RoundedStep or LateralProfile, "
+                        f"got {type(lateral).__name__}")
+
+
+def without_damping(p):
+    """A copy of ``p`` with the strut dampers and the tire damping removed (energy checks)."""
+    q = p.copy()
+    for off in SIDE_OFFSET:
+        q[off + S_C_T] = 0.0
+        q[off + S_DAMPER_F:off + S_DAMPER_F + damper_mod.MAX_TABLE_POINTS] = 0.0
+    return q
+
+
+def input_tables(road=None, lateral=None):
+    """The road (5 x n) and lateral (2 x n) tables for the compiled model (dummies if unused)."""
+    road_table = road.table() if isinstance(road, RoadProfile) else np.zeros((5, 2))
+    if not isinstance(road, RoadProfile):
+        road_table[0, 1] = 1.0
+    lateral_table = lateral.table() if isinstance(lateral, LateralProfile) else np.zeros((2, 2))
+    if not isinstance(lateral, LateralProfile):
+        lateral_table[0, 1] = 1.0
+    return road_table, lateral_table
+
+
+def system_matrices(vehicle, preset, x, t=0.0, p=None):
+    """``M(q)``, ``Q(q, q_dot, t)`` and ``h(q, q_dot)`` at a state, for analysis and tests.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    preset : {"exact", "paper"}
+    x : array (8,)
+        State ``[q, q_dot]`` (SI).
+    t : float
+        Time [s].
+    p : ndarray, optional
+        A parameter vector to use instead of building one from ``vehicle`` (with its inputs).
+
+    Returns
+    -------
+    mass, force, conv : ndarray
+    """
+    p = parameter_vector(vehicle, preset) if p is None else p
+    road, lateral = input_tables()
+    mass = np.zeros((4, 4))
+    force = np.zeros(4)
+    conv = np.zeros(4)
+    status = equations_of_motion(t, np.asarray(x, dtype=float), p, road, lateral, mass, force,
+                                 conv, np.zeros(0))
+    if status != STATUS_OK:
+        raise ValueError(f"the linkage cannot assemble at state {list(x)}")
+    return mass, force, conv
+
+
+def derived_data(vehicle):
+    """Derived data of a vehicle for reports and ``rollplane info`` (SI, keys name the unit)."""
+    statics = static_equilibrium(vehicle)
+    rc = vehicle.roll_centre
+    right = vehicle.right.hard_points
+    return {
+        "name": vehicle.name,
+        "source": vehicle.source,
+        "roll_centre_height_m": rc[1],
+        "roll_centre_y_m": rc[0],
+        "l_MN_m": right.upper_arm_length,
+        "l_OP_m": right.lower_arm_length,
+        "motion_ratio": statics.motion_ratio[RIGHT],
+        "strut_length_design_m": statics.strut_length[RIGHT],
+        "spring_free_length_m": statics.spring_free_length[RIGHT],
+        "spring_preload_N": statics.spring_preload[RIGHT],
+        "static_tire_deflection_m": statics.tire_deflection[RIGHT],
+        "static_tire_load_N": statics.tire_load[RIGHT],
+        "left": {
+            "motion_ratio": statics.motion_ratio[LEFT],
+            "spring_free_length_m": statics.spring_free_length[LEFT],
+            "spring_preload_N": statics.spring_preload[LEFT],
+            "static_tire_deflection_m": statics.tire_deflection[LEFT],
+            "static_tire_load_N": statics.tire_load[LEFT],
+        },
+        "track_m": 2.0 * vehicle.half_track,
+        "cg_height_m": vehicle.sprung.cg[1],
+        "total_mass_kg": vehicle.sprung.mass + vehicle.left.unsprung_mass
+        + vehicle.right.unsprung_mass,
+        "critical_damping_N_s_m": vehicle.critical_damping,
+        "damper": vehicle.damper,
+        "dampers": {name: {"kind": d.kind, **d.parameters,
+                           "equivalent_linear_N_s_m": d.equivalent_linear()}
+                    for name, d in vehicle.dampers.items()},
+    }

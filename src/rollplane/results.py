@@ -1,0 +1,161 @@
+"""Simulation results: named signals with units, status and message, tables and files.
+
+Modelled on python-control's ``TimeResponseData``: a result carries its signals and metadata, and
+converts to a pandas DataFrame; plotting lives in :mod:`rollplane.plots`.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .model import OUTPUT_COLUMNS
+
+UNITS = {name: unit for name, unit, _ in OUTPUT_COLUMNS}
+DESCRIPTIONS = {name: text for name, _, text in OUTPUT_COLUMNS}
+COLUMNS = tuple(name for name, _, _ in OUTPUT_COLUMNS)
+
+
+class SimulationError(RuntimeError):
+    """A run did not complete (the message says when and why)."""
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """The response of one run.
+
+    Attributes
+    ----------
+    series : ndarray (n_samples, n_columns)
+        Every measure at every output sample, in the order of :data:`COLUMNS`.
+    status : str
+        ``"ok"`` or ``"failed"``.
+    message : str
+        What happened (for a failed run: the time and the cause).
+    metadata : dict
+        The run's settings (vehicle, preset, input, damper, speed, tolerances, ...).
+    stats : dict
+        Integrator statistics (right-hand-side evaluations, steps).
+    """
+
+    series: np.ndarray
+    status: str
+    message: str
+    metadata: dict = field(default_factory=dict)
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def ok(self):
+        """True when the run completed."""
+        return self.status == "ok"
+
+    @property
+    def columns(self):
+        """Signal names, in column order."""
+        return COLUMNS
+
+    @property
+    def units(self):
+        """Signal name -> unit."""
+        return dict(UNITS)
+
+    @property
+    def time(self):
+        """Sample times [s]."""
+        return self["t"]
+
+    def __getitem__(self, name):
+        try:
+            return self.series[:, COLUMNS.index(name)]
+        except ValueError:
+            raise KeyError(f"no signal {name!r}; signals: {', '.join(COLUMNS)}") from None
+
+    def raise_for_status(self):
+        """Raise :class:`SimulationError` if the run failed; return the result otherwise."""
+        if not self.ok:
+            raise SimulationError(self.message)
+        return self
+
+    def peaks(self):
+        """Signed peak (the sample of largest magnitude) of every signal (MODEL.md 8)."""
+        return {name: signed_peak(self.series[:, i]) for i, name in enumerate(COLUMNS)}
+
+    def tail_mean(self, name, window=0.5):
+        """Mean of a signal over the last ``window`` seconds (e.g. jacking of ``z_s``)."""
+        t = self.time
+        mask = t >= t[-1] - window - 1e-12
+        return float(np.mean(self[name][mask]))
+
+    def to_pandas(self):
+        """A DataFrame with one column per signal (units in ``df.attrs['units']``)."""
+        import pandas as pd
+
+        frame = pd.DataFrame(self.series, columns=list(COLUMNS))
+        frame.attrs["units"] = dict(UNITS)
+        frame.attrs["status"] = self.status
+        frame.attrs["message"] = self.message
+        frame.attrs["metadata"] = dict(self.metadata)
+        return frame
+
+    def to_csv(self, path):
+        """Write the signals as CSV (atomically: written to a temporary name, then renamed)."""
+        frame = self.to_pandas()
+        write_atomic(path, lambda handle: frame.to_csv(handle, index=False, float_format="%.10g"))
+
+
+def signed_peak(values):
+    """The sample of largest magnitude, with its sign (0 for an empty signal)."""
+    values = np.asarray(values)
+    if values.size == 0:
+        return 0.0
+    return float(values[int(np.argmax(np.abs(values)))])
+
+
+def write_atomic(path, write, mode="w"):
+    """Write a file through ``write(handle)`` to a temporary name in the same folder, then rename.
+
+    An interrupted or failed write leaves no partial file under ``path``.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
+    try:
+        with os.fdopen(fd, mode, **({"newline": ""} if "b" not in mode else {})) as handle:
+            write(handle)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+def write_json(path, data):
+    """Write JSON atomically (non-finite floats are refused, never written as NaN)."""
+    text = json.dumps(_jsonable(data), indent=2, allow_nan=False)
+    write_atomic(path, lambda handle: handle.write(text + "\n"))
+
+
+def _jsonable(value):
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return [_jsonable(v) for v in value.tolist()]
+    if isinstance(value, (np.floating, float)):
+        value = float(value)
+        if not math.isfinite(value):
+            raise ValueError("refusing to write a non-finite number to JSON")
+        return value
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    return value
