@@ -38,7 +38,7 @@ P_THETA0 = 6          # design lever-height difference (Ts_R - Tc_R) - (Ts_L - T
 P_G0Y, P_G0Z = 7, 8   # sprung CG at design [m]
 P_RC0Y, P_RC0Z = 9, 10  # roll centre at design [m]
 P_SPEED = 11          # forward speed [m/s]
-P_AY_KIND = 12        # 0 none, 1 rounded step (Eq. 20), 2 table
+P_AY_KIND = 12        # 0 none, 1 rounded step (Eq. 20), 2 table, 3 steady (constant A_MAX)
 P_AY_AMAX = 13        # [m/s^2]
 P_AY_SIGMA = 14       # [1/s]
 P_AY_T0 = 15          # start time [s]
@@ -53,11 +53,13 @@ S_C_T = S_M_U + 4               # tire vertical damping [N s/m]
 S_K_TL = S_M_U + 5              # tire lateral stiffness [N/m]
 S_L_FREE = S_M_U + 6            # spring free length [m]
 S_DELTA_U = S_M_U + 7           # static tire deflection [m]
-S_ROAD_KIND = S_M_U + 8         # 0 none, 1 rounded pulse, 2 profile table
+S_ROAD_KIND = S_M_U + 8         # 0 none, 1 rounded pulse, 2 profile table, 3 steady
 S_ROAD_AMP = S_M_U + 9          # pulse amplitude [m]
 S_ROAD_LENGTH = S_M_U + 10      # pulse x_d [m]
 S_ROAD_T0 = S_M_U + 11          # time the wheel reaches the road feature / profile start [s]
-S_DAMPER_N = S_M_U + 12         # number of damper table points
+S_ROAD_Z0 = S_M_U + 12          # steady road elevation [m] (kind 3; linearization, offsets)
+S_ROAD_Z0_DOT = S_M_U + 13      # steady road elevation rate [m/s] (kind 3)
+S_DAMPER_N = S_M_U + 14         # number of damper table points
 S_DAMPER_V = S_DAMPER_N + 1     # damper table velocities [m/s]
 S_DAMPER_F = S_DAMPER_V + damper_mod.MAX_TABLE_POINTS   # damper table forces [N]
 N_SIDE = S_DAMPER_F + damper_mod.MAX_TABLE_POINTS
@@ -65,8 +67,8 @@ SIDE_OFFSET = (N_GLOBAL, N_GLOBAL + N_SIDE)   # left, right
 N_PARAMS = N_GLOBAL + 2 * N_SIDE
 LEFT, RIGHT = 0, 1
 
-ROAD_NONE, ROAD_PULSE, ROAD_TABLE = 0, 1, 2
-LATERAL_NONE, LATERAL_STEP, LATERAL_TABLE = 0, 1, 2
+ROAD_NONE, ROAD_PULSE, ROAD_TABLE, ROAD_STEADY = 0, 1, 2, 3
+LATERAL_NONE, LATERAL_STEP, LATERAL_TABLE, LATERAL_STEADY = 0, 1, 2, 3
 
 # status codes of the compiled model
 STATUS_OK = 0
@@ -150,6 +152,8 @@ def road_input(t, p, road, side):
         z, slope = profile_elevation(x, road[0, 0], road[0, 1] - road[0, 0], road[1 + side],
                                      road[3 + side])
         return z, slope * speed
+    if kind == ROAD_STEADY:
+        return p[off + S_ROAD_Z0], p[off + S_ROAD_Z0_DOT]
     return 0.0, 0.0
 
 
@@ -162,6 +166,8 @@ def lateral_input(t, p, lateral):
     if kind == LATERAL_TABLE:
         return series_value(t - p[P_AY_T0], lateral[0, 0], lateral[0, 1] - lateral[0, 0],
                             lateral[1])
+    if kind == LATERAL_STEADY:
+        return p[P_AY_AMAX]
     return 0.0
 
 
@@ -639,6 +645,20 @@ def set_lateral(p, lateral):
     elif lateral is not None:
         raise TypeError(f"lateral must be a RoundedStep or LateralProfile, "
                         f"got {type(lateral).__name__}")
+
+
+def set_steady_inputs(p, z0=(0.0, 0.0), z0_dot=(0.0, 0.0), a_y=0.0):
+    """Hold the road under each wheel at ``z0`` [m] moving at ``z0_dot`` [m/s] and the lateral
+    acceleration at ``a_y`` [m/s^2] (operating points and linearization, MODEL.md 7 inputs held
+    constant). ``z0``/``z0_dot`` are ``(left, right)``; modifies ``p`` in place and returns it."""
+    for side in (LEFT, RIGHT):
+        off = SIDE_OFFSET[side]
+        p[off + S_ROAD_KIND] = ROAD_STEADY
+        p[off + S_ROAD_Z0] = z0[side]
+        p[off + S_ROAD_Z0_DOT] = z0_dot[side]
+    p[P_AY_KIND] = LATERAL_STEADY
+    p[P_AY_AMAX] = a_y
+    return p
 
 
 def without_damping(p):

@@ -1,0 +1,4 @@
+"""Studies built on the model: the paper's analyses (reproduce), kinematic curves, damper curves.
+
+Each study is a function returning its data (and, where asked, writing files); the CLI calls them.
+"""
