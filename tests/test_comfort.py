@@ -56,7 +56,7 @@ def test_wd_we_at_their_corner_frequencies(name, f3):
                 "We": 0.63 * math.sqrt(2) * 6.25 / math.sqrt(1 + 2.5 ** 4)
                 / math.sqrt(1 + 0.01 ** 4)}[name]
     assert weighting_magnitude(name, f3) == pytest.approx(expected, rel=1e-12)
-    assert weighting_magnitude(name, f3) == pytest.approx({"Wd": 0.890244, "We": 0.879753}[name],
+    assert weighting_magnitude(name, f3) == pytest.approx({"Wd": 0.890244, "We": 0.879765}[name],
                                                           abs=2e-6)
     # at the band-limit corners each Butterworth section gives 1/sqrt(2)
     assert weighting_magnitude(name, 0.4) == pytest.approx(
@@ -65,7 +65,8 @@ def test_wd_we_at_their_corner_frequencies(name, f3):
 
 def test_wk_at_its_corner_frequencies_by_hand():
     for f in (0.4, 2.37, 3.35, 12.5, 100.0):
-        step = (math.hypot(1 - (f / 2.37) ** 2, f / (0.91 * 2.37))
+        # (s^2 + s w5/Q5 + w5^2)/(s^2 + s w6/Q6 + w6^2): unity at high f, (f5/f6)^2 at DC
+        step = ((2.37 / 3.35) ** 2 * math.hypot(1 - (f / 2.37) ** 2, f / (0.91 * 2.37))
                 / math.hypot(1 - (f / 3.35) ** 2, f / (0.91 * 3.35)))
         hand = (_butterworth_hp(f, 0.4) * _butterworth_lp(f, 100.0)
                 * _transition(f, 12.5, 12.5, 0.63) * step)

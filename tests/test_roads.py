@@ -356,7 +356,7 @@ def test_road_cross_spectrum():
     assert np.allclose(s[:, 0, 1] ** 2, gamma2 * s[:, 0, 0] * s[:, 1, 1])
     # its integral over f is the track variance
     ff = np.geomspace(0.011 * 20, 2.83 * 20, 20001)
-    var = np.trapezoid(roads.road_cross_spectrum(spec, ff, 20.0)[:, 0, 0], ff)
+    var = integrate.trapezoid(roads.road_cross_spectrum(spec, ff, 20.0)[:, 0, 0], ff)
     assert var == pytest.approx(class_variance("C"), rel=1e-4)
 
 

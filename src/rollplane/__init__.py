@@ -7,6 +7,7 @@ Quick start::
     r = rollplane.simulate(v, preset="exact", input="bump", speed=3.0, duration=3.0)
     r.peaks()["roll_deg"], r.to_pandas()
 """
+from . import _jit  # noqa: F401  (must come first: sets the compile cache folder)
 from .damper import Damper
 from .results import SimulationError, SimulationResult
 from .solve import simulate, simulate_many

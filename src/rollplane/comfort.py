@@ -31,6 +31,7 @@ from numbers import Real
 
 import numpy as np
 from scipy import signal as _signal
+from scipy.integrate import trapezoid as _trapezoid
 
 __all__ = [
     "WeightingParameters",
@@ -517,7 +518,7 @@ def rms_from_psd(f, psd):
         RMS [m/s^2] (the unit of the PSD's square root times Hz^(1/2)).
     """
     f, psd = _psd_pair(f, psd)
-    return float(np.sqrt(np.trapezoid(psd, f)))
+    return float(np.sqrt(_trapezoid(psd, f)))
 
 
 def weighted_rms_from_psd(f, psd, name):
@@ -543,7 +544,7 @@ def weighted_rms_from_psd(f, psd, name):
     """
     f, psd = _psd_pair(f, psd)
     w2 = weighting_magnitude(name, f) ** 2
-    return float(np.sqrt(np.trapezoid(w2 * psd, f)))
+    return float(np.sqrt(_trapezoid(w2 * psd, f)))
 
 
 def estimated_vdv(a_w, duration_s):

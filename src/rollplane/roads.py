@@ -943,7 +943,7 @@ def write_profile_csv(df, path):
     fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
     try:
         with os.fdopen(fd, "w", newline="") as handle:
-            table.to_csv(handle, index=False, float_format="%.17g")
+            table.to_csv(handle, index=False)  # shortest round-trip repr of each float
             handle.flush()
             os.fsync(handle.fileno())
         os.chmod(tmp_name, 0o644)  # mkstemp creates 0600; a data file should be readable
