@@ -247,7 +247,7 @@ def weighting_filter(name, fs):
     slope (about -1 above the transition, -2 to -3 around and above ``f2 = 100 Hz``).
 
     Largest relative deviation of ``|H_d|`` from ``|W|`` over ``0.1 Hz <= f <= f_max`` [%], Wk
-    (Wd and We agree with these to 0.05 %, except 0.8 instead of 0.25 at fs = 200 Hz, fs/20):
+    (Wd and We agree with these to 0.1 %, except at fs = 200 Hz: 0.8 / 1.5 / 3.3 / 25):
 
     ========  =======  =======  =======  =======  =============
     fs [Hz]   fs/20    fs/15    fs/10    fs/4     f_max = 80 Hz

@@ -76,7 +76,7 @@ __all__ = [
     "coherence",
     "road_cross_spectrum",
     "RoadSpec",
-    "RoadProfile",
+    "RandomRoad",
     "generate_road",
     "read_profile_csv",
     "write_profile_csv",
@@ -421,7 +421,7 @@ class RoadSpec:
         ``G_d(n0)`` [m^3], instead of a class.
     length_m : float
         Length of the road [m], > ``lead_in_m``; the profile is meant for ``0 <= x <= length_m``
-        (it is defined beyond, see :class:`RoadProfile`).
+        (it is defined beyond, see :class:`RandomRoad`).
     track_width_m : float
         Track width ``b`` [m] used in the coherence model, > 0.
     seed : int
@@ -433,7 +433,8 @@ class RoadSpec:
     coherence : str or tuple
         ``'class'`` (default: the preset of ``road_class``, or of the class that ``gd_n0`` falls
         in, see :func:`classify_gd_n0`), a class letter, ``'correlated'``, ``'independent'``, or a
-        user's ``(Omega_p [rad/m], p, a)`` (see :func:`coherence`).
+        user's ``(Omega_p [rad/m], p, a)`` (see :func:`coherence`; its exponent ``w`` is this
+        road's ``waviness``).
     lead_in_m : float
         Fade-in length [m] (default 10), >= 0; 0 disables the fade.
     n_harmonics : int
@@ -572,7 +573,7 @@ def _readonly(arr):
 
 
 @dataclass(frozen=True, eq=False)
-class RoadProfile:
+class RandomRoad:
     """A realised two-track road: sums of cosines with a lead-in fade (ROADS.md section 3).
 
     ``z_k(x) = W(x) sum_i amp_k[i] cos(2 pi freq_k[i] x + phase_k[i])`` for ``k = L, R``, with
@@ -607,7 +608,7 @@ class RoadProfile:
     _k: tuple = field(init=False, repr=False)
 
     def __repr__(self):
-        return (f"RoadProfile({self.left_freq.size} left / {self.right_freq.size} right harmonics, "
+        return (f"RandomRoad({self.left_freq.size} left / {self.right_freq.size} right harmonics, "
                 f"length_m={self.length_m!r}, lead_in_m={self.lead_in_m!r}, spec={self.spec!r})")
 
     def __post_init__(self):
@@ -735,6 +736,19 @@ class RoadProfile:
         sl, sr = self.slope(x)
         return zl, zr, v * sl, v * sr
 
+    def to_input(self, dx=0.05):
+        """This road as the model's arbitrary-profile input (:class:`rollplane.inputs.RoadProfile`).
+
+        Sampled every ``dx`` [m] with the analytic slopes, which the model interpolates by cubic
+        Hermite (so the tire damper sees a continuous road velocity).
+        """
+        from .inputs import RoadProfile
+
+        table = self.sample(dx, include_slope=True)
+        return RoadProfile(table["x_m"].to_numpy(), table["z_L_m"].to_numpy(),
+                           table["z_R_m"].to_numpy(), table["dzdx_L"].to_numpy(),
+                           table["dzdx_R"].to_numpy())
+
     def sample(self, dx, include_slope=False):
         """The profile on the grid ``x = 0, dx, 2 dx, ... <= length_m`` as a table.
 
@@ -811,7 +825,7 @@ def generate_road(spec):
 
     Returns
     -------
-    RoadProfile
+    RandomRoad
         Reproducible bit for bit for the same ``spec`` (same seed).
     """
     if not isinstance(spec, RoadSpec):
@@ -836,7 +850,7 @@ def generate_road(spec):
     amp_incoherent = amp * np.sqrt(1.0 - gamma2)
     keep_c = amp_coherent > 0.0
     keep_i = amp_incoherent > 0.0
-    return RoadProfile(
+    return RandomRoad(
         left_freq=n_left,
         left_amp=amp,
         left_phase=phi,
