@@ -464,7 +464,7 @@ def validate(vehicle):
     if vehicle.damper not in vehicle.dampers:
         raise VehicleError(f"damper: {vehicle.damper!r} is not one of the dampers "
                            f"({', '.join(vehicle.dampers)})")
-    for side in ("left", "right"):
+    for side in ("right", "left"):  # right first: a mirrored left fails only where the right does
         corner = vehicle.corner(side)
         where = f"corners.{side}"
         if corner.damper is not None and corner.damper not in vehicle.dampers:

@@ -12,7 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from .results import UNITS, write_atomic  # noqa: E402
+from ..results import UNITS, write_atomic  # noqa: E402
 
 # the same colour for the same damper in every figure
 DAMPER_COLOURS = {"linear": "#1f77b4", "bilinear_0.2_2": "#d62728", "bilinear_0.1_5": "#2ca02c"}
