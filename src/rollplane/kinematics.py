@@ -446,13 +446,16 @@ def kinematic_roll_centre(geo_left, geo_right, z_s=0.0, phi_s=0.0, z_u_left=0.0,
                           exact=True):
     """Kinematic roll centre by the instant-centre method (MODEL.md 3.2) [m].
 
-    Each side's force line runs from its contact patch ``(C_ky + ..., 0)`` (the patch directly
-    below the wheel centre, on the ground) through its spindle instant centre; the roll centre is
-    where the two lines meet (on the centreline for a symmetric vehicle at design).
+    Each side's force line runs from its contact patch through its spindle instant centre; the roll
+    centre is where the two lines meet (on the centreline for a symmetric vehicle at design). The
+    patch is at the contact-patch lateral position of MODEL.md 4.2 (``C_y - R sin(phi)``) on the
+    ground under that wheel, which moves with the wheel (``z = C_z - R``, i.e. ``z_u``; the ground
+    ``z = 0`` at design and in pure roll).
     """
     lines = []
     for geo, z_u in ((geo_left, z_u_left), (geo_right, z_u_right)):
         out = spindle_pose(geo, z_s, phi_s, z_u, exact)
-        patch = (out[1] - geo[GEO_TIRE_RADIUS] * math.sin(out[2]), 0.0)
+        radius = geo[GEO_TIRE_RADIUS]
+        patch = (out[1] - radius * math.sin(out[2]), geo[GEO_C0Z] + z_u - radius)
         lines.append((patch, instant_centre(geo, z_s, phi_s, z_u, exact)))
     return line_intersection(lines[0][0], lines[0][1], lines[1][0], lines[1][1])
