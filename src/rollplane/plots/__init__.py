@@ -19,6 +19,27 @@ DAMPER_COLOURS = {"linear": "#1f77b4", "bilinear_0.2_2": "#d62728", "bilinear_0.
 _FALLBACK = ("#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
 
 
+DAMPER_LABELS = {"linear": "linear (equivalent)", "bilinear_0.2_2": "bilinear 0.2/2",
+                 "bilinear_0.1_5": "bilinear 0.1/5"}
+
+
+def damper_label(name, damper=None):
+    """Legend label of a damper: the STUDIES.md label, else one built from its parameters.
+
+    Parameters
+    ----------
+    name : str
+        Damper name in the vehicle file.
+    damper : rollplane.damper.Damper, optional
+        The damper (for a label like ``bilinear 0.3/1.5`` of a bilinear damper not in STUDIES.md).
+    """
+    if name in DAMPER_LABELS:
+        return DAMPER_LABELS[name]
+    if damper is not None and damper.kind == "bilinear":
+        return f"bilinear {damper.parameters['zeta_c']:g}/{damper.parameters['rho']:g}"
+    return name
+
+
 def damper_colour(label, index=0):
     """Colour of a damper label (fixed for the three dampers of STUDIES.md)."""
     return DAMPER_COLOURS.get(label, _FALLBACK[index % len(_FALLBACK)])

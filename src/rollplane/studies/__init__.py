@@ -2,3 +2,5 @@
 
 Each study is a function returning its data (and, where asked, writing files); the CLI calls them.
 """
+
+from .reproduce import Reproduction, reproduce, write_reproduction  # noqa: F401
