@@ -867,7 +867,7 @@ def generate_road(spec):
 # measured profiles (ROADS.md section 3)
 # --------------------------------------------------------------------------------------------
 
-def _validate_profile_frame(df, source):
+def validate_profile_frame(df, source):
     """Check and normalise a profile table; ``source`` names it in error messages."""
     if not isinstance(df, pd.DataFrame):
         raise ValueError(f"{source}: a pandas DataFrame is required, got {type(df).__name__}")
@@ -927,7 +927,7 @@ def read_profile_csv(path):
         raise ValueError(f"{path}: empty file; required columns {list(PROFILE_COLUMNS)}") from None
     except pd.errors.ParserError as exc:
         raise ValueError(f"{path}: not a readable CSV table: {exc}") from None
-    return _validate_profile_frame(df, str(path))
+    return validate_profile_frame(df, str(path))
 
 
 def write_profile_csv(df, path):
@@ -950,7 +950,7 @@ def write_profile_csv(df, path):
         ``path``.
     """
     path = Path(path)
-    table = _validate_profile_frame(df, "df")
+    table = validate_profile_frame(df, "df")
     directory = path.parent if str(path.parent) else Path(".")
     if not directory.is_dir():
         raise ValueError(f"path: directory {str(directory)!r} does not exist")

@@ -140,8 +140,9 @@ def ride_spectra_figure(spectra, damper, title, measures=None):
         ax.set_title(text, fontsize=10.5)
         ax.legend(fontsize=8.5, loc="lower left")
         _grid(ax)
-    note = ("\ntime domain: nonlinear model, Welch estimate; frequency domain: linear model with "
-            "the energy-equivalent damper" if "frequency" in spectra else "")
+    notes = {"time": "time domain: nonlinear model, Welch estimate",
+             "frequency": "frequency domain: linear model with the energy-equivalent damper"}
+    note = "\n" + "; ".join(notes[m] for m in ("time", "frequency") if m in spectra)
     fig.suptitle(f"{title} — damper {damper_label(damper)}{note}", fontsize=11)
     return fig
 
