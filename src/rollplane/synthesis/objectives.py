@@ -1,0 +1,318 @@
+"""Measures of each load case, the objectives and the constraints of a synthesis (SYNTHESIS.md 2).
+
+Every objective is minimised; its name is its column name in ``all.csv`` / ``pareto.csv``.
+
+======================  =======  ==========================================================
+objective               unit     how it is computed
+======================  =======  ==========================================================
+``ride_peak``           m/s^2    largest |peak sprung-mass vertical acceleration z_s_ddot|
+                                 over the bump/pothole cases (the paper's ride measure,
+                                 Figs. 3a and 5a)
+``ride_rms_wk``         m/s^2    ISO 2631-1 Wk-weighted RMS vertical acceleration at the seat
+                                 (the centreline at the CG height, ROADS.md 4,
+                                 :func:`rollplane.measures.seat_accelerations`) after the
+                                 road's lead-in; the largest over the road cases
+``roll_peak``           deg      largest |peak roll angle| over the lateral cases (Fig. 8a)
+``roll_overshoot``      -        largest |peak roll| / |steady roll| over the lateral cases;
+                                 steady roll = mean roll over the last 0.5 s of the run
+``camber_peak``         deg      largest |camber variation| of either wheel over the
+                                 bump/pothole cases (Figs. 4 and 6)
+``tire_load``           -        largest dynamic load coefficient
+                                 DLC = std(F_t) / F_t,static of either wheel over the road
+                                 cases, after the lead-in (ROADS.md 5,
+                                 :func:`rollplane.measures.tire_measures`)
+``liftoff``             m/s      minus the lift-off speed: the lowest bump/pothole case speed
+                                 at which NLT reaches 1 (MODEL.md 8, Fig. 7); a later lift-off
+                                 is better. A design that lifts off in no case scores minus
+                                 (the top case speed + the last speed step): a lower bound,
+                                 the sweep cannot say more
+``jacking``             mm       largest |mean roll-centre height offset z_s| after the lead-in
+                                 over the road cases
+``travel``              -        largest strut travel from the static position (|dl - dl_static|,
+                                 either strut) over all cases, divided by the travel limit
+======================  =======  ==========================================================
+
+``ride_peak``, ``camber_peak`` and ``liftoff`` need bump/pothole cases; ``roll_peak`` and
+``roll_overshoot`` a lateral case; ``ride_rms_wk``, ``tire_load`` and ``jacking`` a road case.
+Only the cases some objective or constraint needs are run (the ``road`` cases are the slow ones);
+``travel`` and the ``max_travel`` and ``max_damper_force`` constraints are taken over all cases
+of the set, so they run every case. ``travel`` needs the case set's travel limit.
+
+Constraints (all optional; a design violating one is *infeasible*, kept in ``all.csv`` but never
+on the front): ``min_liftoff_speed`` (no NLT = 1 in any bump/pothole case at or below it),
+``max_travel`` [m] and ``max_damper_force`` [N] over all cases. Each has a value ``g`` with
+``g <= 0`` when satisfied (pymoo's convention): ``g = NLT_max - 1 + 1e-9`` (lift-off gives exactly
+NLT = 1), ``g = travel / max_travel - 1``, ``g = force / max_damper_force - 1``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .cases import PULSE_INPUTS
+
+NLT_LIFTOFF = 1.0 - 1e-9      # NLT at or above this: a wheel has lifted off (F_t = 0 gives 1)
+STEADY_WINDOW = 0.5           # [s], the "last 0.5 s" of STUDIES.md
+DEFAULT_OBJECTIVES = ("ride_peak", "roll_peak", "camber_peak", "tire_load")
+MEASURES_VERSION = 1          # bump when the per-case measures change (part of the store key)
+
+
+class ObjectiveError(ValueError):
+    """An objective or constraint that the case set cannot provide."""
+
+
+# --- per-case measures ---------------------------------------------------------------------
+
+def case_measures(case, peaks, result=None, vehicle=None, statics=None):
+    """The measures of one run of one design (stored; the objectives are built from them).
+
+    Parameters
+    ----------
+    case : LoadCase
+    peaks : dict
+        Signed peak of every output signal (``{signal: value}``, MODEL.md 8), from the batch
+        kernel or :meth:`SimulationResult.peaks`.
+    result : SimulationResult, optional
+        The run's samples (needed for travel, the lateral steady roll and the road measures).
+    vehicle : Vehicle, optional
+        The run's vehicle (road measures).
+    statics : StaticEquilibrium, optional
+        Its static equilibrium (travel, DLC).
+
+    Returns
+    -------
+    dict
+        ``ride`` [m/s^2], ``roll`` [deg], ``camber`` [deg], ``nlt`` [-], ``damper_force`` [N];
+        with samples also ``travel`` [m]; lateral: ``roll_steady`` [deg]; road:
+        ``ride_rms_wk`` [m/s^2], ``dlc_L``, ``dlc_R`` [-], ``jacking_mm`` [mm].
+    """
+    out = {
+        "ride": abs(peaks["z_s_ddot"]),
+        "roll": abs(peaks["roll_deg"]),
+        "camber": max(abs(peaks["camber_L_deg"]), abs(peaks["camber_R_deg"])),
+        "nlt": float(peaks["nlt"]),
+        "damper_force": max(abs(peaks["f_damper_L"]), abs(peaks["f_damper_R"])),
+    }
+    if result is None:
+        return out
+    from .. import measures   # imports SciPy's signal module: only where samples are measured
+
+    static = measures.static_strut_deflection(statics)
+    out["travel"] = max(measures.travel_statistics(result[f"dl_{side}"] - static[k])["max_m"]
+                        for k, side in enumerate("LR"))
+    if case.input == "lateral":
+        out["roll_steady"] = abs(result.tail_mean("roll_deg", STEADY_WINDOW))
+    elif case.input == "road":
+        from .. import comfort
+
+        lead_in = case.lead_in_s
+        vertical = measures.seat_accelerations(result, vehicle)["vertical"]
+        fs = measures.sample_rate(result)
+        out["ride_rms_wk"] = comfort.comfort_measures("Wk", vertical, fs, lead_in)["rms"]
+        tires = measures.tire_measures(result, vehicle, lead_in, statics)
+        out["dlc_L"], out["dlc_R"] = tires["dlc_L"], tires["dlc_R"]
+        mask = measures.lead_in_mask(result, lead_in)
+        out["jacking_mm"] = abs(float(np.mean(result["z_s"][mask]))) * 1e3
+    return {k: float(v) for k, v in out.items()}
+
+
+# --- objectives ----------------------------------------------------------------------------
+
+def _largest(case_set, case_measures_by_name, inputs, key):
+    values = [case_measures_by_name[c.name][key] for c in case_set.cases if c.input in inputs]
+    return max(values)
+
+
+def liftoff_speed(case_set, case_measures_by_name):
+    """Lift-off speed of the bump/pothole sweep [m/s] (MODEL.md 8), censored if none lifts off.
+
+    The lowest case speed at which NLT reaches 1; without lift-off, the top speed plus the last
+    speed step (a lower bound: the sweep cannot resolve more).
+    """
+    pulses = case_set.by_input(*PULSE_INPUTS)
+    lifted = [c.speed for c in pulses if case_measures_by_name[c.name]["nlt"] >= NLT_LIFTOFF]
+    if lifted:
+        return min(lifted)
+    speeds = sorted({c.speed for c in pulses})
+    step = speeds[-1] - speeds[-2] if len(speeds) > 1 else speeds[-1]
+    return speeds[-1] + step
+
+
+def _ride_peak(cs, m):
+    return _largest(cs, m, PULSE_INPUTS, "ride")
+
+
+def _ride_rms_wk(cs, m):
+    return _largest(cs, m, ("road",), "ride_rms_wk")
+
+
+def _roll_peak(cs, m):
+    return _largest(cs, m, ("lateral",), "roll")
+
+
+def _roll_overshoot(cs, m):
+    return max(m[c.name]["roll"] / m[c.name]["roll_steady"] for c in cs.by_input("lateral"))
+
+
+def _camber_peak(cs, m):
+    return _largest(cs, m, PULSE_INPUTS, "camber")
+
+
+def _tire_load(cs, m):
+    return max(max(m[c.name]["dlc_L"], m[c.name]["dlc_R"]) for c in cs.by_input("road"))
+
+
+def _liftoff(cs, m):
+    return -liftoff_speed(cs, m)
+
+
+def _jacking(cs, m):
+    return _largest(cs, m, ("road",), "jacking_mm")
+
+
+def _travel(cs, m):
+    return max(m[c.name]["travel"] for c in cs.cases) / cs.travel_limit
+
+
+@dataclass(frozen=True)
+class Objective:
+    """A minimised objective.
+
+    Attributes
+    ----------
+    name : str
+        Column name.
+    unit : str
+    label : str
+        Short text for axis labels.
+    description : str
+        How it is computed.
+    inputs : tuple of str or None
+        Case inputs it needs (None: taken over every case of the set).
+    function : callable
+        ``function(case_set, {case name: measures})`` -> value in :attr:`unit`.
+    needs_samples : bool
+        Needs the samples of the bump/pothole runs, not only their peaks.
+    """
+
+    name: str
+    unit: str
+    label: str
+    description: str
+    inputs: tuple | None
+    function: object
+    needs_samples: bool = False
+
+    def value(self, case_set, case_measures_by_name):
+        """The objective of one design from its per-case measures."""
+        return float(self.function(case_set, case_measures_by_name))
+
+    @property
+    def axis_label(self):
+        """``label [unit]`` for figures."""
+        return f"{self.label} [{self.unit}]"
+
+
+OBJECTIVES = {o.name: o for o in (
+    Objective("ride_peak", "m/s^2", "peak ride acceleration",
+              "largest |peak z_s_ddot| over the bump/pothole cases", PULSE_INPUTS, _ride_peak),
+    Objective("ride_rms_wk", "m/s^2", "Wk-weighted RMS acceleration",
+              "ISO 2631-1 Wk-weighted RMS seat vertical acceleration after the lead-in, largest "
+              "over the road cases", ("road",), _ride_rms_wk),
+    Objective("roll_peak", "deg", "peak roll", "largest |peak roll| over the lateral cases",
+              ("lateral",), _roll_peak),
+    Objective("roll_overshoot", "-", "roll overshoot",
+              "largest |peak roll| / |steady roll| (mean over the last 0.5 s) over the lateral "
+              "cases", ("lateral",), _roll_overshoot),
+    Objective("camber_peak", "deg", "peak camber variation",
+              "largest |camber variation| of either wheel over the bump/pothole cases",
+              PULSE_INPUTS, _camber_peak),
+    Objective("tire_load", "-", "tire DLC",
+              "largest dynamic load coefficient std(F_t)/F_t,static of either wheel over the "
+              "road cases (after the lead-in)", ("road",), _tire_load),
+    Objective("liftoff", "m/s", "minus lift-off speed",
+              "minus the lowest bump/pothole case speed at which NLT reaches 1 (censored: top "
+              "speed + last step if none)", PULSE_INPUTS, _liftoff),
+    Objective("jacking", "mm", "jacking",
+              "largest |mean z_s| after the lead-in over the road cases", ("road",), _jacking),
+    Objective("travel", "-", "travel / limit",
+              "largest strut travel from the static position over all cases / travel limit",
+              None, _travel, needs_samples=True),
+)}
+
+
+def parse_objectives(spec):
+    """A tuple of objective names from ``"ride_peak,roll_peak"`` or a sequence (2 or more)."""
+    names = [s.strip() for s in spec.split(",") if s.strip()] if isinstance(spec, str) \
+        else [str(s) for s in spec]
+    unknown = [n for n in names if n not in OBJECTIVES]
+    if unknown:
+        raise ObjectiveError(f"objectives: unknown {', '.join(unknown)} "
+                             f"(known: {', '.join(OBJECTIVES)})")
+    if len(set(names)) != len(names):
+        raise ObjectiveError("objectives: an objective is named twice")
+    if len(names) < 2:
+        raise ObjectiveError("objectives: choose 2 or more (a single number hides the trade-off)")
+    return tuple(names)
+
+
+# --- constraints ---------------------------------------------------------------------------
+
+def constraint_values(constraints, case_set, case_measures_by_name):
+    """``{g_<name>: g}`` with ``g <= 0`` when the constraint is satisfied (module docstring)."""
+    m = case_measures_by_name
+    out = {}
+    for name, limit in constraints.active().items():
+        if name == "min_liftoff_speed":
+            cases = [c for c in case_set.by_input(*PULSE_INPUTS) if c.speed <= limit + 1e-12]
+            out[f"g_{name}"] = max(m[c.name]["nlt"] for c in cases) - NLT_LIFTOFF
+        elif name == "max_travel":
+            out[f"g_{name}"] = max(m[c.name]["travel"] for c in case_set.cases) / limit - 1.0
+        elif name == "max_damper_force":
+            out[f"g_{name}"] = (max(m[c.name]["damper_force"] for c in case_set.cases) / limit
+                                - 1.0)
+    return out
+
+
+def required_inputs(objective_names, constraints, case_set):
+    """The case inputs that must be run for these objectives and constraints.
+
+    Raises
+    ------
+    ObjectiveError
+        If an objective or constraint needs a case the set does not have, or a travel limit
+        that is not given.
+    """
+    present = {c.input for c in case_set.cases}
+    needed = set()
+    everything = False     # a measure over all cases (travel, damper force) runs every case
+    for name in objective_names:
+        objective = OBJECTIVES[name]
+        if objective.inputs is None:
+            everything = True
+            continue
+        if not present & set(objective.inputs):
+            raise ObjectiveError(f"objective {name} needs a {' or '.join(objective.inputs)} "
+                                 "case; the case set has none")
+        needed |= present & set(objective.inputs)
+    active = constraints.active()
+    if "min_liftoff_speed" in active:
+        pulses = case_set.by_input(*PULSE_INPUTS)
+        if not any(c.speed <= active["min_liftoff_speed"] + 1e-12 for c in pulses):
+            raise ObjectiveError("constraint min_liftoff_speed needs a bump/pothole case at or "
+                                 f"below {active['min_liftoff_speed']:g} m/s")
+        needed |= {c.input for c in pulses}
+    if "travel" in objective_names and case_set.travel_limit is None:
+        raise ObjectiveError("objective travel needs a travel limit (--travel-limit, or "
+                             "travel_limit in the case file) [m]")
+    if everything or active.keys() & {"max_travel", "max_damper_force"}:
+        needed = present
+    return needed
+
+
+def needs_samples(objective_names, constraints):
+    """True if the bump/pothole runs must keep their samples (travel measures)."""
+    return (any(OBJECTIVES[n].needs_samples for n in objective_names)
+            or constraints.max_travel is not None)
+

@@ -1,0 +1,340 @@
+"""Design variables of a damper synthesis (SYNTHESIS.md 1).
+
+Three families, freely combined (except the two damper families with each other):
+
+* bilinear damper (Eq. 18 of the paper, MODEL.md 3.3): ``zeta_c`` = C_c / C_crit [-] and
+  ``rho`` = C_r / C_c [-]; default bounds [0.05, 0.6] and [1, 8];
+* multi-stage (blow-off) damper (:func:`rollplane.damper.multistage`): ``compression_low`` and
+  ``rebound_low`` (low-speed slopes [N s/m]), ``compression_knee`` and ``rebound_knee`` (knee
+  velocities [m/s]), ``compression_high_ratio`` and ``rebound_high_ratio`` (high-speed slopes as
+  ratios of the low-speed ones [-], in [0, 1]);
+* any numeric field of the vehicle file by its TOML path, e.g. ``anti_roll_bar.stiffness``
+  [N m/rad] or ``corners.right.spring_rate`` [N/m], always in SI units. A path under
+  ``corners.right`` (or ``corners.left``) is applied to both corners when the file defines both,
+  so that the vehicle stays symmetric (without ``[corners.left]`` the left corner is the mirror
+  of the right one anyway). The vehicle is rebuilt from the modified file data by
+  :func:`rollplane.vehicle.vehicle_from_dict`, so every validation of the vehicle file applies.
+
+A variable is given as ``name=lower:upper`` (searched), ``name=lower:upper:levels`` (searched;
+``levels`` grid points, grid method only) or ``name=value`` (held fixed). A damper family's
+variables must all be present (free or fixed): a synthesis never falls back on a hidden value.
+Without damper variables the vehicle's own damper is used.
+"""
+from __future__ import annotations
+
+import copy
+import json
+import math
+from dataclasses import dataclass
+
+from .. import damper as damper_mod
+
+BILINEAR = {"zeta_c": ("-", "compression damping ratio C_c / C_crit"),
+            "rho": ("-", "rebound / compression ratio C_r / C_c")}
+MULTISTAGE = {
+    "compression_low": ("N s/m", "low-speed compression slope"),
+    "compression_knee": ("m/s", "compression knee (blow-off) velocity"),
+    "compression_high_ratio": ("-", "high-speed / low-speed compression slope"),
+    "rebound_low": ("N s/m", "low-speed rebound slope"),
+    "rebound_knee": ("m/s", "rebound knee velocity (as a positive speed)"),
+    "rebound_high_ratio": ("-", "high-speed / low-speed rebound slope"),
+}
+DEFAULT_VARIABLES = "zeta_c=0.05:0.6,rho=1:8"   # SYNTHESIS.md 1
+
+
+class DesignSpaceError(ValueError):
+    """An invalid design variable; the message names it."""
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One searched design variable.
+
+    Attributes
+    ----------
+    name : str
+        ``zeta_c``, ``rho``, a multi-stage parameter or a TOML path of the vehicle file.
+    lower, upper : float
+        Bounds (SI units; see :attr:`unit`).
+    levels : int or None
+        Grid points of this variable (grid method), None to let the budget decide.
+    unit : str
+    description : str
+    family : str
+        ``bilinear``, ``multistage`` or ``vehicle``.
+    """
+
+    name: str
+    lower: float
+    upper: float
+    levels: int | None
+    unit: str
+    description: str
+    family: str
+
+
+def _family(name):
+    if name in BILINEAR:
+        return "bilinear"
+    if name in MULTISTAGE:
+        return "multistage"
+    if "." in name:
+        return "vehicle"
+    raise DesignSpaceError(
+        f"variable {name!r}: unknown (bilinear: {', '.join(BILINEAR)}; multi-stage: "
+        f"{', '.join(MULTISTAGE)}; or a TOML path of the vehicle file such as "
+        "anti_roll_bar.stiffness)")
+
+
+def _lookup(data, path):
+    """The value at a dotted TOML path, or a DesignSpaceError naming what exists there."""
+    node = data
+    parts = path.split(".")
+    for i, part in enumerate(parts):
+        if not isinstance(node, dict) or part not in node:
+            where = ".".join(parts[:i]) or "top level"
+            keys = ", ".join(sorted(node)) if isinstance(node, dict) else "(not a table)"
+            raise DesignSpaceError(f"variable {path!r}: the vehicle file has no {part!r} under "
+                                   f"{where} (it has: {keys})")
+        node = node[part]
+    if isinstance(node, bool) or not isinstance(node, (int, float, str)):
+        raise DesignSpaceError(f"variable {path!r}: not a number in the vehicle file "
+                               f"(got {type(node).__name__})")
+    return node
+
+
+def _paths_to_set(data, path):
+    """The paths a TOML-path variable writes: both corners for a corner field."""
+    parts = path.split(".")
+    if len(parts) > 2 and parts[0] == "corners" and parts[1] in ("left", "right"):
+        sides = [s for s in ("right", "left") if s in data.get("corners", {})]
+        return [".".join(["corners", side] + parts[2:]) for side in sides]
+    return [path]
+
+
+def apply_vehicle_values(data, values):
+    """A deep copy of the vehicle file data with TOML-path variables set (SI numbers).
+
+    Parameters
+    ----------
+    data : dict
+        Parsed vehicle file (:func:`tomllib.loads`).
+    values : dict
+        ``{toml_path: value}``.
+    """
+    out = copy.deepcopy(data)
+    for path, value in values.items():
+        for target in _paths_to_set(out, path):
+            parts = target.split(".")
+            node = out
+            for part in parts[:-1]:
+                node = node[part]
+            node[parts[-1]] = float(value)
+    return out
+
+
+def _parse_number(text, where):
+    try:
+        value = float(text)
+    except ValueError:
+        raise DesignSpaceError(f"{where}: expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise DesignSpaceError(f"{where}: must be finite, got {text!r}")
+    return value
+
+
+def parse_variables(spec):
+    """``{name: (lower, upper, levels) or value}`` from ``"zeta_c=0.05:0.6,rho=5"`` or a dict.
+
+    A dict may map a name to a number (fixed), a pair ``(lower, upper)`` or a triple
+    ``(lower, upper, levels)``.
+    """
+    if isinstance(spec, dict):
+        items = dict(spec)
+    else:
+        items = {}
+        for part in str(spec).split(","):
+            part = part.strip()
+            if not part:
+                continue
+            name, sep, value = part.partition("=")
+            name = name.strip()
+            if not sep or not name:
+                raise DesignSpaceError(f"--vars: expected name=lower:upper or name=value, "
+                                       f"got {part!r}")
+            if name in items:
+                raise DesignSpaceError(f"variable {name!r}: given twice")
+            fields = value.split(":")
+            if len(fields) == 1:
+                items[name] = _parse_number(fields[0], f"variable {name!r}")
+            elif len(fields) in (2, 3):
+                bounds = [_parse_number(f, f"variable {name!r}") for f in fields[:2]]
+                if len(fields) == 3:
+                    levels = _parse_number(fields[2], f"variable {name!r} levels")
+                    bounds.append(levels)
+                items[name] = tuple(bounds)
+            else:
+                raise DesignSpaceError(f"variable {name!r}: expected lower:upper[:levels] or a "
+                                       f"value, got {value!r}")
+    out = {}
+    for name, value in items.items():
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            out[name] = float(value)
+            continue
+        try:
+            bounds = tuple(value)
+        except TypeError:
+            raise DesignSpaceError(f"variable {name!r}: expected a value or (lower, upper)"
+                                   f"[, levels], got {value!r}") from None
+        if len(bounds) not in (2, 3):
+            raise DesignSpaceError(f"variable {name!r}: expected (lower, upper[, levels])")
+        lower, upper = float(bounds[0]), float(bounds[1])
+        levels = None
+        if len(bounds) == 3:
+            levels = bounds[2]
+            if float(levels) != int(levels) or int(levels) < 2:
+                raise DesignSpaceError(f"variable {name!r}: levels must be an integer >= 2, "
+                                       f"got {levels!r}")
+            levels = int(levels)
+        if not (math.isfinite(lower) and math.isfinite(upper) and lower < upper):
+            raise DesignSpaceError(f"variable {name!r}: bounds must be finite with lower < upper,"
+                                   f" got {lower!r}:{upper!r}")
+        out[name] = (lower, upper, levels)
+    if not out:
+        raise DesignSpaceError("--vars: no design variables given")
+    return out
+
+
+@dataclass(frozen=True)
+class DesignSpace:
+    """Searched variables and fixed values; turns a design into a vehicle and a damper.
+
+    Build one with :meth:`from_spec`. A *design* is a dict ``{variable name: value}`` of the
+    searched variables (SI units); :meth:`assignment` adds the fixed values.
+
+    Attributes
+    ----------
+    variables : tuple of Variable
+        The searched variables, in the order given.
+    fixed : tuple of (str, float)
+        Variables held at a value.
+    damper_family : str or None
+        ``bilinear``, ``multistage`` or None (the vehicle's own damper).
+    """
+
+    variables: tuple
+    fixed: tuple
+    damper_family: str | None
+
+    @classmethod
+    def from_spec(cls, spec, vehicle_data):
+        """Parse ``--vars`` text (or a dict, see :func:`parse_variables`) against a vehicle file.
+
+        Parameters
+        ----------
+        spec : str or dict
+        vehicle_data : dict
+            The parsed vehicle file (to check the TOML paths).
+        """
+        parsed = parse_variables(spec)
+        families = {_family(name) for name in parsed}
+        if {"bilinear", "multistage"} <= families:
+            raise DesignSpaceError("variables: bilinear (zeta_c, rho) and multi-stage damper "
+                                   "variables cannot be combined")
+        damper_family = next((f for f in ("bilinear", "multistage") if f in families), None)
+        if damper_family is not None:
+            required = BILINEAR if damper_family == "bilinear" else MULTISTAGE
+            missing = [name for name in required if name not in parsed]
+            if missing:
+                raise DesignSpaceError(
+                    f"variables: the {damper_family} damper needs {', '.join(missing)} too "
+                    "(give a range, or a fixed value as name=value)")
+        variables, fixed = [], []
+        for name, value in parsed.items():
+            family = _family(name)
+            if family == "vehicle":
+                current = _lookup(vehicle_data, name)
+                unit, description = "SI", f"vehicle file field {name} (file value {current!r})"
+                checks = [value] if isinstance(value, float) else list(value[:2])
+                if any(v < 0 for v in checks):
+                    raise DesignSpaceError(f"variable {name!r}: vehicle fields are non-negative")
+            else:
+                unit, description = (BILINEAR if family == "bilinear" else MULTISTAGE)[name]
+                checks = [value] if isinstance(value, float) else list(value[:2])
+                for v in checks:
+                    _check_damper_value(name, v)
+            if isinstance(value, float):
+                fixed.append((name, value))
+            else:
+                lower, upper, levels = value
+                variables.append(Variable(name, lower, upper, levels, unit, description, family))
+        if not variables:
+            raise DesignSpaceError("variables: at least one must be searched (name=lower:upper)")
+        return cls(tuple(variables), tuple(fixed), damper_family)
+
+    @property
+    def names(self):
+        """Names of the searched variables."""
+        return tuple(v.name for v in self.variables)
+
+    @property
+    def bounds(self):
+        """``(lower, upper)`` arrays of the searched variables."""
+        import numpy as np
+
+        return (np.array([v.lower for v in self.variables]),
+                np.array([v.upper for v in self.variables]))
+
+    def assignment(self, design):
+        """Every variable's value for a design: the searched ones and the fixed ones."""
+        missing = [n for n in self.names if n not in design]
+        if missing:
+            raise DesignSpaceError(f"design: missing {', '.join(missing)}")
+        out = dict(self.fixed)
+        out.update({n: float(design[n]) for n in self.names})
+        return out
+
+    def vehicle_values(self, design):
+        """``{toml_path: value}`` of a design."""
+        return {k: v for k, v in self.assignment(design).items() if _family(k) == "vehicle"}
+
+    def damper(self, design, critical_damping):
+        """The design's strut damper (both struts), or None for the vehicle's own.
+
+        Parameters
+        ----------
+        design : dict
+        critical_damping : float
+            ``C_crit`` of the vehicle [N s/m] (reference of ``zeta_c``).
+        """
+        values = self.assignment(design)
+        if self.damper_family == "bilinear":
+            return damper_mod.bilinear(values["zeta_c"], values["rho"], critical_damping,
+                                       label="design")
+        if self.damper_family == "multistage":
+            return damper_mod.multistage(
+                values["compression_low"], values["compression_knee"],
+                values["compression_low"] * values["compression_high_ratio"],
+                values["rebound_low"], values["rebound_knee"],
+                values["rebound_low"] * values["rebound_high_ratio"], label="design")
+        return None
+
+    def to_dict(self):
+        """Plain data describing the space (for summaries)."""
+        return {"variables": [{"name": v.name, "lower": v.lower, "upper": v.upper,
+                               "levels": v.levels, "unit": v.unit, "family": v.family,
+                               "description": v.description} for v in self.variables],
+                "fixed": dict(self.fixed), "damper_family": self.damper_family}
+
+    def design_json(self, design):
+        """Canonical JSON of a design's full assignment (part of its store key)."""
+        return json.dumps(self.assignment(design), sort_keys=True)
+
+
+def _check_damper_value(name, value):
+    if name.endswith("_high_ratio"):
+        if not 0.0 <= value <= 1.0:
+            raise DesignSpaceError(f"variable {name!r}: a high-speed slope ratio must be in "
+                                   f"[0, 1], got {value!r}")
+    elif not value > 0.0:
+        raise DesignSpaceError(f"variable {name!r}: must be > 0, got {value!r}")
