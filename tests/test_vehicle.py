@@ -224,3 +224,20 @@ def test_dict_loading_rejects_unknown_top_level_key():
     data["colour"] = "red"
     with pytest.raises(VehicleError, match="colour"):
         vehicle_from_dict(data)
+
+
+def test_bump_stop_clearance_is_optional_and_sets_the_travel_limit(tmp_path):
+    from rollplane import measures
+
+    data = _data()
+    data["corners"]["right"]["bump_stop_clearance"] = "60 mm"
+    v = _load(data, tmp_path)
+    assert v.right.bump_stop_clearance == pytest.approx(0.06)
+    assert v.left.bump_stop_clearance == pytest.approx(0.06)  # mirrored
+    r = rollplane.simulate(v, input="bump", speed=5.0, duration=1.0)
+    travel = measures.travel_measures(r, v, lead_in_s=0.0)
+    assert travel["travel_limit_m"] == pytest.approx(0.06)
+    assert travel["travel_max_over_limit"] == pytest.approx(travel["travel_max_m"] / 0.06)
+    data["corners"]["right"]["bump_stop_clearance"] = -0.01
+    with pytest.raises(VehicleError, match="bump_stop_clearance"):
+        _load(data, tmp_path, "bad.toml")

@@ -588,7 +588,8 @@ def travel_measures(result, vehicle, lead_in_s, travel_limit_m=None, statics=Non
     lead_in_s : float
         Time discarded at the start [s].
     travel_limit_m : float, optional
-        Available travel from the static position (bump-stop clearance) [m], > 0.
+        Available travel from the static position (bump-stop clearance) [m], > 0. Default: the
+        vehicle's ``bump_stop_clearance`` (the smaller of the two corners') if it has one.
     statics : StaticEquilibrium, optional
         Precomputed statics of ``vehicle``.
 
@@ -605,6 +606,10 @@ def travel_measures(result, vehicle, lead_in_s, travel_limit_m=None, statics=Non
     mask = lead_in_mask(result, lead_in_s)
     statics = statics or static_equilibrium(vehicle)
     static = static_strut_deflection(statics)
+    if travel_limit_m is None:
+        clearances = [c.bump_stop_clearance for c in (vehicle.left, vehicle.right)
+                      if c.bump_stop_clearance is not None]
+        travel_limit_m = min(clearances) if clearances else None
     out = {}
     stats = {}
     for k, side in enumerate("LR"):

@@ -166,6 +166,9 @@ class Corner:
     tire : Tire
     hard_points : HardPoints
     damper : str or None           name of this corner's damper (None: the vehicle's)
+    bump_stop_clearance : float or None
+        strut compression travel available from the static position [m] (travel limit of the
+        ride measures, ROADS.md 5); None: not given
     """
 
     unsprung_mass: float
@@ -174,6 +177,7 @@ class Corner:
     tire: Tire
     hard_points: HardPoints
     damper: str | None = None
+    bump_stop_clearance: float | None = None
 
     def mirrored(self):
         return dataclasses.replace(self, hard_points=self.hard_points.mirrored())
@@ -388,7 +392,7 @@ def vehicle_from_dict(data, source="dict"):
 
 
 def _corner(table, where):
-    _keys(table, _CORNER, ("damper",), where)
+    _keys(table, _CORNER, ("damper", "bump_stop_clearance"), where)
     tire_t = table["tire"]
     _keys(tire_t, _TIRE, (), f"{where}.tire")
     tire = Tire(
@@ -420,7 +424,10 @@ def _corner(table, where):
         unsprung_roll_inertia=_positive(table["unsprung_roll_inertia"], "inertia",
                                         f"{where}.unsprung_roll_inertia"),
         spring_rate=_positive(table["spring_rate"], "stiffness", f"{where}.spring_rate"),
-        tire=tire, hard_points=HardPoints(**points, **ratios), damper=damper_name)
+        tire=tire, hard_points=HardPoints(**points, **ratios), damper=damper_name,
+        bump_stop_clearance=(_positive(table["bump_stop_clearance"], "length",
+                                       f"{where}.bump_stop_clearance")
+                             if "bump_stop_clearance" in table else None))
 
 
 def _damper(name, table, critical):
