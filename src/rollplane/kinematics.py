@@ -80,24 +80,28 @@ def chassis_point(x0y, x0z, rc0y, rc0z, z_s, phi_s, exact):
         respect to ``z_s`` is ``(0, 1)``. With exact kinematics the second derivative with respect
         to ``phi_s`` is ``-(X - Rc)``; with the small-angle form it is zero.
     """
+    if exact:
+        return _chassis_point(x0y, x0z, rc0y, rc0z, z_s, phi_s, math.cos(phi_s),
+                              math.sin(phi_s), True)
+    return _chassis_point(x0y, x0z, rc0y, rc0z, z_s, phi_s, 1.0, 0.0, False)
+
+
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def _chassis_point(x0y, x0z, rc0y, rc0z, z_s, phi_s, cos_phi_s, sin_phi_s, exact):
+    """:func:`chassis_point` with ``cos(phi_s)``, ``sin(phi_s)`` given (unused if not exact).
+
+    The compiled model evaluates the chassis rotation once per state and passes it to every
+    chassis point (five per side), which saves most of the trigonometry of an evaluation.
+    """
     dy = x0y - rc0y
     dz = x0z - rc0z
     if exact:
-        c = math.cos(phi_s)
-        s = math.sin(phi_s)
+        c = cos_phi_s
+        s = sin_phi_s
         return (rc0y + c * dy + s * dz, rc0z + z_s - s * dy + c * dz,
                 -s * dy + c * dz, -c * dy - s * dz)
     return x0y + phi_s * dz, x0z + z_s - phi_s * dy, dz, -dy
-
-
-@njit(cache=True)
-def _rotate(ry, rz, phi, exact):
-    """``R(phi) r`` and ``dR/dphi r`` (exact) or their first-order forms (linearized)."""
-    if exact:
-        c = math.cos(phi)
-        s = math.sin(phi)
-        return c * ry + s * rz, -s * ry + c * rz, -s * ry + c * rz, -c * ry - s * rz
-    return ry + phi * rz, rz - phi * ry, rz, -ry
 
 
 @njit(cache=True)
@@ -133,28 +137,56 @@ def spindle_pose(geo, z_s, phi_s, z_u, exact):
         to the chassis pivots ``gM1 = dg1/dM``, ``gM2 = dg2/dO``. ``status`` is ``OK`` or
         ``NOT_ASSEMBLED``.
     """
-    rcy = geo[GEO_RC0Y]
-    rcz = geo[GEO_RC0Z]
-    My, Mz, My_p, Mz_p = chassis_point(geo[GEO_M0Y], geo[GEO_M0Z], rcy, rcz, z_s, phi_s, exact)
-    Oy, Oz, Oy_p, Oz_p = chassis_point(geo[GEO_O0Y], geo[GEO_O0Z], rcy, rcz, z_s, phi_s, exact)
-    c0y = geo[GEO_C0Y]
-    c0z = geo[GEO_C0Z]
-    rNy = geo[GEO_N0Y] - c0y
-    rNz = geo[GEO_N0Z] - c0z
-    rPy = geo[GEO_P0Y] - c0y
-    rPz = geo[GEO_P0Z] - c0z
+    if exact:
+        out = _spindle_pose_at(geo, 0, z_s, phi_s, z_u, True, math.cos(phi_s), math.sin(phi_s))
+    else:
+        out = _spindle_pose_at(geo, 0, z_s, phi_s, z_u, False, 1.0, 0.0)
+    return out[:27]
+
+
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def _spindle_pose_at(geo, g, z_s, phi_s, z_u, exact, cos_phi_s, sin_phi_s):
+    """:func:`spindle_pose` of the geometry block that starts at ``geo[g]``.
+
+    The compiled model passes its whole parameter vector with the side's offset (no array views on
+    the hot path) and ``cos(phi_s)``, ``sin(phi_s)`` computed once per state. Returns the tuple of
+    :func:`spindle_pose` followed by ``cos(phi), sin(phi)`` of the spindle angle (exact kinematics;
+    ``1, 0`` otherwise), which :func:`_side_kinematics_at` reuses.
+    """
+    rcy = geo[g + GEO_RC0Y]
+    rcz = geo[g + GEO_RC0Z]
+    My, Mz, My_p, Mz_p = _chassis_point(geo[g + GEO_M0Y], geo[g + GEO_M0Z], rcy, rcz, z_s, phi_s,
+                                        cos_phi_s, sin_phi_s, exact)
+    Oy, Oz, Oy_p, Oz_p = _chassis_point(geo[g + GEO_O0Y], geo[g + GEO_O0Z], rcy, rcz, z_s, phi_s,
+                                        cos_phi_s, sin_phi_s, exact)
+    c0y = geo[g + GEO_C0Y]
+    c0z = geo[g + GEO_C0Z]
+    rNy = geo[g + GEO_N0Y] - c0y
+    rNz = geo[g + GEO_N0Z] - c0z
+    rPy = geo[g + GEO_P0Y] - c0y
+    rPz = geo[g + GEO_P0Z] - c0z
     Cz = c0z + z_u
     status = OK
+    c = 1.0
+    s = 0.0
     if exact:
         # first-order prediction from the design Jacobian, then Newton on the two circle constraints
-        Cy = c0y + geo[GEO_J0] * z_s + geo[GEO_J0 + 1] * phi_s + geo[GEO_J0 + 2] * z_u
-        phi = geo[GEO_J0 + 3] * z_s + geo[GEO_J0 + 4] * phi_s + geo[GEO_J0 + 5] * z_u
-        l_mn = geo[GEO_L_MN]
-        l_op = geo[GEO_L_OP]
+        Cy = c0y + geo[g + GEO_J0] * z_s + geo[g + GEO_J0 + 1] * phi_s + geo[g + GEO_J0 + 2] * z_u
+        phi = (geo[g + GEO_J0 + 3] * z_s + geo[g + GEO_J0 + 4] * phi_s
+               + geo[g + GEO_J0 + 5] * z_u)
+        l_mn = geo[g + GEO_L_MN]
+        l_op = geo[g + GEO_L_OP]
+        det_sign = geo[g + GEO_DET_SIGN]
         converged = False
+        c = math.cos(phi)
+        s = math.sin(phi)
         for _ in range(NEWTON_MAX_ITERATIONS):
-            nry, nrz, nry_p, nrz_p = _rotate(rNy, rNz, phi, True)
-            pry, prz, pry_p, prz_p = _rotate(rPy, rPz, phi, True)
+            # R(phi) r and, since dR/dphi r = (R r)_z, -(R r)_y, its derivative for free
+            nry = c * rNy + s * rNz
+            nrz = -s * rNy + c * rNz
+            pry = c * rPy + s * rPz
+            prz = -s * rPy + c * rPz
             d1y = Cy + nry - My
             d1z = Cz + nrz - Mz
             d2y = Cy + pry - Oy
@@ -165,20 +197,37 @@ def spindle_pose(geo, z_s, phi_s, z_u, exact):
                 converged = True
                 break
             a11 = d1y
-            a12 = d1y * nry_p + d1z * nrz_p
+            a12 = d1y * nrz - d1z * nry
             a21 = d2y
-            a22 = d2y * pry_p + d2z * prz_p
+            a22 = d2y * prz - d2z * pry
             det = a11 * a22 - a12 * a21
-            if det * geo[GEO_DET_SIGN] <= 0.0:
+            if det * det_sign <= 0.0:
                 break  # the linkage went through a toggle position: a different branch
-            Cy -= (a22 * g1 - a12 * g2) / det
-            phi -= (a11 * g2 - a21 * g1) / det
+            inv_det = 1.0 / det
+            Cy -= (a22 * g1 - a12 * g2) * inv_det
+            step = -(a11 * g2 - a21 * g1) * inv_det
+            phi += step
             if not (abs(phi) < 1.5 and abs(Cy - c0y) < 10.0 * l_op):
                 break  # runaway iterate: no assembly near the design pose
+            if abs(step) < 1e-2:
+                # rotate (cos, sin) by the small step (series exact to rounding) instead of
+                # evaluating both functions again
+                s2 = step * step
+                cos_step = 1.0 - s2 * (0.5 - s2 * (1.0 / 24.0 - s2 * (1.0 / 720.0)))
+                sin_step = step * (1.0 - s2 * (1.0 / 6.0 - s2 * (1.0 / 120.0
+                                                             - s2 * (1.0 / 5040.0))))
+                c, s = c * cos_step - s * sin_step, s * cos_step + c * sin_step
+            else:
+                c = math.cos(phi)
+                s = math.sin(phi)
         if not converged:
             status = NOT_ASSEMBLED
-        nry, nrz, nry_p, nrz_p = _rotate(rNy, rNz, phi, True)
-        pry, prz, pry_p, prz_p = _rotate(rPy, rPz, phi, True)
+            c = math.cos(phi)
+            s = math.sin(phi)
+        nry = c * rNy + s * rNz
+        nrz = -s * rNy + c * rNz
+        pry = c * rPy + s * rPz
+        prz = -s * rPy + c * rPz
         Ny = Cy + nry
         Nz = Cz + nrz
         Py = Cy + pry
@@ -189,17 +238,19 @@ def spindle_pose(geo, z_s, phi_s, z_u, exact):
         e2z = Pz - Oz
         gM1y, gM1z = -e1y, -e1z
         gM2y, gM2z = -e2y, -e2z
+        nry_p, nrz_p = nrz, -nry
+        pry_p, prz_p = prz, -pry
     else:
         # Eq. 4 (corrected): (N0 + M0 - 2M).N = |N0|^2 + |M0|^2 - (N0 + M0).M, same for (P, O),
         # with N = C + R_lin(phi)(N0 - C0): linear in (C_y, phi).
-        n0y = geo[GEO_N0Y]
-        n0z = geo[GEO_N0Z]
-        m0y = geo[GEO_M0Y]
-        m0z = geo[GEO_M0Z]
-        p0y = geo[GEO_P0Y]
-        p0z = geo[GEO_P0Z]
-        o0y = geo[GEO_O0Y]
-        o0z = geo[GEO_O0Z]
+        n0y = geo[g + GEO_N0Y]
+        n0z = geo[g + GEO_N0Z]
+        m0y = geo[g + GEO_M0Y]
+        m0z = geo[g + GEO_M0Z]
+        p0y = geo[g + GEO_P0Y]
+        p0z = geo[g + GEO_P0Z]
+        o0y = geo[g + GEO_O0Y]
+        o0z = geo[g + GEO_O0Z]
         e1y = n0y + m0y - 2.0 * My
         e1z = n0z + m0z - 2.0 * Mz
         e2y = p0y + o0y - 2.0 * Oy
@@ -213,11 +264,12 @@ def spindle_pose(geo, z_s, phi_s, z_u, exact):
         r1 = b1 - e1y * rNy - e1z * (Cz + rNz)
         r2 = b2 - e2y * rPy - e2z * (Cz + rPz)
         det = a11 * a22 - a12 * a21
-        if det * geo[GEO_DET_SIGN] <= 0.0:
+        if det * geo[g + GEO_DET_SIGN] <= 0.0:
             status = NOT_ASSEMBLED
-            det = geo[GEO_DET_SIGN]
-        Cy = (a22 * r1 - a12 * r2) / det
-        phi = (a11 * r2 - a21 * r1) / det
+            det = geo[g + GEO_DET_SIGN]
+        inv_det = 1.0 / det
+        Cy = (a22 * r1 - a12 * r2) * inv_det
+        phi = (a11 * r2 - a21 * r1) * inv_det
         Ny = Cy + rNy + phi * rNz
         Nz = Cz + rNz - phi * rNy
         Py = Cy + rPy + phi * rPz
@@ -226,14 +278,14 @@ def spindle_pose(geo, z_s, phi_s, z_u, exact):
         gM1z = n0z + m0z - 2.0 * Nz
         gM2y = p0y + o0y - 2.0 * Py
         gM2z = p0z + o0z - 2.0 * Pz
+        nry_p, nrz_p = rNz, -rNy
+        pry_p, prz_p = rPz, -rPy
     a11 = e1y
     a21 = e2y
-    nry_p, nrz_p = _rotate(rNy, rNz, phi, exact)[2:]
-    pry_p, prz_p = _rotate(rPy, rPz, phi, exact)[2:]
     a12 = e1y * nry_p + e1z * nrz_p
     a22 = e2y * pry_p + e2z * prz_p
     return (status, Cy, phi, Ny, Nz, Py, Pz, My, Mz, Oy, Oz, My_p, Mz_p, Oy_p, Oz_p,
-            a11, a12, a21, a22, e1y, e1z, e2y, e2z, gM1y, gM1z, gM2y, gM2z)
+            a11, a12, a21, a22, e1y, e1z, e2y, e2z, gM1y, gM1z, gM2y, gM2z, c, s)
 
 
 @njit(cache=True)
@@ -266,10 +318,23 @@ def side_kinematics(geo, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, exact):
         anti-roll-bar lever height [m], ``s`` the contact-patch lateral displacement [m] and the
         convective accelerations [m/s^2, rad/s^2] (zero for linearized kinematics).
     """
+    if exact:
+        return _side_kinematics_at(geo, 0, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, True,
+                                   math.cos(phi_s), math.sin(phi_s))
+    return _side_kinematics_at(geo, 0, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, False,
+                               1.0, 0.0)
+
+
+@njit(cache=True)
+def _side_kinematics_at(geo, g, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, exact, cos_phi_s,
+                        sin_phi_s):
+    """:func:`side_kinematics` of the geometry block that starts at ``geo[g]``, with
+    ``cos(phi_s)``, ``sin(phi_s)`` given (see :func:`_spindle_pose_at`)."""
     (status, Cy, phi, Ny, Nz, Py, Pz, My, Mz, Oy, Oz, My_p, Mz_p, Oy_p, Oz_p,
-     a11, a12, a21, a22, e1y, e1z, e2y, e2z, gM1y, gM1z, gM2y, gM2z) = spindle_pose(
-        geo, z_s, phi_s, z_u, exact)
+     a11, a12, a21, a22, e1y, e1z, e2y, e2z, gM1y, gM1z, gM2y, gM2z, c, s_phi) = _spindle_pose_at(
+        geo, g, z_s, phi_s, z_u, exact, cos_phi_s, sin_phi_s)
     det = a11 * a22 - a12 * a21
+    minus_inv_det = -1.0 / det
     # d(g1, g2)/dw: the pivots move with z_s (0, 1) and phi_s (M', O'); C_z moves with z_u.
     g1_zs = gM1z
     g1_ph = gM1y * My_p + gM1z * Mz_p
@@ -277,20 +342,25 @@ def side_kinematics(geo, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, exact):
     g2_zs = gM2z
     g2_ph = gM2y * Oy_p + gM2z * Oz_p
     g2_zu = e2z
-    dCy_zs = -(a22 * g1_zs - a12 * g2_zs) / det
-    dph_zs = -(a11 * g2_zs - a21 * g1_zs) / det
-    dCy_ph = -(a22 * g1_ph - a12 * g2_ph) / det
-    dph_ph = -(a11 * g2_ph - a21 * g1_ph) / det
-    dCy_zu = -(a22 * g1_zu - a12 * g2_zu) / det
-    dph_zu = -(a11 * g2_zu - a21 * g1_zu) / det
+    dCy_zs = (a22 * g1_zs - a12 * g2_zs) * minus_inv_det
+    dph_zs = (a11 * g2_zs - a21 * g1_zs) * minus_inv_det
+    dCy_ph = (a22 * g1_ph - a12 * g2_ph) * minus_inv_det
+    dph_ph = (a11 * g2_ph - a21 * g1_ph) * minus_inv_det
+    dCy_zu = (a22 * g1_zu - a12 * g2_zu) * minus_inv_det
+    dph_zu = (a11 * g2_zu - a21 * g1_zu) * minus_inv_det
 
-    rcy = geo[GEO_RC0Y]
-    rcz = geo[GEO_RC0Z]
-    c0y = geo[GEO_C0Y]
-    c0z = geo[GEO_C0Z]
-    rPy = geo[GEO_P0Y] - c0y
-    rPz = geo[GEO_P0Z] - c0z
-    pry_p, prz_p = _rotate(rPy, rPz, phi, exact)[2:]
+    rcy = geo[g + GEO_RC0Y]
+    rcz = geo[g + GEO_RC0Z]
+    c0y = geo[g + GEO_C0Y]
+    c0z = geo[g + GEO_C0Z]
+    rPy = geo[g + GEO_P0Y] - c0y
+    rPz = geo[g + GEO_P0Z] - c0z
+    if exact:
+        pry_p = -s_phi * rPy + c * rPz
+        prz_p = -c * rPy - s_phi * rPz
+    else:
+        pry_p = rPz
+        prz_p = -rPy
     # lower ball joint P: dP/dw = e_y dCy + e_z dCz + R'(phi) rP dphi
     dPy_zs = dCy_zs + pry_p * dph_zs
     dPz_zs = prz_p * dph_zs
@@ -300,34 +370,37 @@ def side_kinematics(geo, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, exact):
     dPz_zu = 1.0 + prz_p * dph_zu
 
     # strut: A on the lower arm, B on the chassis (Eq. 5)
-    ra = geo[GEO_RATIO_OA]
+    ra = geo[g + GEO_RATIO_OA]
     Ay = Oy + ra * (Py - Oy)
     Az = Oz + ra * (Pz - Oz)
-    By, Bz, By_p, Bz_p = chassis_point(geo[GEO_B0Y], geo[GEO_B0Z], rcy, rcz, z_s, phi_s, exact)
+    By, Bz, By_p, Bz_p = _chassis_point(geo[g + GEO_B0Y], geo[g + GEO_B0Z], rcy, rcz, z_s, phi_s,
+                                        cos_phi_s, sin_phi_s, exact)
     uy = Ay - By
     uz = Az - Bz
     length = math.sqrt(uy * uy + uz * uz)
-    uy /= length
-    uz /= length
+    inv_length = 1.0 / length
+    uy *= inv_length
+    uz *= inv_length
     dl_zs = uy * (ra * dPy_zs) + uz * ((1.0 - ra) + ra * dPz_zs - 1.0)
     dl_ph = (uy * ((1.0 - ra) * Oy_p + ra * dPy_ph - By_p)
              + uz * ((1.0 - ra) * Oz_p + ra * dPz_ph - Bz_p))
     dl_zu = uy * (ra * dPy_zu) + uz * (ra * dPz_zu)
 
     # anti-roll-bar link point Ts on the lower arm, chassis mount Tc (Eq. 7)
-    rt = geo[GEO_RATIO_OTS]
+    rt = geo[g + GEO_RATIO_OTS]
     Tsz = Oz + rt * (Pz - Oz)
-    Tcy, Tcz, Tcy_p, Tcz_p = chassis_point(geo[GEO_TC0Y], geo[GEO_TC0Z], rcy, rcz, z_s, phi_s, exact)
+    Tcy, Tcz, Tcy_p, Tcz_p = _chassis_point(geo[g + GEO_TC0Y], geo[g + GEO_TC0Z], rcy, rcz, z_s,
+                                            phi_s, cos_phi_s, sin_phi_s, exact)
     hT = Tsz - Tcz
     dhT_zs = (1.0 - rt) + rt * dPz_zs - 1.0
     dhT_ph = (1.0 - rt) * Oz_p + rt * dPz_ph - Tcz_p
     dhT_zu = rt * dPz_zu
 
     # contact-patch lateral displacement s = y_u - R sin(phi) (exact) or y_u - R phi (paper)
-    radius = geo[GEO_TIRE_RADIUS]
+    radius = geo[g + GEO_TIRE_RADIUS]
     if exact:
-        s = (Cy - c0y) - radius * math.sin(phi)
-        ds_dphi = radius * math.cos(phi)
+        s = (Cy - c0y) - radius * s_phi
+        ds_dphi = radius * c
     else:
         s = (Cy - c0y) - radius * phi
         ds_dphi = radius
@@ -342,9 +415,10 @@ def side_kinematics(geo, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, exact):
         # e.(N_ddot - M_ddot) + |N_dot - M_dot|^2 = 0 with R'' = -R.
         Cy_dot = dCy_zs * z_s_dot + dCy_ph * phi_s_dot + dCy_zu * z_u_dot
         phi_dot = dph_zs * z_s_dot + dph_ph * phi_s_dot + dph_zu * z_u_dot
-        rNy = geo[GEO_N0Y] - c0y
-        rNz = geo[GEO_N0Z] - c0z
-        nry_p, nrz_p = _rotate(rNy, rNz, phi, True)[2:]
+        rNy = geo[g + GEO_N0Y] - c0y
+        rNz = geo[g + GEO_N0Z] - c0z
+        nry_p = -s_phi * rNy + c * rNz
+        nrz_p = -c * rNy - s_phi * rNz
         vNy = Cy_dot + nry_p * phi_dot - My_p * phi_s_dot
         vNz = z_u_dot + nrz_p * phi_dot - z_s_dot - Mz_p * phi_s_dot
         vPy = Cy_dot + pry_p * phi_dot - Oy_p * phi_s_dot
@@ -358,8 +432,9 @@ def side_kinematics(geo, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, exact):
         accPz = -(Pz - (c0z + z_u)) * p2 + (Oz - rcz - z_s) * w2
         r1 = -(vNy * vNy + vNz * vNz + e1y * accNy + e1z * accNz)
         r2 = -(vPy * vPy + vPz * vPz + e2y * accPy + e2z * accPz)
-        Cy_conv = (a22 * r1 - a12 * r2) / det
-        phi_conv = (a11 * r2 - a21 * r1) / det
+        inv_det = 1.0 / det
+        Cy_conv = (a22 * r1 - a12 * r2) * inv_det
+        phi_conv = (a11 * r2 - a21 * r1) * inv_det
 
     return (status, Cy, phi, dCy_zs, dCy_ph, dCy_zu, dph_zs, dph_ph, dph_zu,
             length, dl_zs, dl_ph, dl_zu, hT, dhT_zs, dhT_ph, dhT_zu, s, ds_zs, ds_ph, ds_zu,

@@ -138,7 +138,8 @@ RAD2DEG = 180.0 / math.pi
 
 # --- compiled core ---------------------------------------------------------------------------
 
-@njit(cache=True)
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
 def road_input(t, p, road, side):
     """Road elevation [m] and its rate [m/s] under one wheel at time ``t`` (MODEL.md 7)."""
     off = N_GLOBAL + side * N_SIDE
@@ -157,7 +158,8 @@ def road_input(t, p, road, side):
     return 0.0, 0.0
 
 
-@njit(cache=True)
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
 def lateral_input(t, p, lateral):
     """Lateral acceleration a_y [m/s^2] at time ``t`` (MODEL.md 7)."""
     kind = p[P_AY_KIND]
@@ -169,16 +171,6 @@ def lateral_input(t, p, lateral):
     if kind == LATERAL_STEADY:
         return p[P_AY_AMAX]
     return 0.0
-
-
-@njit(cache=True)
-def _add_outer(mass, factor, a0, a1, a2, k2):
-    """mass[i, j] += factor * a_i a_j over the side's coordinates (z_s, phi_s, z_u(k2))."""
-    idx = (0, 1, k2)
-    vals = (a0, a1, a2)
-    for i in range(3):
-        for j in range(3):
-            mass[idx[i], idx[j]] += factor * vals[i] * vals[j]
 
 
 @njit(cache=True)
@@ -210,69 +202,118 @@ def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
     int
         ``STATUS_OK`` or ``STATUS_NOT_ASSEMBLED``.
     """
+    (status, m00, m10, m11, m20, m21, m22, m30, m31, m33, f0, f1, f2, f3, h0, h1, h2, h3,
+     _, _, _, _) = _dynamics(t, x, p, road, lateral, row)
+    mass[0, 0] = m00
+    mass[0, 1] = mass[1, 0] = m10
+    mass[1, 1] = m11
+    mass[0, 2] = mass[2, 0] = m20
+    mass[1, 2] = mass[2, 1] = m21
+    mass[2, 2] = m22
+    mass[0, 3] = mass[3, 0] = m30
+    mass[1, 3] = mass[3, 1] = m31
+    mass[2, 3] = mass[3, 2] = 0.0   # the two wheels are coupled only through the chassis
+    mass[3, 3] = m33
+    force[0] = f0
+    force[1] = f1
+    force[2] = f2
+    force[3] = f3
+    conv[0] = h0
+    conv[1] = h1
+    conv[2] = h2
+    conv[3] = h3
+    return status
+
+
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def _dynamics(t, x, p, road, lateral, row):
+    """The body of :func:`equations_of_motion`, on scalars (the hot path allocates nothing).
+
+    Returns ``(status, M00, M10, M11, M20, M21, M22, M30, M31, M33, Q0..Q3, h0..h3, G_y, G_z,
+    dG_y/dphi_s, dG_z/dphi_s)``: the lower triangle of ``M`` (``M32 = 0``), ``Q``, ``h`` and the
+    sprung CG with its roll derivative (for the CG accelerations of :func:`evaluate`).
+    """
     exact = p[P_PRESET] == 0.0
     z_s = x[0]
     phi_s = x[1]
     z_s_dot = x[4]
     phi_s_dot = x[5]
     g = p[P_G]
-    for i in range(4):
-        force[i] = 0.0
-        conv[i] = 0.0
-        for j in range(4):
-            mass[i, j] = 0.0
     fill = row.shape[0] == N_OUTPUTS
+    # the chassis rotation, once for every chassis point of this state
+    cos_phi_s = math.cos(phi_s) if exact else 1.0
+    sin_phi_s = math.sin(phi_s) if exact else 0.0
+    m00 = m10 = m11 = m20 = m21 = m22 = m30 = m31 = m33 = 0.0
+    f0 = f1 = f2 = f3 = 0.0
+    h0 = h1 = h2 = h3 = 0.0
 
     # sprung mass: CG position from Eq. 1 / Eq. 3
     m_s = p[P_M_S]
     rcy = p[P_RC0Y]
     rcz = p[P_RC0Z]
-    Gy, Gz, Gy_p, Gz_p = kin.chassis_point(p[P_G0Y], p[P_G0Z], rcy, rcz, z_s, phi_s, exact)
+    Gy, Gz, Gy_p, Gz_p = kin._chassis_point(p[P_G0Y], p[P_G0Z], rcy, rcz, z_s, phi_s, cos_phi_s,
+                                            sin_phi_s, exact)
     if exact:
-        mass[0, 0] += m_s
-        mass[0, 1] += m_s * Gz_p
-        mass[1, 0] += m_s * Gz_p
-        mass[1, 1] += m_s * (Gy_p * Gy_p + Gz_p * Gz_p) + p[P_I_X]
+        m00 += m_s
+        m10 += m_s * Gz_p
+        m11 += m_s * (Gy_p * Gy_p + Gz_p * Gz_p) + p[P_I_X]
         w2 = phi_s_dot * phi_s_dot
         accGy = -(Gy - rcy) * w2
         accGz = -(Gz - rcz - z_s) * w2
-        conv[0] += m_s * accGz
-        conv[1] += m_s * (Gy_p * accGy + Gz_p * accGz)
+        h0 += m_s * accGz
+        h1 += m_s * (Gy_p * accGy + Gz_p * accGz)
     else:
         dz = p[P_G0Z] - rcz
-        mass[0, 0] += m_s
-        mass[1, 1] += p[P_I_X] + m_s * dz * dz
+        m00 += m_s
+        m11 += p[P_I_X] + m_s * dz * dz
     a_y = lateral_input(t, p, lateral)
-    force[0] -= m_s * g
-    force[1] += -m_s * g * Gz_p + m_s * a_y * Gy_p
+    f0 -= m_s * g
+    f1 += -m_s * g * Gz_p + m_s * a_y * Gy_p
 
+    status = STATUS_OK
     arb_height = 0.0
     arb_zs = 0.0
     arb_ph = 0.0
     arb_zuL = 0.0
     arb_zuR = 0.0
-    F_t = (0.0, 0.0)
+    F_tL = 0.0
+    F_tR = 0.0
     for side in range(2):
         off = N_GLOBAL + side * N_SIDE
-        k2 = 2 + side
-        z_u = x[k2]
-        z_u_dot = x[4 + k2]
-        (status, Cy, phi, dCy_zs, dCy_ph, dCy_zu, dph_zs, dph_ph, dph_zu,
+        z_u = x[2 + side]
+        z_u_dot = x[6 + side]
+        (kin_status, Cy, phi, dCy_zs, dCy_ph, dCy_zu, dph_zs, dph_ph, dph_zu,
          length, dl_zs, dl_ph, dl_zu, hT, dhT_zs, dhT_ph, dhT_zu, s, ds_zs, ds_ph, ds_zu,
-         Cy_conv, phi_conv) = kin.side_kinematics(p[off:off + kin.N_GEO], z_s, phi_s, z_u,
-                                                   z_s_dot, phi_s_dot, z_u_dot, exact)
-        if status != kin.OK:
-            return STATUS_NOT_ASSEMBLED
+         Cy_conv, phi_conv) = kin._side_kinematics_at(p, off + S_GEO, z_s, phi_s, z_u, z_s_dot,
+                                                       phi_s_dot, z_u_dot, exact, cos_phi_s,
+                                                       sin_phi_s)
+        if kin_status != kin.OK:
+            status = STATUS_NOT_ASSEMBLED
+            break
         m_u = p[off + S_M_U]
         i_ux = p[off + S_I_UX]
-        # unsprung mass at C (lateral from the linkage, vertical = z_u) and spindle rotation
-        _add_outer(mass, m_u, dCy_zs, dCy_ph, dCy_zu, k2)
-        mass[k2, k2] += m_u
-        _add_outer(mass, i_ux, dph_zs, dph_ph, dph_zu, k2)
+        # unsprung mass at C (lateral from the linkage, vertical = z_u) and spindle rotation:
+        # m_u a a^T + i_ux b b^T on (z_s, phi_s, z_u) with a = dC_y/dw, b = dphi/dw; this
+        # wheel's row of M (k = 2 + side) starts at zero, the chassis block accumulates.
+        m00 += m_u * dCy_zs * dCy_zs
+        m10 += m_u * dCy_ph * dCy_zs
+        m11 += m_u * dCy_ph * dCy_ph
+        mk0 = m_u * dCy_zu * dCy_zs
+        mk1 = m_u * dCy_zu * dCy_ph
+        mkk = m_u * dCy_zu * dCy_zu
+        mkk += m_u
+        m00 += i_ux * dph_zs * dph_zs
+        m10 += i_ux * dph_ph * dph_zs
+        m11 += i_ux * dph_ph * dph_ph
+        mk0 += i_ux * dph_zu * dph_zs
+        mk1 += i_ux * dph_zu * dph_ph
+        mkk += i_ux * dph_zu * dph_zu
+        hk = 0.0
         if exact:
-            conv[0] += m_u * dCy_zs * Cy_conv + i_ux * dph_zs * phi_conv
-            conv[1] += m_u * dCy_ph * Cy_conv + i_ux * dph_ph * phi_conv
-            conv[k2] += m_u * dCy_zu * Cy_conv + i_ux * dph_zu * phi_conv
+            h0 += m_u * dCy_zs * Cy_conv + i_ux * dph_zs * phi_conv
+            h1 += m_u * dCy_ph * Cy_conv + i_ux * dph_ph * phi_conv
+            hk += m_u * dCy_zu * Cy_conv + i_ux * dph_zu * phi_conv
 
         # strut: spring and damper along the strut, dl = l_free - l (Eq. 5-6, 18)
         dl = p[off + S_L_FREE] - length
@@ -283,19 +324,19 @@ def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
             dl_dot, p[off + S_DAMPER_V:off + S_DAMPER_V + n_table],
             p[off + S_DAMPER_F:off + S_DAMPER_F + n_table], n_table)
         f_strut = f_spring + f_damper
-        force[0] += f_strut * dl_zs
-        force[1] += f_strut * dl_ph
-        force[k2] += f_strut * dl_zu
+        f0 += f_strut * dl_zs
+        f1 += f_strut * dl_ph
+        fk = f_strut * dl_zu
 
         # tire: vertical force with lift-off, lateral spring while in contact (Appendix II)
         z0, z0_dot = road_input(t, p, road, side)
         d_t = p[off + S_DELTA_U] + z0 - z_u
         f_t, contact = tire_vertical_force(d_t, z0_dot - z_u_dot, p[off + S_K_T], p[off + S_C_T])
         f_lat = tire_lateral_force(s, p[off + S_K_TL], contact)
-        force[k2] += f_t - m_u * g
-        force[0] += f_lat * ds_zs
-        force[1] += f_lat * ds_ph
-        force[k2] += f_lat * ds_zu
+        fk += f_t - m_u * g
+        f0 += f_lat * ds_zs
+        f1 += f_lat * ds_ph
+        fk += f_lat * ds_zu
 
         # anti-roll bar: twist from the difference of the lever heights (Eq. 7-9)
         sign = 1.0 if side == RIGHT else -1.0
@@ -304,10 +345,12 @@ def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
         arb_ph += sign * dhT_ph
         if side == LEFT:
             arb_zuL = -dhT_zu
-            F_t = (f_t, F_t[1])
+            F_tL = f_t
+            m20, m21, m22, f2, h2 = mk0, mk1, mkk, fk, hk
         else:
             arb_zuR = dhT_zu
-            F_t = (F_t[0], f_t)
+            F_tR = f_t
+            m30, m31, m33, f3, h3 = mk0, mk1, mkk, fk, hk
         if fill:
             row[COL_Z_UL + side] = z_u
             row[COL_Z_UL_DOT + side] = z_u_dot
@@ -328,12 +371,12 @@ def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
     l_t = p[P_L_T]
     theta = (arb_height - p[P_THETA0]) / l_t
     torque = p[P_K_TB] * theta / l_t
-    force[0] -= torque * arb_zs
-    force[1] -= torque * arb_ph
-    force[2] -= torque * arb_zuL
-    force[3] -= torque * arb_zuR
+    f0 -= torque * arb_zs
+    f1 -= torque * arb_ph
+    f2 -= torque * arb_zuL
+    f3 -= torque * arb_zuR
 
-    if fill:
+    if fill and status == STATUS_OK:
         row[COL_T] = t
         row[COL_Z_S] = z_s
         row[COL_PHI_S] = phi_s
@@ -342,10 +385,11 @@ def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
         row[COL_ROLL_DEG] = phi_s * RAD2DEG
         row[COL_ROLL_RATE_DEG_S] = phi_s_dot * RAD2DEG
         row[COL_THETA_T] = theta
-        total = F_t[0] + F_t[1]
-        row[COL_NLT] = abs(F_t[1] - F_t[0]) / total if total > 0.0 else 1.0
+        total = F_tL + F_tR
+        row[COL_NLT] = abs(F_tR - F_tL) / total if total > 0.0 else 1.0
         row[COL_A_Y] = a_y
-    return STATUS_OK
+    return (status, m00, m10, m11, m20, m21, m22, m30, m31, m33, f0, f1, f2, f3, h0, h1, h2, h3,
+            Gy, Gz, Gy_p, Gz_p)
 
 
 @njit(cache=True)
@@ -374,6 +418,41 @@ def solve_spd(mass, rhs, out):
         out[i] = acc / low[i, i]
 
 
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def _solve_mass(m00, m10, m11, m20, m21, m22, m30, m31, m33, r0, r1, r2, r3):
+    """Solve ``M q_ddot = r`` for the roll-plane mass matrix, exploiting its structure.
+
+    ``M`` is symmetric positive definite and the two wheel coordinates are coupled only through
+    the chassis (``M23 = 0``), so the wheel rows are eliminated first (two independent divisions)
+    and the 2x2 Schur complement on ``(z_s, phi_s)`` is solved in closed form: a shorter chain of
+    dependent operations than a 4x4 Cholesky (no square roots). A matrix that is not positive
+    definite gives NaN (the integrator's finiteness check then stops the run).
+    """
+    if not (m22 > 0.0 and m33 > 0.0):
+        return math.nan, math.nan, math.nan, math.nan
+    a = 1.0 / m22
+    b = 1.0 / m33
+    u2 = m20 * a
+    v2 = m21 * a
+    u3 = m30 * b
+    v3 = m31 * b
+    s00 = m00 - m20 * u2 - m30 * u3
+    s01 = m10 - m21 * u2 - m31 * u3
+    s11 = m11 - m21 * v2 - m31 * v3
+    c0 = r0 - u2 * r2 - u3 * r3
+    c1 = r1 - v2 * r2 - v3 * r3
+    det = s00 * s11 - s01 * s01
+    if not (s00 > 0.0 and det > 0.0):
+        return math.nan, math.nan, math.nan, math.nan
+    inv_det = 1.0 / det
+    x0 = (s11 * c0 - s01 * c1) * inv_det
+    x1 = (s00 * c1 - s01 * c0) * inv_det
+    x2 = (r2 - m20 * x0 - m21 * x1) * a
+    x3 = (r3 - m30 * x0 - m31 * x1) * b
+    return x0, x1, x2, x3
+
+
 @njit(cache=True)
 def evaluate(t, x, p, road, lateral, xdot, work, row):
     """State derivative ``x_dot = [q_dot, M^-1 (Q - h)]``, and optionally every output measure.
@@ -385,7 +464,8 @@ def evaluate(t, x, p, road, lateral, xdot, work, row):
     xdot : ndarray (8,)
         Output: the state derivative.
     work : ndarray (24,)
-        Scratch space (so that the hot path allocates nothing).
+        Scratch space; unused since the mass matrix is kept in registers (the argument stays so
+        that callers need not change).
     row : ndarray
         Output measures if ``row.shape[0] == N_OUTPUTS`` (an empty array skips them).
 
@@ -394,29 +474,26 @@ def evaluate(t, x, p, road, lateral, xdot, work, row):
     int
         Model status (``STATUS_OK`` when the state is valid).
     """
-    mass = work[:16].reshape((4, 4))
-    force = work[16:20]
-    conv = work[20:24]
-    status = equations_of_motion(t, x, p, road, lateral, mass, force, conv, row)
+    (status, m00, m10, m11, m20, m21, m22, m30, m31, m33, f0, f1, f2, f3, h0, h1, h2, h3,
+     Gy, Gz, Gy_p, Gz_p) = _dynamics(t, x, p, road, lateral, row)
     if status != STATUS_OK:
         return status
-    for i in range(4):
-        force[i] -= conv[i]
-    qdd = xdot[4:8]
-    solve_spd(mass, force, qdd)
+    qdd0, qdd1, qdd2, qdd3 = _solve_mass(m00, m10, m11, m20, m21, m22, m30, m31, m33, f0 - h0,
+                                         f1 - h1, f2 - h2, f3 - h3)
     for i in range(4):
         xdot[i] = x[4 + i]
+    xdot[4] = qdd0
+    xdot[5] = qdd1
+    xdot[6] = qdd2
+    xdot[7] = qdd3
     if row.shape[0] == N_OUTPUTS:
-        row[COL_Z_S_DDOT] = qdd[0]
-        row[COL_PHI_S_DDOT] = qdd[1]
-        row[COL_Z_UL_DDOT] = qdd[2]
-        row[COL_Z_UR_DDOT] = qdd[3]
-        exact = p[P_PRESET] == 0.0
-        Gy, Gz, Gy_p, Gz_p = kin.chassis_point(p[P_G0Y], p[P_G0Z], p[P_RC0Y], p[P_RC0Z], x[0],
-                                               x[1], exact)
-        w2 = x[5] * x[5] if exact else 0.0
-        row[COL_Z_G_DDOT] = qdd[0] + Gz_p * qdd[1] - (Gz - p[P_RC0Z] - x[0]) * w2
-        row[COL_Y_G_DDOT] = Gy_p * qdd[1] - (Gy - p[P_RC0Y]) * w2
+        row[COL_Z_S_DDOT] = qdd0
+        row[COL_PHI_S_DDOT] = qdd1
+        row[COL_Z_UL_DDOT] = qdd2
+        row[COL_Z_UR_DDOT] = qdd3
+        w2 = x[5] * x[5] if p[P_PRESET] == 0.0 else 0.0
+        row[COL_Z_G_DDOT] = qdd0 + Gz_p * qdd1 - (Gz - p[P_RC0Z] - x[0]) * w2
+        row[COL_Y_G_DDOT] = Gy_p * qdd1 - (Gy - p[P_RC0Y]) * w2
     return STATUS_OK
 
 

@@ -20,7 +20,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, types
+from numba.extending import intrinsic, overload
 
 from . import damper as damper_mod
 from . import model
@@ -62,22 +63,66 @@ N_STATE = 8
 N_STATS = 5
 
 
+def _unowned(array):
+    """A view of ``array`` that Numba does not reference-count (valid while ``array`` lives).
+
+    Numba increments and decrements the reference count of every array it passes to a compiled
+    function, an atomic operation; on the right-hand-side path that is dozens of atomics per
+    evaluation (more time than the model's arithmetic), and in a parallel batch the threads
+    contend for the counters of the shared input tables, which defeats the scaling over cores.
+    The integrator therefore hands the model views without an owner (a null ``meminfo``, which
+    Numba's counting skips); they view only the integrator's own arguments and scratch buffer,
+    which live for the whole call. In plain Python (``NUMBA_DISABLE_JIT=1``) this is the array.
+    """
+    return array
+
+
+@intrinsic
+def _unowned_view(typingctx, array):
+    """Compiled :func:`_unowned`: copy the array structure with a null ``meminfo``."""
+    if not isinstance(array, types.Array):
+        return None
+
+    def codegen(context, builder, signature, args):
+        source = context.make_array(signature.args[0])(context, builder, value=args[0])
+        view = context.make_array(signature.return_type)(context, builder)
+        context.populate_array(view, data=source.data, shape=source.shape,
+                               strides=source.strides, itemsize=source.itemsize, meminfo=None)
+        return view._getvalue()
+
+    return array(array), codegen
+
+
+@overload(_unowned)
+def _overload_unowned(array):
+    if isinstance(array, types.Array):
+        return lambda array: _unowned_view(array)
+    return None
+
+
 @njit(cache=True)
 def _record(t, y, p, road, lateral, work, scratch, row, series, k, peaks, tail_sum, tail_start):
     """Evaluate every measure at an output sample; keep its signed peak and tail sum."""
     status = model.evaluate(t, y, p, road, lateral, scratch, work, row)
     if status != model.STATUS_OK:
         return status
+    keep_series = series.shape[0] > 0
+    in_tail = t >= tail_start
     for j in range(model.N_OUTPUTS):
         value = row[j]
         if abs(value) > abs(peaks[j]):
             peaks[j] = value
-        if t >= tail_start:
+        if in_tail:
             tail_sum[j] += value
-    if series.shape[0] > 0:
-        for j in range(model.N_OUTPUTS):
-            series[k, j] = row[j]
+        if keep_series:
+            series[k, j] = value
     return model.STATUS_OK
+
+
+# scratch layout of the integrator: 7 stages, 5 dense-output coefficients, 5 state vectors,
+# the model's work array and an output row
+_N_VECTORS = 7 + 5 + 5
+_SCRATCH_SIZE = _N_VECTORS * N_STATE + 24 + model.N_OUTPUTS
 
 
 @njit(cache=True)
@@ -118,27 +163,43 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
     int
         Integrator status (``STATUS_OK`` or the cause of failure; ``stats[0]`` is when it failed).
     """
+    scratch = np.empty(_SCRATCH_SIZE)
+    # `scratch` is passed as well so that it outlives the call (its view has no owner)
+    return _integrate(_unowned(p), _unowned(road), _unowned(lateral), _unowned(x0), t_end,
+                      output_step, rtol, atol, max_step, tail_window, _unowned(series),
+                      _unowned(peaks), _unowned(tail_mean), _unowned(stats), _unowned(scratch),
+                      scratch)
+
+
+@njit(cache=True)
+def _integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, tail_window,
+               series, peaks, tail_mean, stats, buffer, owner):
+    """The body of :func:`integrate`, on views without an owner; ``buffer`` is the scratch space
+    (``_SCRATCH_SIZE`` values) and ``owner`` the array that owns it (kept alive, unused)."""
     n = N_STATE
-    work = np.empty(24)
-    row = np.empty(model.N_OUTPUTS)
-    k1 = np.empty(n)
-    k2 = np.empty(n)
-    k3 = np.empty(n)
-    k4 = np.empty(n)
-    k5 = np.empty(n)
-    k6 = np.empty(n)
-    k7 = np.empty(n)
-    y = x0.copy()
-    y1 = np.empty(n)
-    ys = np.empty(n)
-    yd = np.empty(n)
-    err = np.empty(n)
-    scratch = np.empty(n)
-    r1 = np.empty(n)
-    r2 = np.empty(n)
-    r3 = np.empty(n)
-    r4 = np.empty(n)
-    r5 = np.empty(n)
+    vectors = buffer[:_N_VECTORS * n]
+    k1 = vectors[0:n]
+    k2 = vectors[n:2 * n]
+    k3 = vectors[2 * n:3 * n]
+    k4 = vectors[3 * n:4 * n]
+    k5 = vectors[4 * n:5 * n]
+    k6 = vectors[5 * n:6 * n]
+    k7 = vectors[6 * n:7 * n]
+    r1 = vectors[7 * n:8 * n]
+    r2 = vectors[8 * n:9 * n]
+    r3 = vectors[9 * n:10 * n]
+    r4 = vectors[10 * n:11 * n]
+    r5 = vectors[11 * n:12 * n]
+    y = vectors[12 * n:13 * n]
+    y1 = vectors[13 * n:14 * n]
+    ys = vectors[14 * n:15 * n]
+    yd = vectors[15 * n:16 * n]
+    sample_xdot = vectors[16 * n:17 * n]   # the state derivative at an output sample (unused)
+    work = buffer[_N_VECTORS * n:_N_VECTORS * n + 24]
+    row = buffer[_N_VECTORS * n + 24:_N_VECTORS * n + 24 + model.N_OUTPUTS]
+    no_row = buffer[:0]   # stage evaluations fill no output row
+    for i in range(n):
+        y[i] = x0[i]
     for j in range(model.N_OUTPUTS):
         peaks[j] = 0.0
         tail_mean[j] = 0.0
@@ -155,11 +216,12 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
     stats[4] = 0.0
 
     t = 0.0
-    status = model.evaluate(t, y, p, road, lateral, k1, work, np.empty(0))
+    status = model.evaluate(t, y, p, road, lateral, k1, work, no_row)
     n_rhs = 1
     if status != model.STATUS_OK:
         return STATUS_NOT_ASSEMBLED
-    _record(t, y, p, road, lateral, work, scratch, row, series, 0, peaks, tail_mean, tail_start)
+    _record(t, y, p, road, lateral, work, sample_xdot, row, series, 0, peaks, tail_mean,
+            tail_start)
     next_sample = 1
     h = min(1e-4, max_step, t_end)
     h_min = 1e-12 * max(1.0, t_end)
@@ -181,24 +243,24 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
         # stages
         for i in range(n):
             ys[i] = y[i] + h * A21 * k1[i]
-        s2 = model.evaluate(t + C2 * h, ys, p, road, lateral, k2, work, np.empty(0))
+        s2 = model.evaluate(t + C2 * h, ys, p, road, lateral, k2, work, no_row)
         for i in range(n):
             ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i])
-        s3 = model.evaluate(t + C3 * h, ys, p, road, lateral, k3, work, np.empty(0))
+        s3 = model.evaluate(t + C3 * h, ys, p, road, lateral, k3, work, no_row)
         for i in range(n):
             ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i])
-        s4 = model.evaluate(t + C4 * h, ys, p, road, lateral, k4, work, np.empty(0))
+        s4 = model.evaluate(t + C4 * h, ys, p, road, lateral, k4, work, no_row)
         for i in range(n):
             ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])
-        s5 = model.evaluate(t + C5 * h, ys, p, road, lateral, k5, work, np.empty(0))
+        s5 = model.evaluate(t + C5 * h, ys, p, road, lateral, k5, work, no_row)
         for i in range(n):
             ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]
                                 + A65 * k5[i])
-        s6 = model.evaluate(t + h, ys, p, road, lateral, k6, work, np.empty(0))
+        s6 = model.evaluate(t + h, ys, p, road, lateral, k6, work, no_row)
         for i in range(n):
             y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]
                                 + A76 * k6[i])
-        s7 = model.evaluate(t + h, y1, p, road, lateral, k7, work, np.empty(0))
+        s7 = model.evaluate(t + h, y1, p, road, lateral, k7, work, no_row)
         n_rhs += 6
         stage_failed = (s2 | s3 | s4 | s5 | s6 | s7) != model.STATUS_OK
         finite = True
@@ -216,27 +278,28 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
         # error estimate (RMS norm)
         total = 0.0
         for i in range(n):
-            err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i]
-                          + E7 * k7[i])
+            err = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i]
+                       + E7 * k7[i])
             scale = atol + rtol * max(abs(y[i]), abs(y1[i]))
-            total += (err[i] / scale) ** 2
+            total += (err / scale) ** 2
         error = math.sqrt(total / n)
         fac11 = error ** expo1
         if error <= 1.0:
             fac = fac11 / fac_old ** beta
             fac = max(0.1, min(5.0, fac / 0.9))
             h_new = h / fac
-            # dense output coefficients over [t, t + h]
-            for i in range(n):
-                r1[i] = y[i]
-                ydiff = y1[i] - y[i]
-                r2[i] = ydiff
-                bspl = h * k1[i] - ydiff
-                r3[i] = bspl
-                r4[i] = ydiff - h * k7[i] - bspl
-                r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i]
-                             + D7 * k7[i])
             t_new = t + h
+            if next_sample < n_samples and next_sample * output_step <= t_new + 1e-12:
+                # dense output coefficients over [t, t + h], only for steps with samples
+                for i in range(n):
+                    r1[i] = y[i]
+                    ydiff = y1[i] - y[i]
+                    r2[i] = ydiff
+                    bspl = h * k1[i] - ydiff
+                    r3[i] = bspl
+                    r4[i] = ydiff - h * k7[i] - bspl
+                    r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i]
+                                 + D6 * k6[i] + D7 * k7[i])
             while next_sample < n_samples and next_sample * output_step <= t_new + 1e-12:
                 ts = next_sample * output_step
                 theta = (ts - t) / h
@@ -244,8 +307,8 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
                 for i in range(n):
                     yd[i] = r1[i] + theta * (r2[i] + theta1 * (r3[i] + theta * (
                         r4[i] + theta1 * r5[i])))
-                s = _record(ts, yd, p, road, lateral, work, scratch, row, series, next_sample,
-                            peaks, tail_mean, tail_start)
+                s = _record(ts, yd, p, road, lateral, work, sample_xdot, row, series,
+                            next_sample, peaks, tail_mean, tail_start)
                 n_rhs += 1
                 if s != model.STATUS_OK:
                     result = STATUS_NOT_ASSEMBLED
@@ -271,8 +334,8 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
     if result == STATUS_OK:
         # samples at t_end that rounding left out
         while next_sample < n_samples:
-            _record(next_sample * output_step, y, p, road, lateral, work, scratch, row, series,
-                    next_sample, peaks, tail_mean, tail_start)
+            _record(next_sample * output_step, y, p, road, lateral, work, sample_xdot, row,
+                    series, next_sample, peaks, tail_mean, tail_start)
             next_sample += 1
         stats[4] = next_sample
     if n_tail > 0:
@@ -339,7 +402,9 @@ def integrate_scipy(p, road, lateral, x0, t_end, output_step, rtol, atol, max_st
 DEFAULT_OUTPUT_RATE = 1000.0   # [Hz]
 DEFAULT_RTOL = 1e-6
 DEFAULT_ATOL = 1e-9            # [m, rad, m/s, rad/s]
-DEFAULT_MAX_STEP = 5e-3        # [s]
+DEFAULT_MAX_STEP = 1e-2        # [s]; peaks converged (docs/performance.md): the step is
+                               # error-controlled, the bound only keeps the stages (at most
+                               # 5 ms apart) from stepping over a short input feature
 JACKING_WINDOW = 0.5           # [s], STUDIES.md
 INPUT_NAMES = ("bump", "pothole", "lateral", "road", "none")
 DEFAULT_BUMP_AMPLITUDE = 0.05  # [m], MODEL.md 7
