@@ -87,6 +87,19 @@ def chassis_point(x0y, x0z, rc0y, rc0z, z_s, phi_s, exact):
 
 
 # inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True)
+def chassis_point_path(x0y, x0z, rc0y, rc0z, z_s, phi_s, exact):
+    """:func:`chassis_point` over a run: arrays ``z_s`` [m] and ``phi_s`` [rad] of equal length.
+
+    Returns an array (n, 4) of ``y, z`` [m] and ``dy/dphi_s, dz/dphi_s`` [m/rad] per sample.
+    """
+    out = np.empty((z_s.shape[0], 4))
+    for i in range(z_s.shape[0]):
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = chassis_point(x0y, x0z, rc0y, rc0z, z_s[i],
+                                                                   phi_s[i], exact)
+    return out
+
+
 @njit(cache=True, inline='always')
 def _chassis_point(x0y, x0z, rc0y, rc0z, z_s, phi_s, cos_phi_s, sin_phi_s, exact):
     """:func:`chassis_point` with ``cos(phi_s)``, ``sin(phi_s)`` given (unused if not exact).

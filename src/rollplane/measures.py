@@ -66,7 +66,7 @@ from numbers import Real
 import numpy as np
 
 from . import comfort
-from .kinematics import chassis_point
+from .kinematics import chassis_point, chassis_point_path
 
 __all__ = [
     "default_seat_point",
@@ -257,8 +257,8 @@ def chassis_point_motion(result, vehicle, point, exact=None):
     rcy, rcz = (float(c) for c in vehicle.roll_centre)
     z_s = result["z_s"]
     phi = result["phi_s"]
-    pos = np.array([chassis_point(x0y, x0z, rcy, rcz, float(a), float(b), exact)
-                    for a, b in zip(z_s, phi)]).reshape(-1, 4)
+    pos = chassis_point_path(x0y, x0z, rcy, rcz, np.ascontiguousarray(z_s, dtype=float),
+                             np.ascontiguousarray(phi, dtype=float), bool(exact))
     y, z, dy_dphi, dz_dphi = pos.T
     phi_dot = result["phi_s_dot"]
     phi_ddot = result["phi_s_ddot"]

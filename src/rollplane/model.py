@@ -655,7 +655,6 @@ def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, speed=
     p[P_L_T] = vehicle.anti_roll_bar.lever_length
     p[P_G0Y], p[P_G0Z] = vehicle.sprung.cg
     p[P_RC0Y], p[P_RC0Z] = vehicle.roll_centre
-    p[P_SPEED] = speed
     heights = [kin.side_kinematics(geo, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, True)[13] for geo in geos]
     p[P_THETA0] = heights[RIGHT] - heights[LEFT]
     dampers = dampers or (vehicle.corner_damper("left"), vehicle.corner_damper("right"))
@@ -672,6 +671,12 @@ def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, speed=
         p[off + S_L_FREE] = statics.spring_free_length[side]
         p[off + S_DELTA_U] = statics.tire_deflection[side]
         set_damper(p, side, dampers[side])
+    return set_inputs(p, road=road, lateral=lateral, speed=speed)
+
+
+def set_inputs(p, *, road=None, lateral=None, speed=0.0):
+    """Write a run's road input, lateral input and speed [m/s] into ``p`` (in place; returns it)."""
+    p[P_SPEED] = speed
     set_road(p, road)
     set_lateral(p, lateral)
     return p

@@ -485,8 +485,13 @@ def _reject_unused(options, context, allowed_with=None):
 def prepare(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude=None,
             wheel=None, x_d=None, a_max=None, sigma=None, damper=None, zeta_c=None, rho=None,
             duration=3.0, road=None, lateral=None, tire_damping=True, initial_state=None,
-            statics=None):
-    """Build the :class:`RunSpec` of one run (the options are those of :func:`simulate`)."""
+            statics=None, cache=None):
+    """Build the :class:`RunSpec` of one run (the options are those of :func:`simulate`).
+
+    ``cache`` (a dict kept by the caller across calls with the same vehicle, as in
+    :func:`simulate_many`) holds the parameter vector of each (damper, preset) combination, so
+    that a sweep over speeds and inputs only rewrites the inputs of a copy.
+    """
     from .vehicle import Vehicle, load_vehicle
 
     if vehicle is None:
@@ -497,13 +502,19 @@ def prepare(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude=
         raise ValueError(f"duration must be a finite number of seconds > 0, got {duration!r}")
     if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
         raise ValueError(f"speed must be a finite number of m/s > 0, got {speed!r}")
-    vehicle = resolve_damper(vehicle, damper, zeta_c, rho)
     road_input, lateral_input = resolve_inputs(input, amplitude=amplitude, wheel=wheel, x_d=x_d,
                                                a_max=a_max, sigma=sigma, road=road,
                                                lateral=lateral)
-    params = model.parameter_vector(vehicle, preset, road=road_input, lateral=lateral_input,
-                                    speed=float(speed), tire_damping=tire_damping,
-                                    statics=statics)
+    key = (damper, zeta_c, rho, preset, bool(tire_damping))
+    if cache is not None and key in cache:
+        vehicle, base = cache[key]
+    else:
+        vehicle = resolve_damper(vehicle, damper, zeta_c, rho)
+        base = model.parameter_vector(vehicle, preset, tire_damping=tire_damping, statics=statics)
+        if cache is not None:
+            cache[key] = (vehicle, base)
+    params = model.set_inputs(base.copy(), road=road_input, lateral=lateral_input,
+                              speed=float(speed))
     road_table, lateral_table = model.input_tables(road_input, lateral_input)
     x0 = np.zeros(N_STATE) if initial_state is None else np.asarray(initial_state, dtype=float)
     if x0.shape != (N_STATE,) or not np.all(np.isfinite(x0)):
@@ -654,7 +665,8 @@ def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPU
     _check_solver_options(output_rate, rtol, atol, max_step)
     vehicle = load_vehicle() if vehicle is None else vehicle
     statics = model.static_equilibrium(vehicle)
-    specs = [prepare(vehicle, statics=statics, **case) for case in cases]
+    cache = {}
+    specs = [prepare(vehicle, statics=statics, cache=cache, **case) for case in cases]
     if not specs:
         return [] if series else _peaks_frame([], [], [], [], [])
     road_table = specs[0].road_table

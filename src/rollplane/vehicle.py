@@ -13,6 +13,7 @@ its travel is rejected with a :class:`VehicleError` naming the field.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import re
 import tomllib
@@ -237,7 +238,7 @@ class Vehicle:
     dampers: MappingProxyType = field(compare=False)
     source: str = "default"
 
-    @property
+    @functools.cached_property
     def roll_centre(self):
         """Roll centre ``Rc0`` at design [m]: the override, or the kinematic roll centre."""
         if self.sprung.roll_centre is not None:
@@ -332,7 +333,7 @@ def load_vehicle(path=None):
         For unreadable files and every invalid field, with the field's name in the message.
     """
     if path is None:
-        text, source = default_vehicle_text(), "default"
+        return _default_vehicle()
     else:
         source = str(path)
         try:
@@ -347,6 +348,12 @@ def load_vehicle(path=None):
         return vehicle_from_dict(data, source)
     except VehicleError as exc:
         raise VehicleError(f"vehicle file {source}: {exc}") from None
+
+
+@functools.lru_cache(maxsize=1)
+def _default_vehicle():
+    """The built-in vehicle, parsed and validated once (vehicles are immutable)."""
+    return vehicle_from_dict(tomllib.loads(default_vehicle_text()), "default")
 
 
 def vehicle_from_dict(data, source="dict"):
