@@ -400,8 +400,8 @@ def integrate_scipy(p, road, lateral, x0, t_end, output_step, rtol, atol, max_st
 # --- high-level API ------------------------------------------------------------------------------
 
 DEFAULT_OUTPUT_RATE = 1000.0   # [Hz]
-DEFAULT_RTOL = 1e-6
-DEFAULT_ATOL = 1e-9            # [m, rad, m/s, rad/s]
+DEFAULT_RTOL = 1e-7
+DEFAULT_ATOL = 1e-10           # [m, rad, m/s, rad/s]
 DEFAULT_MAX_STEP = 1e-2        # [s]; peaks converged (docs/performance.md): the step is
                                # error-controlled, the bound only keeps the stages (at most
                                # 5 ms apart) from stepping over a short input feature
