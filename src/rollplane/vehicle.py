@@ -334,20 +334,24 @@ def load_vehicle(path=None):
     """
     if path is None:
         return _default_vehicle()
-    else:
-        source = str(path)
-        try:
-            text = Path(path).read_text("utf-8")
-        except OSError as exc:
-            raise VehicleError(f"vehicle file {source}: cannot read it ({exc.strerror})") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise VehicleError(f"vehicle file {source}: not valid TOML ({exc})") from None
+    source = str(path)
+    data = read_toml(path, "vehicle file", VehicleError)
     try:
         return vehicle_from_dict(data, source)
     except VehicleError as exc:
         raise VehicleError(f"vehicle file {source}: {exc}") from None
+
+
+def read_toml(path, kind, error):
+    """Parse a TOML file; an unreadable or invalid file raises ``error`` naming ``kind`` and path."""
+    try:
+        text = Path(path).read_text("utf-8")
+    except OSError as exc:
+        raise error(f"{kind} {path}: cannot read it ({exc.strerror})") from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise error(f"{kind} {path}: not valid TOML ({exc})") from None
 
 
 @functools.lru_cache(maxsize=1)

@@ -59,7 +59,6 @@ from __future__ import annotations
 
 import json
 import math
-import tomllib
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -467,15 +466,10 @@ def case_set_from_dict(data, source="dict"):
 
 def load_cases(path):
     """Read a case file (TOML, see the module docstring) into a :class:`CaseSet`."""
+    from ..vehicle import read_toml
+
     path = Path(path)
-    try:
-        text = path.read_text("utf-8")
-    except OSError as exc:
-        raise CaseError(f"case file {path}: cannot read it ({exc.strerror})") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise CaseError(f"case file {path}: not valid TOML ({exc})") from None
+    data = read_toml(path, "case file", CaseError)
     try:
         return case_set_from_dict(data, str(path))
     except CaseError as exc:
