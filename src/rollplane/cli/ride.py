@@ -10,7 +10,7 @@ from pathlib import Path
 
 from . import (CommandError, add_damper_options, add_preset_option, add_vehicle_option,
                parse_range)
-from .road import parse_coherence, road_options
+from .road import add_road_realisation_options, parse_coherence, road_options
 
 
 def add_parser(subparsers):
@@ -36,18 +36,7 @@ def add_parser(subparsers):
                       help="measured profile, CSV with columns x_m, z_L_m, z_R_m (time domain)")
     parser.add_argument("--speed", type=float, default=20.0, metavar="V",
                         help="forward speed [m/s] (default 20)")
-    parser.add_argument("--length", type=float, default=500.0, metavar="L",
-                        help="random road length [m] (default 500)")
-    parser.add_argument("--seed", type=int, default=1, help="road seed (default 1)")
-    parser.add_argument("--coherence", default="class", metavar="C",
-                        help="left/right coherence: 'class' (default), a class letter, "
-                             "'correlated', 'independent' or OMEGA_P,P,A")
-    parser.add_argument("--track-width", type=float, default=None, metavar="W",
-                        help="track width of the coherence model [m] (default: the vehicle's)")
-    parser.add_argument("--waviness", type=float, default=2.0, metavar="W",
-                        help="waviness w of the PSD (default 2)")
-    parser.add_argument("--band", type=float, nargs=2, default=None, metavar=("NMIN", "NMAX"),
-                        help="spatial-frequency band [cycles/m] (default 0.011 2.83)")
+    add_road_realisation_options(parser)
     parser.add_argument("--lead-in", type=float, default=10.0, metavar="L",
                         help="fade-in length applied to a --profile [m] (default 10)")
     parser.add_argument("--method", choices=("time", "frequency", "both"), default="time",

@@ -18,25 +18,30 @@ def add_parser(subparsers):
                        help="ISO 8608 road class A..H")
     level.add_argument("--gd-n0", type=float, metavar="G",
                        help="G_d(n0) [m^3] at n0 = 0.1 cycles/m instead of a class")
-    parser.add_argument("--length", type=float, default=500.0, metavar="L",
-                        help="road length [m] (default 500)")
-    parser.add_argument("--coherence", default="class", metavar="C",
-                        help="left/right coherence: 'class' (default: the road class's preset), a "
-                             "class letter A..H, 'correlated' (identical tracks), 'independent', "
-                             "or OMEGA_P,P,A")
-    parser.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
-    parser.add_argument("--track-width", type=float, default=None, metavar="W",
-                        help="track width b [m] of the coherence model (default: the vehicle's "
-                             "wheel track)")
+    add_road_realisation_options(parser)
     add_vehicle_option(parser)
-    parser.add_argument("--waviness", type=float, default=2.0, metavar="W",
-                        help="waviness w of the PSD (default 2)")
-    parser.add_argument("--band", type=float, nargs=2, default=None, metavar=("NMIN", "NMAX"),
-                        help="spatial-frequency band [cycles/m] (default 0.011 2.83)")
     parser.add_argument("--dx", type=float, default=0.05, metavar="DX",
                         help="sample spacing of road.csv [m] (default 0.05)")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
     parser.set_defaults(handler=run)
+
+
+def add_road_realisation_options(parser):
+    """The options of one random-road realisation (ROADS.md 1-3), shared by ``road`` and ``ride``."""
+    parser.add_argument("--length", type=float, default=500.0, metavar="L",
+                        help="road length [m] (default 500)")
+    parser.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    parser.add_argument("--coherence", default="class", metavar="C",
+                        help="left/right coherence: 'class' (default: the road class's preset), a "
+                             "class letter A..H, 'correlated' (identical tracks), 'independent', "
+                             "or OMEGA_P,P,A")
+    parser.add_argument("--track-width", type=float, default=None, metavar="W",
+                        help="track width b [m] of the coherence model (default: the vehicle's "
+                             "wheel track)")
+    parser.add_argument("--waviness", type=float, default=2.0, metavar="W",
+                        help="waviness w of the PSD (default 2)")
+    parser.add_argument("--band", type=float, nargs=2, default=None, metavar=("NMIN", "NMAX"),
+                        help="spatial-frequency band [cycles/m] (default 0.011 2.83)")
 
 
 def parse_coherence(text):
