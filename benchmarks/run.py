@@ -7,6 +7,7 @@ sizes, under a minute). In one process and one run it measures:
    measure at 1 kHz), versus the plain SciPy path: ``simulate(..., method="scipy")`` in a
    subprocess with ``NUMBA_DISABLE_JIT=1`` (SciPy's ``solve_ivp`` on the same model functions
    running as plain Python), same tolerances; the right-hand-side evaluations and their cost;
+   and, as a control, the same run with the ``paper`` preset (linearized kinematics);
 2. the paper's sweep (STUDIES.md: 3 dampers x bump/pothole x 25 speeds of 3 s, plus the three
    4-s lateral runs) through ``rollplane.simulate_many(..., series=False)``, warm; and
    ``rollplane.studies.reproduce.reproduce()`` if it exists;
@@ -156,6 +157,39 @@ def bench_single_run(quick):
           f"stages + {out['single_run_samples']} output samples), {out['rhs_eval_ns']:.0f} ns "
           f"each in the integrator, {out['rhs_eval_isolated_ns']:.0f} ns alone; plain SciPy "
           f"{out['scipy_rhs_evaluations']} at {out['scipy_rhs_eval_us']:.0f} us")
+    out.update(_single_run_control(vehicle, quick))
+    return out
+
+
+def _single_run_control(vehicle, quick):
+    """The same run with the ``paper`` preset (linearized kinematics: about half the compiled
+    work per evaluation), both paths: a control for what the single-run ratio measures.
+
+    If the ratio were limited by the work the compiled path does, the cheaper preset would show
+    a larger one; it shows about the same (docs/performance.md, "Why the single-run ratio is about
+    200x"), because the plain path saves the same share of its time.
+    """
+    import rollplane
+    from rollplane import solve
+
+    from _kernel_probe import evaluate_cost_ns
+
+    case = dict(SINGLE_RUN, preset="paper")
+    rollplane.simulate(vehicle, **case)
+    fast_s, result = _best(lambda: rollplane.simulate(vehicle, **case), 50 if quick else 300)
+    scipy = _scipy_baseline(case, 1 if quick else 3)
+    out = {
+        "single_run_paper_fast_s": fast_s,
+        "single_run_paper_scipy_s": scipy["seconds"],
+        "single_run_paper_speedup": scipy["seconds"] / fast_s,
+        "single_run_paper_max_rel_diff": _relative_difference(result.series, scipy["series"]),
+        "rhs_eval_isolated_paper_ns": evaluate_cost_ns(solve.prepare(vehicle, **case), result),
+    }
+    _line(f"control, the same run with the paper preset (linearized kinematics): fast path "
+          f"{fast_s * 1e3:.2f} ms ({out['rhs_eval_isolated_paper_ns']:.0f} ns per evaluation "
+          f"alone), plain SciPy {scipy['seconds']:.3f} s, speedup "
+          f"{out['single_run_paper_speedup']:.0f}x, largest difference "
+          f"{out['single_run_paper_max_rel_diff']:.1e}")
     return out
 
 
