@@ -112,6 +112,23 @@ def _scipy_baseline(case, repeat):
     return info
 
 
+def _fast_repeats(quick):
+    return 50 if quick else 300    # spread over a second or so: the machine may be shared
+
+
+def _fast_and_plain(vehicle, case, quick):
+    """One case through ``rollplane.simulate`` (best of many, kernel loaded first) and through
+    the plain SciPy path; returns ``(fast seconds, fast result, plain info)``."""
+    import rollplane
+
+    rollplane.simulate(vehicle, **case)                                 # load the kernel
+    fast_s, result = _best(lambda: rollplane.simulate(vehicle, **case), _fast_repeats(quick))
+    scipy = _scipy_baseline(case, 1 if quick else 3)
+    if not (result.ok and scipy["ok"]):
+        raise RuntimeError(f"the single run {case} failed")
+    return fast_s, result, scipy
+
+
 def bench_single_run(quick):
     import rollplane
     from rollplane import solve
@@ -121,16 +138,12 @@ def bench_single_run(quick):
     # as in the quick start: the vehicle loaded once, then simulate (without a vehicle,
     # simulate reads and checks the vehicle file on every call: timed separately)
     vehicle = rollplane.load_vehicle()
-    rollplane.simulate(vehicle, **SINGLE_RUN)                           # load the kernel
-    repeat = 50 if quick else 300    # spread over a second or so: the machine may be shared
-    fast_s, result = _best(lambda: rollplane.simulate(vehicle, **SINGLE_RUN), repeat)
+    fast_s, result, scipy = _fast_and_plain(vehicle, SINGLE_RUN, quick)
+    repeat = _fast_repeats(quick)
     default_vehicle_s, _ = _best(lambda: rollplane.simulate(**SINGLE_RUN), repeat // 5)
     spec = solve.prepare(vehicle, **SINGLE_RUN)
     kernel_s, _ = _best(lambda: solve.run(spec), repeat)
     n_rhs = result.stats["rhs_evaluations"]
-    scipy = _scipy_baseline(SINGLE_RUN, 1 if quick else 3)
-    if not (result.ok and scipy["ok"]):
-        raise RuntimeError("the single run failed")
     out = {
         "single_run_fast_s": fast_s,
         "single_run_kernel_s": kernel_s,
@@ -169,15 +182,12 @@ def _single_run_control(vehicle, quick):
     a larger one; it shows about the same (docs/performance.md, "Why the single-run ratio is about
     200x"), because the plain path saves the same share of its time.
     """
-    import rollplane
     from rollplane import solve
 
     from _kernel_probe import evaluate_cost_ns
 
     case = dict(SINGLE_RUN, preset="paper")
-    rollplane.simulate(vehicle, **case)
-    fast_s, result = _best(lambda: rollplane.simulate(vehicle, **case), 50 if quick else 300)
-    scipy = _scipy_baseline(case, 1 if quick else 3)
+    fast_s, result, scipy = _fast_and_plain(vehicle, case, quick)
     out = {
         "single_run_paper_fast_s": fast_s,
         "single_run_paper_scipy_s": scipy["seconds"],
