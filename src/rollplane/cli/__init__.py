@@ -72,14 +72,23 @@ def add_preset_option(parser, choices=("exact", "paper"), default="exact"):
                         help=f"model preset (default: {default})")
 
 
-def add_damper_options(parser):
-    parser.add_argument("--damper", default=None, metavar="NAME",
-                        help="damper: a name from the vehicle file (linear, bilinear_0.2_2, "
-                             "bilinear_0.1_5, ...) or 'bilinear'/'linear' with --zeta-c and --rho")
+def add_damper_options(parser, several=False):
+    """``--damper`` with ``--zeta-c`` and ``--rho``; ``several``: the option may name more than
+    one damper (repeated or comma-separated; the value is then a list)."""
+    if several:
+        parser.add_argument("--damper", action="append", default=None, metavar="NAME[,NAME...]",
+                            help="damper name(s) from the vehicle file; may be repeated or "
+                                 "comma-separated; 'bilinear' with --zeta-c and --rho builds one "
+                                 "('linear' then means its energy-equivalent linear damper)")
+    else:
+        parser.add_argument("--damper", default=None, metavar="NAME",
+                            help="damper: a name from the vehicle file (linear, bilinear_0.2_2, "
+                                 "bilinear_0.1_5, ...) or 'bilinear'/'linear' with --zeta-c and "
+                                 "--rho")
     parser.add_argument("--zeta-c", type=float, default=None, metavar="Z",
-                        help="compression damping ratio C_c/C_crit [-]")
+                        help="compression damping ratio C_c/C_crit [-] (with --damper bilinear or linear)")
     parser.add_argument("--rho", type=float, default=None, metavar="R",
-                        help="rebound/compression ratio C_r/C_c [-]")
+                        help="rebound/compression ratio C_r/C_c [-] (with --damper bilinear or linear)")
 
 
 def parse_range(text, name):

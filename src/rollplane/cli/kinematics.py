@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import CommandError, add_vehicle_option, parse_range
+from . import CommandError, add_damper_options, add_vehicle_option, parse_range
 
 # grid spacing when a range is given as start:stop (a third field start:stop:step overrides)
 TRAVEL_STEP_MM = 1.0
@@ -52,14 +52,7 @@ def add_parser(subparsers):
                     "Default: every damper of the vehicle file (the default vehicle's are the "
                     "three dampers of STUDIES.md).")
     add_vehicle_option(parser)
-    parser.add_argument("--damper", action="append", default=None, metavar="NAME[,NAME...]",
-                        help="damper name(s) from the vehicle file; may be repeated or "
-                             "comma-separated; 'bilinear' with --zeta-c and --rho builds one "
-                             "('linear' then means its energy-equivalent linear damper)")
-    parser.add_argument("--zeta-c", type=float, default=None, metavar="Z",
-                        help="compression damping ratio C_c/C_crit [-] (with --damper bilinear)")
-    parser.add_argument("--rho", type=float, default=None, metavar="R",
-                        help="rebound/compression ratio C_r/C_c [-] (with --damper bilinear)")
+    add_damper_options(parser, several=True)
     parser.add_argument("--vmax", type=float, default=1.0, metavar="V",
                         help="largest strut speed [m/s] (default 1.0)")
     parser.add_argument("--points", type=int, default=401, metavar="N",
