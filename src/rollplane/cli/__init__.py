@@ -86,9 +86,11 @@ def add_damper_options(parser, several=False):
                                  "bilinear_0.1_5, ...) or 'bilinear'/'linear' with --zeta-c and "
                                  "--rho")
     parser.add_argument("--zeta-c", type=float, default=None, metavar="Z",
-                        help="compression damping ratio C_c/C_crit [-] (with --damper bilinear or linear)")
+                        help="compression damping ratio C_c/C_crit [-] (with --damper "
+                             "bilinear or linear)")
     parser.add_argument("--rho", type=float, default=None, metavar="R",
-                        help="rebound/compression ratio C_r/C_c [-] (with --damper bilinear or linear)")
+                        help="rebound/compression ratio C_r/C_c [-] (with --damper bilinear "
+                             "or linear)")
 
 
 def parse_range(text, name):
