@@ -117,9 +117,11 @@ def signed_peak(values):
 
 
 def write_atomic(path, write, mode="w"):
-    """Write a file through ``write(handle)`` to a temporary name in the same folder, then rename.
+    """Write a file through ``write(handle)`` to a temporary name in the same folder, flush it to
+    disk, then rename it over ``path``.
 
-    An interrupted or failed write leaves no partial file under ``path``.
+    An interrupted or failed write leaves no partial file under ``path``, and a crash after the
+    rename does not leave an empty one.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -131,6 +133,8 @@ def write_atomic(path, write, mode="w"):
     try:
         with os.fdopen(fd, mode, **({"newline": ""} if "b" not in mode else {})) as handle:
             write(handle)
+            handle.flush()
+            os.fsync(handle.fileno())
         os.replace(tmp, path)
     except BaseException:
         try:

@@ -53,14 +53,14 @@ Measured profiles are read and written as CSV with the columns ``x_m, z_L_m, z_R
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from numbers import Integral, Real
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+
+from .results import write_atomic
 
 __all__ = [
     "ISO8608_CLASSES",
@@ -954,18 +954,6 @@ def write_profile_csv(df, path):
     directory = path.parent if str(path.parent) else Path(".")
     if not directory.is_dir():
         raise ValueError(f"path: directory {str(directory)!r} does not exist")
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(fd, "w", newline="") as handle:
-            table.to_csv(handle, index=False)  # shortest round-trip repr of each float
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(tmp_name, 0o644)  # mkstemp creates 0600; a data file should be readable
-        os.replace(tmp_name, path)
-    except BaseException:
-        try:
-            os.unlink(tmp_name)
-        except FileNotFoundError:
-            pass
-        raise
+    # shortest round-trip repr of each float
+    write_atomic(path, lambda handle: table.to_csv(handle, index=False))
     return path
