@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numba
 
-COMPILED_MODULES = ("kinematics", "damper", "tire", "inputs", "model", "solve")
+COMPILED_MODULES = ("kinematics", "damper", "tire", "inputs", "integrator", "model", "fullcar",
+                    "solve")
 
 
 def cache_root():
@@ -32,7 +33,9 @@ def source_hash():
     digest = hashlib.sha256()
     here = Path(__file__).parent
     for name in COMPILED_MODULES:
-        digest.update((here / f"{name}.py").read_bytes())
+        path = here / f"{name}.py"
+        if path.exists():
+            digest.update(path.read_bytes())
     digest.update(f"{numba.__version__} {sys.version}".encode())
     return digest.hexdigest()[:16]
 

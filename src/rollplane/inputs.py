@@ -128,12 +128,13 @@ def series_value(t, t0, dt, values):
 
 # --- user-facing input descriptions ------------------------------------------------------------
 
-WHEELS = ("right", "left", "both")
+WHEELS = ("right", "left", "both",                      # the half-car's wheels
+          "FL", "FR", "RL", "RR", "front", "rear", "all")  # the full vehicle's (FULLCAR.md 5)
 
 
 @dataclass(frozen=True)
 class RoundedPulse:
-    """A bump (``amplitude > 0``) or pothole (``< 0``) of Eq. 19 under one or both wheels.
+    """A bump (``amplitude > 0``) or pothole (``< 0``) of Eq. 19 under one or several wheels.
 
     Attributes
     ----------
@@ -142,12 +143,19 @@ class RoundedPulse:
     length : float
         ``x_d`` [m], distance to the peak.
     wheel : str
-        ``right`` (default, as in the paper), ``left`` or ``both``.
+        Half-car: ``right`` (default, as in the paper), ``left`` or ``both``. Full vehicle
+        (FULLCAR.md 5): ``FL``, ``FR``, ``RL``, ``RR``, ``left``, ``right`` (one side), ``front``,
+        ``rear`` (one axle) or ``all``.
+    wheelbase_delay : bool
+        Full vehicle: the feature lies on the road, so a front wheel's pulse reaches the rear wheel
+        of its side ``L / V`` later (default). False: only the named wheels see it, all at
+        ``t = 0`` (an input at one axle only, or both axles of a side at once).
     """
 
     amplitude: float
     length: float = 0.4
     wheel: str = "right"
+    wheelbase_delay: bool = True
 
     def __post_init__(self):
         _finite("amplitude", self.amplitude)
@@ -156,6 +164,8 @@ class RoundedPulse:
         _positive("length (x_d)", self.length)
         if self.wheel not in WHEELS:
             raise ValueError(f"wheel must be one of {WHEELS}, got {self.wheel!r}")
+        if not isinstance(self.wheelbase_delay, bool):
+            raise ValueError(f"wheelbase_delay must be True or False, got {self.wheelbase_delay!r}")
 
 
 @dataclass(frozen=True)
@@ -268,6 +278,74 @@ class LateralProfile:
         dt = float(np.min(np.diff(t)))
         grid = np.arange(t[0], t[-1] + 0.5 * dt, dt)
         return np.ascontiguousarray(np.vstack([grid, np.interp(grid, t, a)]))
+
+
+@dataclass(frozen=True)
+class LongitudinalStep:
+    """Rounded step of longitudinal acceleration, Eq. 20's form (FULLCAR.md 5).
+
+    Attributes
+    ----------
+    a_max : float
+        ``A_x`` [m/s^2]: negative brakes (the default, -6), positive accelerates.
+    sigma : float
+        Rate parameter [1/s].
+    """
+
+    a_max: float = -6.0
+    sigma: float = 10.0
+
+    def __post_init__(self):
+        _finite("a_x", self.a_max)
+        _positive("sigma", self.sigma)
+
+
+@dataclass(frozen=True)
+class AccelerationProfile:
+    """Lateral and longitudinal acceleration ``a_y(t)``, ``a_x(t)`` as samples (combined inputs,
+    e.g. braking in a turn; linear interpolation, end values held; FULLCAR.md 5).
+
+    Attributes
+    ----------
+    t : array
+        Times [s], strictly increasing (resampled to a uniform step).
+    a_y, a_x : array, optional
+        Lateral [m/s^2] (positive toward the right wheel) and longitudinal [m/s^2] (negative
+        braking) acceleration; at least one.
+    """
+
+    t: np.ndarray
+    a_y: np.ndarray | None = None
+    a_x: np.ndarray | None = None
+
+    def __post_init__(self):
+        t = np.asarray(self.t, dtype=float)
+        if t.ndim != 1 or t.size < 2:
+            raise ValueError("acceleration profile t must be 1-D with at least 2 samples [s]")
+        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+            raise ValueError("acceleration profile t must be finite and strictly increasing [s]")
+        if self.a_y is None and self.a_x is None:
+            raise ValueError("acceleration profile needs a_y, a_x or both")
+        for name in ("a_y", "a_x"):
+            value = getattr(self, name)
+            if value is None:
+                continue
+            arr = np.asarray(value, dtype=float)
+            if arr.shape != t.shape:
+                raise ValueError(f"acceleration profile {name} must have the shape of t {t.shape}")
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"acceleration profile {name} must be finite")
+
+    def table(self):
+        """The uniform table ``[t, a_y, a_x]`` (3 x n; a missing one is zero)."""
+        t = np.asarray(self.t, dtype=float)
+        dt = float(np.min(np.diff(t)))
+        grid = np.arange(t[0], t[-1] + 0.5 * dt, dt)
+        rows = [grid]
+        for value in (self.a_y, self.a_x):
+            rows.append(np.zeros_like(grid) if value is None
+                        else np.interp(grid, t, np.asarray(value, dtype=float)))
+        return np.ascontiguousarray(np.vstack(rows))
 
 
 def _finite(name, value):

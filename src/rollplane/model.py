@@ -20,29 +20,42 @@ import numpy as np
 from numba import njit
 
 from . import damper as damper_mod
+from . import integrator
 from . import kinematics as kin
 from .inputs import (LateralProfile, RoadProfile, RoundedPulse, RoundedStep, profile_elevation,
                      rounded_pulse, rounded_step, series_value)
 from .tire import tire_lateral_force, tire_vertical_force
 
 PRESETS = ("exact", "paper")
+NAME = "half"                  # the vehicle files' ``model`` of this model (MODEL.md)
+STATE_NAMES = ("z_s", "phi_s", "z_uL", "z_uR")   # q; the state is [q, q_dot]
+N_STATE = 2 * len(STATE_NAMES)
+WHEELS = ("right", "left", "both")   # where a road pulse can be applied
 
 # --- parameter vector layout ---------------------------------------------------------------
 P_PRESET = 0          # 0 exact, 1 paper
 P_M_S = 1             # sprung mass [kg]
 P_I_X = 2             # roll inertia about the CG [kg m^2]
 P_G = 3               # gravity [m/s^2]
-P_K_TB = 4            # anti-roll-bar rate [N m/rad]
-P_L_T = 5             # anti-roll-bar lever [m]
-P_THETA0 = 6          # design lever-height difference (Ts_R - Tc_R) - (Ts_L - Tc_L) [m]
-P_G0Y, P_G0Z = 7, 8   # sprung CG at design [m]
-P_RC0Y, P_RC0Z = 9, 10  # roll centre at design [m]
+P_AXLE = 4            # the axle block (A_* entries, shared with the full vehicle's axles)
+P_K_TB = P_AXLE + 0   # anti-roll-bar rate [N m/rad]
+P_L_T = P_AXLE + 1    # anti-roll-bar lever [m]
+P_THETA0 = P_AXLE + 2  # design lever-height difference (Ts_R - Tc_R) - (Ts_L - Tc_L) [m]
+P_RC0Y, P_RC0Z = P_AXLE + 3, P_AXLE + 4  # roll centre at design [m]
+P_G0Y, P_G0Z = 9, 10  # sprung CG at design [m]
 P_SPEED = 11          # forward speed [m/s]
 P_AY_KIND = 12        # 0 none, 1 rounded step (Eq. 20), 2 table, 3 steady (constant A_MAX)
 P_AY_AMAX = 13        # [m/s^2]
 P_AY_SIGMA = 14       # [1/s]
 P_AY_T0 = 15          # start time [s]
 N_GLOBAL = 16
+
+# one axle's block (offsets from its start): the roll-plane axle of MODEL.md 4.4 and 3.2
+A_K_TB = 0            # anti-roll-bar rate [N m/rad]
+A_L_T = 1             # anti-roll-bar lever [m]
+A_THETA0 = 2          # design lever-height difference [m]
+A_RC0Y, A_RC0Z = 3, 4  # the axle's roll centre at design [m]
+N_AXLE = 5
 
 S_GEO = 0                       # kinematics geometry block (kin.N_GEO entries)
 S_M_U = kin.N_GEO               # unsprung mass [kg]
@@ -140,18 +153,18 @@ RAD2DEG = 180.0 / math.pi
 
 # inline='always': merged into the compiled right-hand side (no call, no array passing there)
 @njit(cache=True, inline='always')
-def road_input(t, p, road, side):
-    """Road elevation [m] and its rate [m/s] under one wheel at time ``t`` (MODEL.md 7)."""
-    off = N_GLOBAL + side * N_SIDE
+def road_at(t, p, road, off, track, speed):
+    """Road elevation [m] and its rate [m/s] under the wheel whose side block starts at
+    ``p[off]``, at time ``t`` (MODEL.md 7); a profile table is read on ``track`` (0 left, 1 right).
+    """
     kind = p[off + S_ROAD_KIND]
     if kind == ROAD_PULSE:
         return rounded_pulse(t - p[off + S_ROAD_T0], p[off + S_ROAD_AMP], p[off + S_ROAD_LENGTH],
-                             p[P_SPEED])
+                             speed)
     if kind == ROAD_TABLE:
-        speed = p[P_SPEED]
         x = road[0, 0] + speed * (t - p[off + S_ROAD_T0])
-        z, slope = profile_elevation(x, road[0, 0], road[0, 1] - road[0, 0], road[1 + side],
-                                     road[3 + side])
+        z, slope = profile_elevation(x, road[0, 0], road[0, 1] - road[0, 0], road[1 + track],
+                                     road[3 + track])
         return z, slope * speed
     if kind == ROAD_STEADY:
         return p[off + S_ROAD_Z0], p[off + S_ROAD_Z0_DOT]
@@ -160,17 +173,189 @@ def road_input(t, p, road, side):
 
 # inline='always': merged into the compiled right-hand side (no call, no array passing there)
 @njit(cache=True, inline='always')
+def road_input(t, p, road, side):
+    """Road elevation [m] and its rate [m/s] under one wheel at time ``t`` (MODEL.md 7)."""
+    return road_at(t, p, road, N_GLOBAL + side * N_SIDE, side, p[P_SPEED])
+
+
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def acceleration_at(t, p, base, table, row):
+    """An acceleration input [m/s^2] at time ``t`` whose ``[kind, A_max, sigma, t0]`` entries start
+    at ``p[base]``: the rounded step of Eq. 20, row ``row`` of a time table, or a steady value."""
+    kind = p[base]
+    if kind == LATERAL_STEP:
+        return rounded_step(t - p[base + 3], p[base + 1], p[base + 2])
+    if kind == LATERAL_TABLE:
+        return series_value(t - p[base + 3], table[0, 0], table[0, 1] - table[0, 0], table[row])
+    if kind == LATERAL_STEADY:
+        return p[base + 1]
+    return 0.0
+
+
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
 def lateral_input(t, p, lateral):
     """Lateral acceleration a_y [m/s^2] at time ``t`` (MODEL.md 7)."""
-    kind = p[P_AY_KIND]
-    if kind == LATERAL_STEP:
-        return rounded_step(t - p[P_AY_T0], p[P_AY_AMAX], p[P_AY_SIGMA])
-    if kind == LATERAL_TABLE:
-        return series_value(t - p[P_AY_T0], lateral[0, 0], lateral[0, 1] - lateral[0, 0],
-                            lateral[1])
-    if kind == LATERAL_STEADY:
-        return p[P_AY_AMAX]
-    return 0.0
+    return acceleration_at(t, p, P_AY_KIND, lateral, 1)
+
+
+# Output columns an axle fills, as the LEFT wheel's column of each per-wheel measure (the right
+# wheel's is the next one): z_u, z_u_dot, camber, y_u, s, dl, dl_dot, f_spring, f_damper, F_t,
+# contact, z_0, phi, F_y, d_t.
+N_AXLE_COLUMNS = 15
+
+
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def axle_dynamics(t, p, road, row, fill, cols, axle, off_left, off_right, speed, g, z_a, phi_s,
+                  z_uL, z_uR, z_a_dot, phi_s_dot, z_uL_dot, z_uR_dot, z_a_conv, exact, cos_phi_s,
+                  sin_phi_s):
+    """One roll-plane axle's share of ``M``, ``Q`` and ``h`` (MODEL.md 4-5), without the sprung
+    mass: both corners (unsprung mass and spindle inertia, strut spring and damper, tire vertical
+    and lateral forces, gravity on the unsprung masses) and the anti-roll bar.
+
+    Everything is in the axle's local coordinates ``w = (z_a, phi_s, z_uL, z_uR)``: ``z_a`` is the
+    vertical displacement of the axle's roll centre [m] (the half-car's ``z_s``; the full vehicle's
+    ``z_s - x_a sin(theta_s)``, FULLCAR.md 2). ``z_a_conv`` [m/s^2] is the part of ``z_a_ddot`` that
+    does not depend on ``q_ddot`` (zero for the half-car); it adds to the convective terms.
+
+    Parameters
+    ----------
+    t : float                time [s]
+    p, road : ndarray        parameter vector and road table
+    row : ndarray            output row; per-wheel measures written at ``cols`` if ``fill``
+    cols : tuple of int      left-wheel column of each per-wheel measure (``N_AXLE_COLUMNS``)
+    axle, off_left, off_right : int
+        Offsets of the axle block (``A_*``) and of its two side blocks (``S_*``) in ``p``.
+    speed : float            forward speed [m/s]
+    g : float                gravity [m/s^2]
+    z_a, phi_s, z_uL, z_uR : float             local coordinates [m, rad, m, m]
+    z_a_dot, phi_s_dot, z_uL_dot, z_uR_dot : float  their rates [m/s, rad/s, m/s, m/s]
+    exact : bool             exact kinematics and convective terms (else the paper preset)
+    cos_phi_s, sin_phi_s : float  of the chassis roll (1, 0 for the paper preset)
+
+    Returns
+    -------
+    tuple
+        ``(status, M_aa, M_pa, M_pp, M_La, M_Lp, M_LL, M_Ra, M_Rp, M_RR, Q_a, Q_p, Q_L, Q_R, h_a,
+        h_p, h_L, h_R, F_tL, F_tR, theta_T)``: the axle's entries of the (symmetric) mass matrix
+        (its wheels are coupled only through the chassis), generalized forces [N, N m] and
+        convective terms, the tire loads [N] and the anti-roll-bar twist [rad].
+    """
+    status = STATUS_OK
+    m00 = m10 = m11 = 0.0
+    f0 = f1 = 0.0
+    h0 = h1 = 0.0
+    mL0 = mL1 = mLL = mR0 = mR1 = mRR = 0.0
+    fL = fR = hL = hR = 0.0
+    arb_height = 0.0
+    arb_zs = 0.0
+    arb_ph = 0.0
+    arb_zuL = 0.0
+    arb_zuR = 0.0
+    F_tL = 0.0
+    F_tR = 0.0
+    for side in range(2):
+        off = off_left if side == LEFT else off_right
+        z_u = z_uL if side == LEFT else z_uR
+        z_u_dot = z_uL_dot if side == LEFT else z_uR_dot
+        (kin_status, Cy, phi, dCy_zs, dCy_ph, dCy_zu, dph_zs, dph_ph, dph_zu,
+         length, dl_zs, dl_ph, dl_zu, hT, dhT_zs, dhT_ph, dhT_zu, s, ds_zs, ds_ph, ds_zu,
+         Cy_conv, phi_conv) = kin._side_kinematics_at(p, off + S_GEO, z_a, phi_s, z_u, z_a_dot,
+                                                       phi_s_dot, z_u_dot, exact, cos_phi_s,
+                                                       sin_phi_s)
+        if kin_status != kin.OK:
+            status = STATUS_NOT_ASSEMBLED
+            break
+        m_u = p[off + S_M_U]
+        i_ux = p[off + S_I_UX]
+        # unsprung mass at C (lateral from the linkage, vertical = z_u) and spindle rotation:
+        # m_u a a^T + i_ux b b^T on (z_a, phi_s, z_u) with a = dC_y/dw, b = dphi/dw; this
+        # wheel's row of M starts at zero, the chassis block accumulates.
+        m00 += m_u * dCy_zs * dCy_zs
+        m10 += m_u * dCy_ph * dCy_zs
+        m11 += m_u * dCy_ph * dCy_ph
+        mk0 = m_u * dCy_zu * dCy_zs
+        mk1 = m_u * dCy_zu * dCy_ph
+        mkk = m_u * dCy_zu * dCy_zu
+        mkk += m_u
+        m00 += i_ux * dph_zs * dph_zs
+        m10 += i_ux * dph_ph * dph_zs
+        m11 += i_ux * dph_ph * dph_ph
+        mk0 += i_ux * dph_zu * dph_zs
+        mk1 += i_ux * dph_zu * dph_ph
+        mkk += i_ux * dph_zu * dph_zu
+        hk = 0.0
+        if exact:
+            Cy_conv += dCy_zs * z_a_conv
+            phi_conv += dph_zs * z_a_conv
+            h0 += m_u * dCy_zs * Cy_conv + i_ux * dph_zs * phi_conv
+            h1 += m_u * dCy_ph * Cy_conv + i_ux * dph_ph * phi_conv
+            hk += m_u * dCy_zu * Cy_conv + i_ux * dph_zu * phi_conv
+
+        # strut: spring and damper along the strut, dl = l_free - l (Eq. 5-6, 18)
+        dl = p[off + S_L_FREE] - length
+        dl_dot = -(dl_zs * z_a_dot + dl_ph * phi_s_dot + dl_zu * z_u_dot)
+        f_spring = p[off + S_K_S] * dl
+        n_table = int(p[off + S_DAMPER_N])
+        f_damper = damper_mod.damper_force(
+            dl_dot, p[off + S_DAMPER_V:off + S_DAMPER_V + n_table],
+            p[off + S_DAMPER_F:off + S_DAMPER_F + n_table], n_table)
+        f_strut = f_spring + f_damper
+        f0 += f_strut * dl_zs
+        f1 += f_strut * dl_ph
+        fk = f_strut * dl_zu
+
+        # tire: vertical force with lift-off, lateral spring while in contact (Appendix II)
+        z0, z0_dot = road_at(t, p, road, off, side, speed)
+        d_t = p[off + S_DELTA_U] + z0 - z_u
+        f_t, contact = tire_vertical_force(d_t, z0_dot - z_u_dot, p[off + S_K_T], p[off + S_C_T])
+        f_lat = tire_lateral_force(s, p[off + S_K_TL], contact)
+        fk += f_t - m_u * g
+        f0 += f_lat * ds_zs
+        f1 += f_lat * ds_ph
+        fk += f_lat * ds_zu
+
+        # anti-roll bar: twist from the difference of the lever heights (Eq. 7-9)
+        sign = 1.0 if side == RIGHT else -1.0
+        arb_height += sign * hT
+        arb_zs += sign * dhT_zs
+        arb_ph += sign * dhT_ph
+        if side == LEFT:
+            arb_zuL = -dhT_zu
+            F_tL = f_t
+            mL0, mL1, mLL, fL, hL = mk0, mk1, mkk, fk, hk
+        else:
+            arb_zuR = dhT_zu
+            F_tR = f_t
+            mR0, mR1, mRR, fR, hR = mk0, mk1, mkk, fk, hk
+        if fill:
+            row[cols[0] + side] = z_u
+            row[cols[1] + side] = z_u_dot
+            row[cols[2] + side] = sign * phi * RAD2DEG
+            row[cols[3] + side] = Cy - p[off + kin.GEO_C0Y]
+            row[cols[4] + side] = s
+            row[cols[5] + side] = dl
+            row[cols[6] + side] = dl_dot
+            row[cols[7] + side] = f_spring
+            row[cols[8] + side] = f_damper
+            row[cols[9] + side] = f_t
+            row[cols[10] + side] = 1.0 if contact else 0.0
+            row[cols[11] + side] = z0
+            row[cols[12] + side] = phi
+            row[cols[13] + side] = f_lat
+            row[cols[14] + side] = d_t
+
+    l_t = p[axle + A_L_T]
+    theta = (arb_height - p[axle + A_THETA0]) / l_t
+    torque = p[axle + A_K_TB] * theta / l_t
+    f0 -= torque * arb_zs
+    f1 -= torque * arb_ph
+    fL -= torque * arb_zuL
+    fR -= torque * arb_zuR
+    return (status, m00, m10, m11, mL0, mL1, mLL, mR0, mR1, mRR, f0, f1, fL, fR, h0, h1, hL, hR,
+            F_tL, F_tR, theta)
 
 
 @njit(cache=True)
@@ -225,6 +410,12 @@ def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
     return status
 
 
+# the half-car's columns of the per-wheel measures (left wheel; the right one follows)
+AXLE_COLUMNS = (COL_Z_UL, COL_Z_UL_DOT, COL_CAMBER_L_DEG, COL_Y_UL, COL_S_L, COL_DL_L,
+                COL_DL_DOT_L, COL_F_SPRING_L, COL_F_DAMPER_L, COL_F_TL, COL_CONTACT_L, COL_Z_0L,
+                COL_PHI_L, COL_F_YL, COL_D_TL)
+
+
 # inline='always': merged into the compiled right-hand side (no call, no array passing there)
 @njit(cache=True, inline='always')
 def _dynamics(t, x, p, road, lateral, row):
@@ -244,9 +435,13 @@ def _dynamics(t, x, p, road, lateral, row):
     # the chassis rotation, once for every chassis point of this state
     cos_phi_s = math.cos(phi_s) if exact else 1.0
     sin_phi_s = math.sin(phi_s) if exact else 0.0
-    m00 = m10 = m11 = m20 = m21 = m22 = m30 = m31 = m33 = 0.0
-    f0 = f1 = f2 = f3 = 0.0
-    h0 = h1 = h2 = h3 = 0.0
+
+    # the axle: both corners and the anti-roll bar, in (z_s, phi_s, z_uL, z_uR)
+    (status, m00, m10, m11, m20, m21, m22, m30, m31, m33, f0, f1, f2, f3, h0, h1, h2, h3,
+     F_tL, F_tR, theta) = axle_dynamics(t, p, road, row, fill, AXLE_COLUMNS, P_AXLE, N_GLOBAL,
+                                        N_GLOBAL + N_SIDE, p[P_SPEED], g, z_s, phi_s, x[2], x[3],
+                                        z_s_dot, phi_s_dot, x[6], x[7], 0.0, exact, cos_phi_s,
+                                        sin_phi_s)
 
     # sprung mass: CG position from Eq. 1 / Eq. 3
     m_s = p[P_M_S]
@@ -270,111 +465,6 @@ def _dynamics(t, x, p, road, lateral, row):
     a_y = lateral_input(t, p, lateral)
     f0 -= m_s * g
     f1 += -m_s * g * Gz_p + m_s * a_y * Gy_p
-
-    status = STATUS_OK
-    arb_height = 0.0
-    arb_zs = 0.0
-    arb_ph = 0.0
-    arb_zuL = 0.0
-    arb_zuR = 0.0
-    F_tL = 0.0
-    F_tR = 0.0
-    for side in range(2):
-        off = N_GLOBAL + side * N_SIDE
-        z_u = x[2 + side]
-        z_u_dot = x[6 + side]
-        (kin_status, Cy, phi, dCy_zs, dCy_ph, dCy_zu, dph_zs, dph_ph, dph_zu,
-         length, dl_zs, dl_ph, dl_zu, hT, dhT_zs, dhT_ph, dhT_zu, s, ds_zs, ds_ph, ds_zu,
-         Cy_conv, phi_conv) = kin._side_kinematics_at(p, off + S_GEO, z_s, phi_s, z_u, z_s_dot,
-                                                       phi_s_dot, z_u_dot, exact, cos_phi_s,
-                                                       sin_phi_s)
-        if kin_status != kin.OK:
-            status = STATUS_NOT_ASSEMBLED
-            break
-        m_u = p[off + S_M_U]
-        i_ux = p[off + S_I_UX]
-        # unsprung mass at C (lateral from the linkage, vertical = z_u) and spindle rotation:
-        # m_u a a^T + i_ux b b^T on (z_s, phi_s, z_u) with a = dC_y/dw, b = dphi/dw; this
-        # wheel's row of M (k = 2 + side) starts at zero, the chassis block accumulates.
-        m00 += m_u * dCy_zs * dCy_zs
-        m10 += m_u * dCy_ph * dCy_zs
-        m11 += m_u * dCy_ph * dCy_ph
-        mk0 = m_u * dCy_zu * dCy_zs
-        mk1 = m_u * dCy_zu * dCy_ph
-        mkk = m_u * dCy_zu * dCy_zu
-        mkk += m_u
-        m00 += i_ux * dph_zs * dph_zs
-        m10 += i_ux * dph_ph * dph_zs
-        m11 += i_ux * dph_ph * dph_ph
-        mk0 += i_ux * dph_zu * dph_zs
-        mk1 += i_ux * dph_zu * dph_ph
-        mkk += i_ux * dph_zu * dph_zu
-        hk = 0.0
-        if exact:
-            h0 += m_u * dCy_zs * Cy_conv + i_ux * dph_zs * phi_conv
-            h1 += m_u * dCy_ph * Cy_conv + i_ux * dph_ph * phi_conv
-            hk += m_u * dCy_zu * Cy_conv + i_ux * dph_zu * phi_conv
-
-        # strut: spring and damper along the strut, dl = l_free - l (Eq. 5-6, 18)
-        dl = p[off + S_L_FREE] - length
-        dl_dot = -(dl_zs * z_s_dot + dl_ph * phi_s_dot + dl_zu * z_u_dot)
-        f_spring = p[off + S_K_S] * dl
-        n_table = int(p[off + S_DAMPER_N])
-        f_damper = damper_mod.damper_force(
-            dl_dot, p[off + S_DAMPER_V:off + S_DAMPER_V + n_table],
-            p[off + S_DAMPER_F:off + S_DAMPER_F + n_table], n_table)
-        f_strut = f_spring + f_damper
-        f0 += f_strut * dl_zs
-        f1 += f_strut * dl_ph
-        fk = f_strut * dl_zu
-
-        # tire: vertical force with lift-off, lateral spring while in contact (Appendix II)
-        z0, z0_dot = road_input(t, p, road, side)
-        d_t = p[off + S_DELTA_U] + z0 - z_u
-        f_t, contact = tire_vertical_force(d_t, z0_dot - z_u_dot, p[off + S_K_T], p[off + S_C_T])
-        f_lat = tire_lateral_force(s, p[off + S_K_TL], contact)
-        fk += f_t - m_u * g
-        f0 += f_lat * ds_zs
-        f1 += f_lat * ds_ph
-        fk += f_lat * ds_zu
-
-        # anti-roll bar: twist from the difference of the lever heights (Eq. 7-9)
-        sign = 1.0 if side == RIGHT else -1.0
-        arb_height += sign * hT
-        arb_zs += sign * dhT_zs
-        arb_ph += sign * dhT_ph
-        if side == LEFT:
-            arb_zuL = -dhT_zu
-            F_tL = f_t
-            m20, m21, m22, f2, h2 = mk0, mk1, mkk, fk, hk
-        else:
-            arb_zuR = dhT_zu
-            F_tR = f_t
-            m30, m31, m33, f3, h3 = mk0, mk1, mkk, fk, hk
-        if fill:
-            row[COL_Z_UL + side] = z_u
-            row[COL_Z_UL_DOT + side] = z_u_dot
-            row[COL_CAMBER_L_DEG + side] = sign * phi * RAD2DEG
-            row[COL_Y_UL + side] = Cy - p[off + kin.GEO_C0Y]
-            row[COL_S_L + side] = s
-            row[COL_DL_L + side] = dl
-            row[COL_DL_DOT_L + side] = dl_dot
-            row[COL_F_SPRING_L + side] = f_spring
-            row[COL_F_DAMPER_L + side] = f_damper
-            row[COL_F_TL + side] = f_t
-            row[COL_CONTACT_L + side] = 1.0 if contact else 0.0
-            row[COL_Z_0L + side] = z0
-            row[COL_PHI_L + side] = phi
-            row[COL_F_YL + side] = f_lat
-            row[COL_D_TL + side] = d_t
-
-    l_t = p[P_L_T]
-    theta = (arb_height - p[P_THETA0]) / l_t
-    torque = p[P_K_TB] * theta / l_t
-    f0 -= torque * arb_zs
-    f1 -= torque * arb_ph
-    f2 -= torque * arb_zuL
-    f3 -= torque * arb_zuR
 
     if fill and status == STATUS_OK:
         row[COL_T] = t
@@ -573,15 +663,40 @@ def static_equilibrium(vehicle):
     unloaded at design), so they are solved together; this also balances an off-centre CG. The
     result is the same for both presets (their kinematics agree to first order at design).
     """
-    geos = side_geometries(vehicle)
-    g = vehicle.gravity
-    m_s = vehicle.sprung.mass
     rcy, rcz = vehicle.roll_centre
     _, _, _, Gz_p = kin.chassis_point(vehicle.sprung.cg[0], vehicle.sprung.cg[1], rcy, rcz, 0.0,
                                       0.0, True)
+    weight = vehicle.sprung.mass * vehicle.gravity
+    return axle_static_equilibrium(vehicle, weight, weight * Gz_p, vehicle.gravity, "corners")
+
+
+def axle_static_equilibrium(axle, sprung_load, sprung_roll_moment, gravity, where):
+    """Static equilibrium of one roll-plane axle carrying part of the sprung weight (MODEL.md 6).
+
+    Parameters
+    ----------
+    axle : Vehicle or Axle
+        Anything with ``corner(side)`` and ``roll_centre`` (the half-car, or one axle of the full
+        vehicle).
+    sprung_load : float
+        The sprung weight this axle carries [N] (all of it for the half-car; the lever-rule share
+        for an axle of the full vehicle, FULLCAR.md 3).
+    sprung_roll_moment : float
+        That load's generalized force on the roll coordinate, ``load * dG_z/dphi_s`` at design
+        [N m] (non-zero for a CG off the roll centre laterally).
+    gravity : float
+        ``g`` [m/s^2].
+    where : str
+        The corners' field prefix in error messages (``corners``, ``axles.front.corners``).
+
+    Returns
+    -------
+    StaticEquilibrium
+    """
+    geos = side_geometries(axle)
     a = np.zeros((4, 4))
-    b = np.array([m_s * g, m_s * g * Gz_p, vehicle.left.unsprung_mass * g,
-                  vehicle.right.unsprung_mass * g])
+    b = np.array([sprung_load, sprung_roll_moment, axle.corner("left").unsprung_mass * gravity,
+                  axle.corner("right").unsprung_mass * gravity])
     lengths = []
     ratios = []
     for side, geo in enumerate(geos):
@@ -597,13 +712,13 @@ def static_equilibrium(vehicle):
     preload_l, preload_r, load_l, load_r = np.linalg.solve(a, b)
     preloads = (float(preload_l), float(preload_r))
     loads = (float(load_l), float(load_r))
-    corners = (vehicle.left, vehicle.right)
+    corners = (axle.corner("left"), axle.corner("right"))
     for side, name in enumerate(("left", "right")):
         if not preloads[side] > 0:
-            raise ValueError(f"corners.{name}: the spring would have to pull ({preloads[side]:.1f} N)"
-                             " to hold the static design position")
+            raise ValueError(f"{where}.{name}: the spring would have to pull "
+                             f"({preloads[side]:.1f} N) to hold the static design position")
         if not loads[side] > 0:
-            raise ValueError(f"corners.{name}: the static tire load is not positive "
+            raise ValueError(f"{where}.{name}: the static tire load is not positive "
                              f"({loads[side]:.1f} N): the vehicle would tip over")
     return StaticEquilibrium(
         strut_length=tuple(lengths),
@@ -645,22 +760,47 @@ def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, speed=
     if preset not in PRESETS:
         raise ValueError(f"preset must be one of {PRESETS}, got {preset!r}")
     statics = statics or static_equilibrium(vehicle)
-    geos = side_geometries(vehicle)
     p = np.zeros(N_PARAMS)
     p[P_PRESET] = PRESETS.index(preset)
     p[P_M_S] = vehicle.sprung.mass
     p[P_I_X] = vehicle.sprung.roll_inertia
     p[P_G] = vehicle.gravity
-    p[P_K_TB] = vehicle.anti_roll_bar.stiffness
-    p[P_L_T] = vehicle.anti_roll_bar.lever_length
     p[P_G0Y], p[P_G0Z] = vehicle.sprung.cg
-    p[P_RC0Y], p[P_RC0Z] = vehicle.roll_centre
-    heights = [kin.side_kinematics(geo, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, True)[13] for geo in geos]
-    p[P_THETA0] = heights[RIGHT] - heights[LEFT]
     dampers = dampers or (vehicle.corner_damper("left"), vehicle.corner_damper("right"))
+    write_axle(p, P_AXLE, SIDE_OFFSET, vehicle, statics, dampers, tire_damping)
+    return set_inputs(p, road=road, lateral=lateral, speed=speed)
+
+
+def write_axle(p, axle_offset, side_offsets, axle, statics, dampers, tire_damping=True):
+    """Write one roll-plane axle into a parameter vector (in place).
+
+    Parameters
+    ----------
+    p : ndarray
+        The parameter vector.
+    axle_offset : int
+        Start of the axle block (``A_*`` entries).
+    side_offsets : tuple of int
+        Starts of the left and right side blocks (``S_*`` entries).
+    axle : Vehicle or Axle
+        The half-car or one axle of the full vehicle (``corner(side)``, ``roll_centre``,
+        ``anti_roll_bar``).
+    statics : StaticEquilibrium
+        This axle's static equilibrium (free lengths, tire deflections).
+    dampers : tuple of Damper
+        ``(left, right)`` strut dampers.
+    tire_damping : bool
+        Include the tire vertical damping ``C_t``.
+    """
+    geos = side_geometries(axle)
+    p[axle_offset + A_K_TB] = axle.anti_roll_bar.stiffness
+    p[axle_offset + A_L_T] = axle.anti_roll_bar.lever_length
+    p[axle_offset + A_RC0Y], p[axle_offset + A_RC0Z] = axle.roll_centre
+    heights = [kin.side_kinematics(geo, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, True)[13] for geo in geos]
+    p[axle_offset + A_THETA0] = heights[RIGHT] - heights[LEFT]
     for side, name in enumerate(("left", "right")):
-        corner = vehicle.corner(name)
-        off = SIDE_OFFSET[side]
+        corner = axle.corner(name)
+        off = side_offsets[side]
         p[off + S_GEO:off + S_GEO + kin.N_GEO] = geos[side]
         p[off + S_M_U] = corner.unsprung_mass
         p[off + S_I_UX] = corner.unsprung_roll_inertia
@@ -670,12 +810,16 @@ def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, speed=
         p[off + S_K_TL] = corner.tire.lateral_stiffness
         p[off + S_L_FREE] = statics.spring_free_length[side]
         p[off + S_DELTA_U] = statics.tire_deflection[side]
-        set_damper(p, side, dampers[side])
-    return set_inputs(p, road=road, lateral=lateral, speed=speed)
+        write_damper(p, off, dampers[side])
 
 
-def set_inputs(p, *, road=None, lateral=None, speed=0.0):
-    """Write a run's road input, lateral input and speed [m/s] into ``p`` (in place; returns it)."""
+def set_inputs(p, *, road=None, lateral=None, longitudinal=None, speed=0.0):
+    """Write a run's road input, lateral input and speed [m/s] into ``p`` (in place; returns it).
+
+    ``longitudinal`` must be None: a roll-plane half-car has no pitch, so braking or acceleration
+    (``a_x``) needs the full vehicle (FULLCAR.md 5).
+    """
+    _reject_longitudinal(longitudinal)
     p[P_SPEED] = speed
     set_road(p, road)
     set_lateral(p, lateral)
@@ -684,8 +828,12 @@ def set_inputs(p, *, road=None, lateral=None, speed=0.0):
 
 def set_damper(p, side, damper):
     """Write a :class:`~rollplane.damper.Damper` into side ``side`` (0 left, 1 right) of ``p``."""
+    write_damper(p, SIDE_OFFSET[side], damper)
+
+
+def write_damper(p, off, damper):
+    """Write a :class:`~rollplane.damper.Damper` into the side block that starts at ``p[off]``."""
     v, f = damper.table()
-    off = SIDE_OFFSET[side]
     p[off + S_DAMPER_N] = v.size
     p[off + S_DAMPER_V:off + S_DAMPER_V + damper_mod.MAX_TABLE_POINTS] = 0.0
     p[off + S_DAMPER_F:off + S_DAMPER_F + damper_mod.MAX_TABLE_POINTS] = 0.0
@@ -702,6 +850,13 @@ def set_road(p, road):
         p[off + S_ROAD_LENGTH] = 1.0
         p[off + S_ROAD_T0] = 0.0
         if isinstance(road, RoundedPulse):
+            if road.wheel not in WHEELS:
+                raise ValueError(f"wheel {road.wheel!r} is not a wheel of a roll-plane half-car "
+                                 f"(one of {', '.join(WHEELS)}); FL/FR/RL/RR, front, rear and "
+                                 "all need a full vehicle (model = \"full\")")
+            if not road.wheelbase_delay:
+                raise ValueError("wheelbase_delay applies only to a full vehicle (a half-car "
+                                 "has one axle)")
             if road.wheel in (name, "both"):
                 p[off + S_ROAD_KIND] = ROAD_PULSE
                 p[off + S_ROAD_AMP] = road.amplitude
@@ -752,8 +907,15 @@ def without_damping(p):
     return q
 
 
-def input_tables(road=None, lateral=None):
+def _reject_longitudinal(longitudinal):
+    if longitudinal is not None:
+        raise ValueError("a_x (longitudinal acceleration, input 'braking') applies only to a full "
+                         "vehicle (model = \"full\"); this vehicle is a roll-plane half-car")
+
+
+def input_tables(road=None, lateral=None, longitudinal=None):
     """The road (5 x n) and lateral (2 x n) tables for the compiled model (dummies if unused)."""
+    _reject_longitudinal(longitudinal)
     road_table = road.table() if isinstance(road, RoadProfile) else np.zeros((5, 2))
     if not isinstance(road, RoadProfile):
         road_table[0, 1] = 1.0
@@ -828,3 +990,28 @@ def derived_data(vehicle):
                            "equivalent_linear_N_s_m": d.equivalent_linear()}
                     for name, d in vehicle.dampers.items()},
     }
+
+
+# --- the model as the solver sees it ------------------------------------------------------------
+
+KERNEL = integrator.build("halfcar", evaluate, N_STATE, N_OUTPUTS)
+
+
+def initial_state(state=None):
+    """The run's initial state ``[q, q_dot]`` (default: the static equilibrium, zeros)."""
+    x0 = np.zeros(N_STATE) if state is None else np.asarray(state, dtype=float)
+    if x0.shape != (N_STATE,) or not np.all(np.isfinite(x0)):
+        raise ValueError(f"initial_state must be {N_STATE} finite values "
+                         f"[{', '.join(STATE_NAMES)}, and their rates]")
+    return x0
+
+
+def apply_damper(vehicle, make):
+    """The vehicle with the damper ``make(C_crit)`` on both struts (``make`` builds a
+    :class:`~rollplane.damper.Damper` from the critical damping [N s/m] of the axle)."""
+    return vehicle.with_damper(make(vehicle.critical_damping))
+
+
+def damper_names(vehicle):
+    """The run metadata's description of the dampers: the struts' damper name."""
+    return vehicle.damper

@@ -16,9 +16,12 @@ import numpy as np
 
 from .model import OUTPUT_COLUMNS
 
-UNITS = {name: unit for name, unit, _ in OUTPUT_COLUMNS}
-DESCRIPTIONS = {name: text for name, _, text in OUTPUT_COLUMNS}
-COLUMNS = tuple(name for name, _, _ in OUTPUT_COLUMNS)
+from .fullcar import OUTPUT_COLUMNS as FULL_OUTPUT_COLUMNS  # noqa: E402
+
+COLUMNS = tuple(name for name, _, _ in OUTPUT_COLUMNS)   # the half-car's, the default model
+# units and descriptions of every model's columns (a name means the same thing in each)
+UNITS = {name: unit for name, unit, _ in FULL_OUTPUT_COLUMNS + OUTPUT_COLUMNS}
+DESCRIPTIONS = {name: text for name, _, text in FULL_OUTPUT_COLUMNS + OUTPUT_COLUMNS}
 
 
 class SimulationError(RuntimeError):
@@ -41,6 +44,9 @@ class SimulationResult:
         The run's settings (vehicle, preset, input, damper, speed, tolerances, ...).
     stats : dict
         Integrator statistics (right-hand-side evaluations, steps).
+    output_columns : tuple
+        ``(name, unit, description)`` of each column: the model's ``OUTPUT_COLUMNS`` (default:
+        the half-car's, :data:`COLUMNS`).
     """
 
     series: np.ndarray
@@ -48,6 +54,7 @@ class SimulationResult:
     message: str
     metadata: dict = field(default_factory=dict)
     stats: dict = field(default_factory=dict)
+    output_columns: tuple = field(default=OUTPUT_COLUMNS, repr=False)
 
     @property
     def ok(self):
@@ -57,12 +64,17 @@ class SimulationResult:
     @property
     def columns(self):
         """Signal names, in column order."""
-        return COLUMNS
+        return tuple(name for name, _, _ in self.output_columns)
 
     @property
     def units(self):
         """Signal name -> unit."""
-        return dict(UNITS)
+        return {name: unit for name, unit, _ in self.output_columns}
+
+    @property
+    def descriptions(self):
+        """Signal name -> description."""
+        return {name: text for name, _, text in self.output_columns}
 
     @property
     def time(self):
@@ -70,10 +82,11 @@ class SimulationResult:
         return self["t"]
 
     def __getitem__(self, name):
+        columns = self.columns
         try:
-            return self.series[:, COLUMNS.index(name)]
+            return self.series[:, columns.index(name)]
         except ValueError:
-            raise KeyError(f"no signal {name!r}; signals: {', '.join(COLUMNS)}") from None
+            raise KeyError(f"no signal {name!r}; signals: {', '.join(columns)}") from None
 
     def raise_for_status(self):
         """Raise :class:`SimulationError` if the run failed; return the result otherwise."""
@@ -83,7 +96,7 @@ class SimulationResult:
 
     def peaks(self):
         """Signed peak (the sample of largest magnitude) of every signal (MODEL.md 8)."""
-        return {name: signed_peak(self.series[:, i]) for i, name in enumerate(COLUMNS)}
+        return {name: signed_peak(self.series[:, i]) for i, name in enumerate(self.columns)}
 
     def tail_mean(self, name, window=0.5):
         """Mean of a signal over the last ``window`` seconds (e.g. jacking of ``z_s``)."""
@@ -95,8 +108,8 @@ class SimulationResult:
         """A DataFrame with one column per signal (units in ``df.attrs['units']``)."""
         import pandas as pd
 
-        frame = pd.DataFrame(self.series, columns=list(COLUMNS))
-        frame.attrs["units"] = dict(UNITS)
+        frame = pd.DataFrame(self.series, columns=list(self.columns))
+        frame.attrs["units"] = self.units
         frame.attrs["status"] = self.status
         frame.attrs["message"] = self.message
         frame.attrs["metadata"] = dict(self.metadata)

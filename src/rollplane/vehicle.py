@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
+from typing import ClassVar
 
 from . import damper as damper_mod
 from . import kinematics
@@ -226,6 +227,8 @@ class Vehicle:
     dampers : mapping of str to :class:`rollplane.damper.Damper`
     source : str                 where the data came from (file path or "default")
     """
+
+    model: ClassVar[str] = "half"   # the model that runs it (rollplane.models)
 
     name: str
     gravity: float

@@ -63,8 +63,27 @@ def main(argv=None):
 
 
 def add_vehicle_option(parser):
+    """``--vehicle FILE`` and ``--model half|full`` (read them with :func:`vehicle_from_args`)."""
     parser.add_argument("--vehicle", metavar="FILE", default=None,
                         help="vehicle TOML file (default: the built-in vehicle; see 'rollplane init')")
+    parser.add_argument("--model", choices=("half", "full"), default=None,
+                        help="without --vehicle: the built-in half-car (default) or full vehicle; "
+                             "with it: the model the file must be (its own 'model' key decides)")
+
+
+def vehicle_from_args(args):
+    """The vehicle of a command: ``--vehicle FILE``, or the built-in one of ``--model``."""
+    from ..vehicle import load_vehicle
+
+    model = getattr(args, "model", None)
+    if args.vehicle is None:
+        return load_vehicle(model=model or "half")
+    vehicle = load_vehicle(args.vehicle)
+    if model is not None and vehicle.model != model:
+        raise CommandError(f"--model {model}: the vehicle file {args.vehicle} is a "
+                           f"{'full vehicle' if vehicle.model == 'full' else 'half-car'} "
+                           f"(model = \"{vehicle.model}\")")
+    return vehicle
 
 
 def add_preset_option(parser, choices=("exact", "paper"), default="exact"):

@@ -3,7 +3,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import CommandError, add_damper_options, add_preset_option, add_vehicle_option
+from ..inputs import WHEELS
+from . import (CommandError, add_damper_options, add_preset_option, add_vehicle_option,
+               vehicle_from_args)
 
 
 def add_parser(subparsers):
@@ -13,20 +15,30 @@ def add_parser(subparsers):
                     "DIR/peaks.json (signed peak of every column) and DIR/timeseries.png.")
     add_vehicle_option(parser)
     add_preset_option(parser)
-    parser.add_argument("--input", required=True, choices=("bump", "pothole", "lateral"),
-                        help="road pulse (Eq. 19) or rounded-step lateral acceleration (Eq. 20)")
+    parser.add_argument("--input", required=True, choices=("bump", "pothole", "lateral", "braking"),
+                        help="road pulse (Eq. 19), rounded-step lateral acceleration (Eq. 20) or, "
+                             "for a full vehicle, a rounded step of longitudinal acceleration")
     parser.add_argument("--speed", type=float, default=3.0, metavar="V",
                         help="forward speed [m/s] (default 3)")
     parser.add_argument("--amplitude", type=float, default=None, metavar="Z0",
                         help="pulse height/depth z_0max [m] (default 0.05)")
     parser.add_argument("--x-d", type=float, default=None, metavar="XD",
                         help="pulse length x_d [m] (default 0.4)")
-    parser.add_argument("--wheel", choices=("right", "left", "both"), default=None,
-                        help="wheel(s) meeting the pulse (default right)")
+    parser.add_argument("--wheel", choices=WHEELS, default=None, metavar="WHEEL",
+                        help="wheel(s) meeting the pulse (default right): half-car right, left, "
+                             "both; full vehicle FL, FR, RL, RR, left, right, front, rear, all")
+    parser.add_argument("--no-wheelbase-delay", dest="wheelbase_delay", action="store_false",
+                        default=None,
+                        help="full vehicle: only the named wheels meet the pulse, all at t = 0 "
+                             "(default: a rear wheel meets a front wheel's pulse L/V later)")
     parser.add_argument("--a-max", type=float, default=None, metavar="A",
                         help="lateral acceleration A_max [m/s^2] (default 6)")
+    parser.add_argument("--a-x", type=float, default=None, metavar="AX",
+                        help="full vehicle, --input braking: longitudinal acceleration A_x "
+                             "[m/s^2] (default -6: braking; positive accelerates)")
     parser.add_argument("--sigma", type=float, default=None, metavar="S",
-                        help="rise-rate parameter of the lateral step [1/s] (default 10)")
+                        help="rise-rate parameter of the lateral or longitudinal step [1/s] "
+                             "(default 10)")
     add_damper_options(parser)
     parser.add_argument("--duration", type=float, default=None, metavar="T",
                         help="simulated time [s] (default 3 for road inputs, 4 for lateral)")
@@ -38,17 +50,30 @@ def add_parser(subparsers):
 
 
 def run(args):
-    from .. import plots
+    from .. import models, plots
     from ..results import write_json
     from ..solve import DEFAULT_RTOL, simulate
-    from ..vehicle import load_vehicle
 
-    vehicle = load_vehicle(args.vehicle)
+    vehicle = vehicle_from_args(args)
+    mod = models.model_of(vehicle)
+    kind = "a full vehicle" if vehicle.model == "full" else "a roll-plane half-car"
+    if args.wheel is not None and args.wheel not in mod.WHEELS:
+        raise CommandError(f"--wheel {args.wheel}: not a wheel of {kind} (one of "
+                           f"{', '.join(mod.WHEELS)})")
+    if vehicle.model != "full":
+        for option, value in (("--a-x", args.a_x), ("--no-wheelbase-delay", args.wheelbase_delay)):
+            if value is not None:
+                raise CommandError(f"{option}: applies only to a full vehicle (--model full or a "
+                                   "vehicle file with model = \"full\"); this is a half-car")
+        if args.input == "braking":
+            raise CommandError("--input braking: applies only to a full vehicle (--model full or "
+                               "a vehicle file with model = \"full\"); this is a half-car")
     duration = args.duration if args.duration is not None else (
-        4.0 if args.input == "lateral" else 3.0)
+        4.0 if args.input in ("lateral", "braking") else 3.0)
     result = simulate(vehicle, preset=args.preset, input=args.input, speed=args.speed,
                       amplitude=args.amplitude, wheel=args.wheel, x_d=args.x_d, a_max=args.a_max,
-                      sigma=args.sigma, damper=args.damper, zeta_c=args.zeta_c, rho=args.rho,
+                      sigma=args.sigma, a_x=args.a_x, wheelbase_delay=args.wheelbase_delay,
+                      damper=args.damper, zeta_c=args.zeta_c, rho=args.rho,
                       duration=duration, output_rate=args.output_rate,
                       rtol=args.rtol if args.rtol is not None else DEFAULT_RTOL)
     if not result.ok:
@@ -58,6 +83,9 @@ def run(args):
     write_json(out / "peaks.json", result.peaks())
     plots.save_figure(plots.timeseries_figure(result), out / "timeseries")
     peaks = result.peaks()
+    pitch = f", pitch {peaks['pitch_deg']:+.3f} deg" if "pitch_deg" in peaks else ""
+    load_transfer = (f"NLT {peaks['nlt']:.3f}" if "nlt" in peaks else
+                     f"NLT front {peaks['nlt_front']:.3f} rear {peaks['nlt_rear']:.3f}")
     print(f"{args.input} at {args.speed:g} m/s, {result.metadata['damper']}, {args.preset} preset: "
-          f"peak z_s_ddot {peaks['z_s_ddot']:+.3f} m/s^2, roll {peaks['roll_deg']:+.3f} deg, "
-          f"NLT {peaks['nlt']:.3f}  -> {out}")
+          f"peak z_s_ddot {peaks['z_s_ddot']:+.3f} m/s^2, roll {peaks['roll_deg']:+.3f} deg"
+          f"{pitch}, {load_transfer}  -> {out}")

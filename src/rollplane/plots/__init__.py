@@ -54,16 +54,35 @@ MAIN_SIGNALS = (("z_s_ddot", "sprung vertical acceleration"), ("roll_deg", "roll
                 ("camber_L_deg", "camber left"), ("camber_R_deg", "camber right"),
                 ("F_tL", "tire force left"), ("F_tR", "tire force right"),
                 ("dl_L", "strut deflection left"), ("dl_R", "strut deflection right"))
+# the full vehicle's (FULLCAR.md 6): body motions, then one panel per quantity with all corners
+FULL_BODY_SIGNALS = (("z_s_ddot", "sprung vertical acceleration"), ("pitch_deg", "pitch angle"),
+                     ("roll_deg", "roll angle"))
+FULL_CORNER_SIGNALS = (("camber_{c}_deg", "camber"), ("F_t{c}", "tire force"),
+                       ("dl_{c}", "strut deflection"))
+CORNER_NAMES = ("FL", "FR", "RL", "RR")
 
 
 def timeseries_figure(result, title=None):
-    """The main signals of one run against time."""
-    fig, axes = plt.subplots(4, 2, figsize=(11, 10), sharex=True, constrained_layout=True)
+    """The main signals of one run against time (a full vehicle's: body, then every corner)."""
     t = result.time
-    for ax, (name, text) in zip(axes.flat, MAIN_SIGNALS):
-        ax.plot(t, result[name], lw=1.2)
-        ax.set_ylabel(axis_label(name, text))
-        ax.grid(True, alpha=0.3)
+    if "pitch_deg" in result.columns:
+        fig, axes = plt.subplots(3, 2, figsize=(11, 9), sharex=True, constrained_layout=True)
+        panels = [((name,), text, name) for name, text in FULL_BODY_SIGNALS] + [
+            (tuple(name.format(c=c) for c in CORNER_NAMES), text, name.format(c="FL"))
+            for name, text in FULL_CORNER_SIGNALS]
+        for ax, (names, text, unit_of) in zip(axes.flat, panels):
+            for name in names:
+                ax.plot(t, result[name], lw=1.2, label=name if len(names) > 1 else None)
+            ax.set_ylabel(axis_label(unit_of, text))
+            if len(names) > 1:
+                ax.legend(fontsize=8, ncol=2)
+            ax.grid(True, alpha=0.3)
+    else:
+        fig, axes = plt.subplots(4, 2, figsize=(11, 10), sharex=True, constrained_layout=True)
+        for ax, (name, text) in zip(axes.flat, MAIN_SIGNALS):
+            ax.plot(t, result[name], lw=1.2)
+            ax.set_ylabel(axis_label(name, text))
+            ax.grid(True, alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     meta = result.metadata

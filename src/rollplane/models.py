@@ -1,0 +1,35 @@
+"""The vehicle models rollplane can run, by the ``model`` a vehicle file names.
+
+Each entry is a module that plugs into the solver (:mod:`rollplane.solve`): it defines ``NAME``,
+``STATE_NAMES``, ``N_STATE``, ``OUTPUT_COLUMNS``, ``N_OUTPUTS``, ``PRESETS``, ``WHEELS``, its compiled
+``evaluate`` and ``KERNEL`` (:func:`rollplane.integrator.build`), and the Python layer
+``static_equilibrium``, ``parameter_vector``, ``set_inputs``, ``input_tables``,
+``set_steady_inputs``, ``without_damping``, ``initial_state``, ``apply_damper``, ``damper_names``,
+``derived_data``. A new model (a pitch-plane car, a quarter car) is a new module and a new line
+here; the solver does not change.
+"""
+from __future__ import annotations
+
+import importlib
+
+MODEL_MODULES = {
+    "half": "rollplane.model",      # MODEL.md: the roll-plane half-car of the paper
+    "full": "rollplane.fullcar",    # FULLCAR.md: the full vehicle (heave, pitch, roll)
+}
+
+
+def module(name):
+    """The model module of a model name (``"half"``, ``"full"``)."""
+    try:
+        return importlib.import_module(MODEL_MODULES[name])
+    except KeyError:
+        raise ValueError(f"model must be one of {', '.join(MODEL_MODULES)}, got {name!r}") from None
+
+
+def model_of(vehicle):
+    """The model module that runs ``vehicle`` (by its ``model``)."""
+    name = getattr(vehicle, "model", None)
+    if name is None:
+        raise TypeError(f"vehicle must be a Vehicle or FullVehicle (see load_vehicle), "
+                        f"got {type(vehicle).__name__}")
+    return module(name)
