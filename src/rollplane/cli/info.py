@@ -19,9 +19,23 @@ def add_parser(subparsers):
     parser = subparsers.add_parser(
         "init", help="write the default vehicle as a commented TOML file to edit",
         description="Write the built-in default vehicle as a commented TOML file (units in the "
-                    "comments) for a user to edit and load with --vehicle FILE.")
+                    "comments) for a user to edit and load with --vehicle FILE. With --model full, "
+                    "the default full vehicle (FULLCAR.md 4), or with --from-half a full vehicle "
+                    "built from two copies of a half-car file's axle (sprung mass and roll "
+                    "inertia doubled).")
     parser.add_argument("file", metavar="FILE", help="file to write (refuses to overwrite)")
     parser.add_argument("--force", action="store_true", help="overwrite an existing file")
+    parser.add_argument("--model", default=None, metavar="{half,full}",
+                        help="which vehicle: the roll-plane half-car (default) or the full vehicle")
+    full = parser.add_argument_group("full vehicle from a half-car (with --model full)")
+    full.add_argument("--from-half", metavar="HALF.toml", default=None,
+                      help="half-car vehicle file whose axle becomes both axles")
+    full.add_argument("--wheelbase", metavar="L", default=None,
+                      help="wheelbase [m] (a number, or with a unit: '2700 mm')")
+    full.add_argument("--a", metavar="A", default=None,
+                      help="CG to front axle [m], 0 < A < wheelbase")
+    full.add_argument("--pitch-inertia", metavar="I_Y", default=None,
+                      help="pitch inertia about the CG [kg m^2]")
     parser.set_defaults(handler=run_init)
 
 
@@ -51,13 +65,76 @@ def run_info(args):
     print(f"  damper: {data['damper']}  (available: {', '.join(data['dampers'])})")
 
 
+_FROM_HALF_OPTIONS = (("--wheelbase", "wheelbase", "length"), ("--a", "a", "length"),
+                      ("--pitch-inertia", "pitch_inertia", "inertia"))
+
+
 def run_init(args):
     from ..results import write_atomic
-    from ..vehicle import default_vehicle_text
 
+    model = args.model or "half"
+    if model not in ("half", "full"):
+        raise CommandError(f"--model: unknown model {args.model!r} (half or full)")
+    given = [option for option, dest in (("--from-half", "from_half"), ("--wheelbase", "wheelbase"),
+                                         ("--a", "a"), ("--pitch-inertia", "pitch_inertia"))
+             if getattr(args, dest) is not None]
+    if given and model != "full":
+        raise CommandError(f"{given[0]}: needs --model full")
     path = Path(args.file)
     if path.exists() and not args.force:
         raise CommandError(f"{path} exists (use --force to overwrite)")
-    text = default_vehicle_text()
+    if model == "half":
+        from ..vehicle import default_vehicle_text
+        text = default_vehicle_text()
+    elif args.from_half is None:
+        if given:
+            raise CommandError(f"{given[0]}: needs --from-half HALF.toml")
+        from ..vehicle import default_full_vehicle_text
+        text = default_full_vehicle_text()
+    else:
+        text = _full_from_half_text(args)
     write_atomic(path, lambda handle: handle.write(text))
     print(f"wrote {path}: edit it and pass --vehicle {path}")
+
+
+def _full_from_half_text(args):
+    """The vehicle file of ``full_from_half`` for the --from-half options, checked to load back
+    to the same vehicle before anything is written."""
+    import tomllib
+
+    from ..vehicle import (VehicleError, _quantity, full_from_half, full_vehicle_from_dict,
+                           full_vehicle_to_toml, load_vehicle)
+
+    values = {}
+    for option, dest, dimension in _FROM_HALF_OPTIONS:
+        if getattr(args, dest) is None:
+            raise CommandError(f"{option}: required with --from-half")
+        text = getattr(args, dest)
+        try:
+            number = float(text)   # a plain number is SI, as in a vehicle file
+        except ValueError:
+            number = text
+        try:
+            value = _quantity(number, dimension, option)
+        except VehicleError as exc:
+            raise CommandError(str(exc)) from None
+        if not value > 0:
+            raise CommandError(f"{option}: must be > 0, got {getattr(args, dest)}")
+        values[dest] = value
+    if not values["a"] < values["wheelbase"]:
+        raise CommandError(f"--a: the CG must lie between the axles (0 < a < wheelbase = "
+                           f"{values['wheelbase']:g} m), got {values['a']:g} m")
+    try:
+        half = load_vehicle(args.from_half, model="half")
+    except VehicleError as exc:
+        raise CommandError(f"--from-half: {exc}") from None
+    vehicle = full_from_half(half, **values)
+    text = full_vehicle_to_toml(vehicle, header=(
+        f"rollplane full vehicle file, built by `rollplane init --model full --from-half`\n"
+        f"from two copies of the axle of {args.from_half} (sprung mass and roll inertia doubled;\n"
+        f"wheelbase {values['wheelbase']:g} m, a = {values['a']:g} m, pitch inertia "
+        f"{values['pitch_inertia']:g} kg m^2). Values in SI units; see docs/vehicle_file.md."))
+    if full_vehicle_from_dict(tomllib.loads(text), vehicle.source) != vehicle:
+        raise CommandError("internal error: the full vehicle file does not read back to the "
+                           "vehicle built (nothing written)")
+    return text

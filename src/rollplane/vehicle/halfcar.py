@@ -15,91 +15,19 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-import re
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
+from typing import ClassVar
 
-from . import damper as damper_mod
-from . import kinematics
+from .. import damper as damper_mod
+from .. import kinematics
+from .units import VehicleError, _keys, _point, _positive, _quantity
 
 DEFAULT_VEHICLE_RESOURCE = "default_vehicle.toml"
 ASSEMBLY_CHECK_TRAVEL = 0.05   # the linkage must assemble over +/- this wheel travel [m]
-
-
-class VehicleError(ValueError):
-    """A vehicle definition is invalid; the message names the field."""
-
-
-# --- units ---------------------------------------------------------------------------------
-# dimension -> {normalised unit text: factor to SI}
-_UNITS = {
-    "mass": {"kg": 1.0, "g": 1e-3, "t": 1e3, "lb": 0.45359237},
-    "inertia": {"kgm^2": 1.0, "kgm2": 1.0, "gmm^2": 1e-9, "lbft^2": 0.0421401101},
-    "length": {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "in": 0.0254},
-    "stiffness": {"n/m": 1.0, "kn/m": 1e3, "n/mm": 1e3, "lbf/in": 175.126835},
-    "damping": {"ns/m": 1.0, "kns/m": 1e3, "ns/mm": 1e3, "lbfs/in": 175.126835},
-    "torsional_stiffness": {"nm/rad": 1.0, "knm/rad": 1e3, "nm/deg": 180.0 / math.pi},
-    "acceleration": {"m/s^2": 1.0, "m/s2": 1.0},
-    "velocity": {"m/s": 1.0, "mm/s": 1e-3},
-    "force": {"n": 1.0, "kn": 1e3},
-    "dimensionless": {"": 1.0, "-": 1.0},
-}
-_UNIT_LABEL = {"mass": "kg", "inertia": "kg m^2", "length": "m", "stiffness": "N/m",
-               "damping": "N s/m", "torsional_stiffness": "N m/rad", "acceleration": "m/s^2",
-               "velocity": "m/s", "force": "N", "dimensionless": "-"}
-_NUMBER_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
-
-
-def _quantity(value, dimension, where):
-    """A float in SI from a number (already SI) or a ``"number unit"`` string."""
-    if isinstance(value, bool):
-        raise VehicleError(f"{where}: expected a number in {_UNIT_LABEL[dimension]}, got {value!r}")
-    if isinstance(value, (int, float)):
-        number = float(value)
-    elif isinstance(value, str):
-        match = _NUMBER_UNIT.match(value)
-        if not match:
-            raise VehicleError(f"{where}: cannot read {value!r} as a number with a unit")
-        unit = re.sub(r"[\s*·.]", "", match.group(2)).lower()
-        factors = _UNITS[dimension]
-        if unit not in factors:
-            raise VehicleError(
-                f"{where}: unit {match.group(2)!r} is not a {dimension.replace('_', ' ')} unit "
-                f"(expected e.g. {_UNIT_LABEL[dimension]!r})")
-        number = float(match.group(1)) * factors[unit]
-    else:
-        raise VehicleError(f"{where}: expected a number in {_UNIT_LABEL[dimension]}, got {value!r}")
-    if not math.isfinite(number):
-        raise VehicleError(f"{where}: must be finite, got {value!r}")
-    return number
-
-
-def _positive(value, dimension, where):
-    number = _quantity(value, dimension, where)
-    if not number > 0:
-        raise VehicleError(f"{where}: must be > 0, got {value!r}")
-    return number
-
-
-def _point(value, where):
-    if not (isinstance(value, (list, tuple)) and len(value) == 2):
-        raise VehicleError(f"{where}: expected a point [y, z] in m, got {value!r}")
-    return (_quantity(value[0], "length", f"{where}[y]"), _quantity(value[1], "length", f"{where}[z]"))
-
-
-def _keys(table, required, optional, where):
-    if not isinstance(table, dict):
-        raise VehicleError(f"{where}: expected a table, got {table!r}")
-    unknown = sorted(set(table) - set(required) - set(optional))
-    if unknown:
-        raise VehicleError(f"{where}: unknown key(s) {', '.join(unknown)} "
-                           f"(allowed: {', '.join(sorted(set(required) | set(optional)))})")
-    missing = [key for key in required if key not in table]
-    if missing:
-        raise VehicleError(f"{where}: missing key(s) {', '.join(missing)}")
 
 
 # --- data classes --------------------------------------------------------------------------
@@ -210,40 +138,11 @@ class AntiRollBar:
     lever_length: float
 
 
-@dataclass(frozen=True)
-class Vehicle:
-    """A roll-plane vehicle definition (see the module docstring).
+class _RunningGear:
+    """Methods shared by a half-car :class:`Vehicle` and a full vehicle's axle: two corners, a
+    strut damper choice among named dampers (fields ``left``, ``right``, ``damper``, ``dampers``)."""
 
-    Attributes
-    ----------
-    name : str
-    gravity : float              ``g`` [m/s^2]
-    critical_damping : float     ``C_crit`` [N s/m], reference for damping ratios
-    damper : str                 name of the struts' damper in ``dampers``
-    sprung : Sprung
-    anti_roll_bar : AntiRollBar
-    left, right : Corner
-    dampers : mapping of str to :class:`rollplane.damper.Damper`
-    source : str                 where the data came from (file path or "default")
-    """
-
-    name: str
-    gravity: float
-    critical_damping: float
-    damper: str
-    sprung: Sprung
-    anti_roll_bar: AntiRollBar
-    left: Corner
-    right: Corner
-    dampers: MappingProxyType = field(compare=False)
-    source: str = "default"
-
-    @functools.cached_property
-    def roll_centre(self):
-        """Roll centre ``Rc0`` at design [m]: the override, or the kinematic roll centre."""
-        if self.sprung.roll_centre is not None:
-            return self.sprung.roll_centre
-        return kinematic_roll_centre(self)
+    _field_prefix = ""   # prepended to field names in error messages
 
     @property
     def half_track(self):
@@ -266,7 +165,7 @@ class Vehicle:
         """A copy whose struts (both) use ``damper`` (a name in ``dampers`` or a Damper)."""
         if isinstance(damper, str):
             if damper not in self.dampers:
-                raise VehicleError(f"damper: unknown damper {damper!r} "
+                raise VehicleError(f"{self._field_prefix}damper: unknown damper {damper!r} "
                                    f"(this vehicle has: {', '.join(self.dampers)})")
             name, dampers = damper, self.dampers
         elif isinstance(damper, damper_mod.Damper):
@@ -278,6 +177,44 @@ class Vehicle:
             self, damper=name, dampers=dampers,
             left=dataclasses.replace(self.left, damper=None),
             right=dataclasses.replace(self.right, damper=None))
+
+
+@dataclass(frozen=True)
+class Vehicle(_RunningGear):
+    """A roll-plane vehicle definition (see the module docstring).
+
+    Attributes
+    ----------
+    name : str
+    gravity : float              ``g`` [m/s^2]
+    critical_damping : float     ``C_crit`` [N s/m], reference for damping ratios
+    damper : str                 name of the struts' damper in ``dampers``
+    sprung : Sprung
+    anti_roll_bar : AntiRollBar
+    left, right : Corner
+    dampers : mapping of str to :class:`rollplane.damper.Damper`
+    source : str                 where the data came from (file path or "default")
+    model : str                  class constant ``"half"`` (a full vehicle says ``"full"``)
+    """
+
+    model: ClassVar[str] = "half"
+    name: str
+    gravity: float
+    critical_damping: float
+    damper: str
+    sprung: Sprung
+    anti_roll_bar: AntiRollBar
+    left: Corner
+    right: Corner
+    dampers: MappingProxyType = field(compare=False)
+    source: str = "default"
+
+    @functools.cached_property
+    def roll_centre(self):
+        """Roll centre ``Rc0`` at design [m]: the override, or the kinematic roll centre."""
+        if self.sprung.roll_centre is not None:
+            return self.sprung.roll_centre
+        return kinematic_roll_centre(self)
 
     def replace(self, **changes):
         """A validated copy with top-level fields replaced (``dataclasses.replace`` + checks)."""
@@ -315,33 +252,6 @@ def default_vehicle_text():
     return resources.files("rollplane.data").joinpath(DEFAULT_VEHICLE_RESOURCE).read_text("utf-8")
 
 
-def load_vehicle(path=None):
-    """Load and validate a vehicle TOML file; without ``path``, the built-in default vehicle.
-
-    Parameters
-    ----------
-    path : str or Path, optional
-        A vehicle file (see ``rollplane init`` for a commented template).
-
-    Returns
-    -------
-    Vehicle
-
-    Raises
-    ------
-    VehicleError
-        For unreadable files and every invalid field, with the field's name in the message.
-    """
-    if path is None:
-        return _default_vehicle()
-    source = str(path)
-    data = read_toml(path, "vehicle file", VehicleError)
-    try:
-        return vehicle_from_dict(data, source)
-    except VehicleError as exc:
-        raise VehicleError(f"vehicle file {source}: {exc}") from None
-
-
 def read_toml(path, kind, error):
     """Parse a TOML file; an unreadable or invalid file raises ``error`` naming ``kind`` and path."""
     try:
@@ -361,8 +271,14 @@ def _default_vehicle():
 
 
 def vehicle_from_dict(data, source="dict"):
-    """Build and validate a :class:`Vehicle` from the parsed TOML structure."""
-    _keys(data, _TOP, (), "top level")
+    """Build and validate a half-car :class:`Vehicle` from the parsed TOML structure.
+
+    The top level may say ``model = "half"`` (the default); a full-vehicle structure
+    (``model = "full"``) is read by :func:`rollplane.vehicle.full_vehicle_from_dict`.
+    """
+    _keys(data, _TOP, ("model",), "top level")
+    if "model" in data and data["model"] != "half":
+        raise VehicleError(f"model: expected \"half\" for a half-car vehicle, got {data['model']!r}")
     if not isinstance(data["name"], str):
         raise VehicleError("name: expected a string")
     sprung_t = data["sprung"]
@@ -373,33 +289,46 @@ def vehicle_from_dict(data, source="dict"):
         cg=_point(sprung_t["cg"], "sprung.cg"),
         roll_centre=(_point(sprung_t["roll_centre"], "sprung.roll_centre")
                      if "roll_centre" in sprung_t else None))
-    arb_t = data["anti_roll_bar"]
-    _keys(arb_t, ("stiffness", "lever_length"), (), "anti_roll_bar")
-    arb_stiffness = _quantity(arb_t["stiffness"], "torsional_stiffness", "anti_roll_bar.stiffness")
-    if arb_stiffness < 0:
-        raise VehicleError("anti_roll_bar.stiffness: must be >= 0 (0: no bar)")
-    arb = AntiRollBar(arb_stiffness,
-                      _positive(arb_t["lever_length"], "length", "anti_roll_bar.lever_length"))
-
-    corners_t = data["corners"]
-    _keys(corners_t, ("right",), ("left",), "corners")
-    right = _corner(corners_t["right"], "corners.right")
-    left = _corner(corners_t["left"], "corners.left") if "left" in corners_t else right.mirrored()
-
-    dampers_t = data["dampers"]
-    if not isinstance(dampers_t, dict) or not dampers_t:
-        raise VehicleError("dampers: expected a table of at least one named damper")
-    critical = _positive(data["critical_damping"], "damping", "critical_damping")
-    dampers = {name: _damper(name, table, critical) for name, table in dampers_t.items()}
+    arb = _anti_roll_bar(data["anti_roll_bar"], "anti_roll_bar")
+    left, right = _corners(data["corners"], "corners")
+    critical, dampers = _dampers(data["dampers"], data["critical_damping"], "critical_damping",
+                                 "dampers")
     vehicle = Vehicle(
         name=data["name"],
         gravity=_positive(data["gravity"], "acceleration", "gravity"),
         critical_damping=critical,
         damper=data["damper"],
         sprung=sprung, anti_roll_bar=arb, left=left, right=right,
-        dampers=MappingProxyType(dampers), source=source)
+        dampers=dampers, source=source)
     validate(vehicle)
     return vehicle
+
+
+def _anti_roll_bar(table, where):
+    """An :class:`AntiRollBar` from its table (``where``: the table's dotted name)."""
+    _keys(table, ("stiffness", "lever_length"), (), where)
+    stiffness = _quantity(table["stiffness"], "torsional_stiffness", f"{where}.stiffness")
+    if stiffness < 0:
+        raise VehicleError(f"{where}.stiffness: must be >= 0 (0: no bar)")
+    return AntiRollBar(stiffness, _positive(table["lever_length"], "length", f"{where}.lever_length"))
+
+
+def _corners(table, where):
+    """``(left, right)`` corners from a ``corners`` table; no left table: the mirrored right."""
+    _keys(table, ("right",), ("left",), where)
+    right = _corner(table["right"], f"{where}.right")
+    left = _corner(table["left"], f"{where}.left") if "left" in table else right.mirrored()
+    return left, right
+
+
+def _dampers(table, critical_value, critical_where, where):
+    """``(C_crit [N s/m], name -> Damper)`` from a ``dampers`` table and the raw critical damping
+    (read after the table's shape is checked; bilinear dampers are built with it)."""
+    if not isinstance(table, dict) or not table:
+        raise VehicleError(f"{where}: expected a table of at least one named damper")
+    critical = _positive(critical_value, "damping", critical_where)
+    return critical, MappingProxyType({name: _damper(name, damper_table, critical, f"{where}.{name}")
+                                       for name, damper_table in table.items()})
 
 
 def _corner(table, where):
@@ -441,8 +370,8 @@ def _corner(table, where):
                              if "bump_stop_clearance" in table else None))
 
 
-def _damper(name, table, critical):
-    where = f"dampers.{name}"
+def _damper(name, table, critical, where=None):
+    where = where or f"dampers.{name}"
     if not isinstance(table, dict) or "type" not in table:
         raise VehicleError(f"{where}: expected a table with a 'type' "
                            f"({', '.join(_DAMPER_KEYS)})")
@@ -479,26 +408,43 @@ def _damper(name, table, critical):
 
 def validate(vehicle):
     """Check a vehicle for physical sense; raise :class:`VehicleError` naming the field."""
-    if vehicle.damper not in vehicle.dampers:
-        raise VehicleError(f"damper: {vehicle.damper!r} is not one of the dampers "
-                           f"({', '.join(vehicle.dampers)})")
-    for side in ("right", "left"):  # right first: a mirrored left fails only where the right does
-        corner = vehicle.corner(side)
-        where = f"corners.{side}"
-        if corner.damper is not None and corner.damper not in vehicle.dampers:
-            raise VehicleError(f"{where}.damper: {corner.damper!r} is not one of the dampers")
-        _validate_linkage(corner, side, where)
-    half_track = vehicle.half_track
-    gy, gz = vehicle.sprung.cg
-    if not 0.0 < gz < 5.0:
-        raise VehicleError(f"sprung.cg: the CG must be above the ground (0 < z < 5 m), got z = {gz}")
-    if not abs(gy) < half_track:
-        raise VehicleError(f"sprung.cg: the CG must lie between the wheels (|y| < {half_track:.3f} m)"
-                           f", got y = {gy}")
+    _validate_running_gear(vehicle, "")
+    gz = _validate_cg(vehicle.sprung.cg, vehicle.half_track, "sprung.cg")
     where = "sprung.roll_centre" if vehicle.sprung.roll_centre is not None else \
         "sprung.roll_centre (kinematic, from the hard points)"
+    _validate_roll_centre(vehicle, gz, where)
+
+
+def _validate_running_gear(owner, prefix):
+    """Damper names and both corners' linkages of a half-car or an axle (``prefix``: ``""`` or
+    e.g. ``"axles.front."``, prepended to the field names)."""
+    if owner.damper not in owner.dampers:
+        raise VehicleError(f"{prefix}damper: {owner.damper!r} is not one of the dampers "
+                           f"({', '.join(owner.dampers)})")
+    for side in ("right", "left"):  # right first: a mirrored left fails only where the right does
+        corner = owner.corner(side)
+        where = f"{prefix}corners.{side}"
+        if corner.damper is not None and corner.damper not in owner.dampers:
+            raise VehicleError(f"{where}.damper: {corner.damper!r} is not one of the dampers")
+        _validate_linkage(corner, side, where)
+
+
+def _validate_cg(cg, half_track, where, between="the wheels"):
+    """The CG above the ground and laterally between the wheels; returns its height [m]."""
+    gy, gz = cg
+    if not 0.0 < gz < 5.0:
+        raise VehicleError(f"{where}: the CG must be above the ground (0 < z < 5 m), got z = {gz}")
+    if not abs(gy) < half_track:
+        raise VehicleError(f"{where}: the CG must lie between {between} (|y| < {half_track:.3f} m)"
+                           f", got y = {gy}")
+    return gz
+
+
+def _validate_roll_centre(owner, gz, where):
+    """The roll centre (``owner.roll_centre``) between the wheels and below the CG height ``gz``."""
+    half_track = owner.half_track
     try:
-        rcy, rcz = vehicle.roll_centre
+        rcy, rcz = owner.roll_centre
     except ValueError as exc:
         raise VehicleError(f"{where}: {exc}") from None
     if not abs(rcy) < half_track:

@@ -1,0 +1,400 @@
+"""Full-vehicle data (FULLCAR.md 1 and 4): one sprung mass on a front and a rear roll-plane axle.
+
+Each axle is the roll-plane axle of MODEL.md (two double-wishbone corners, struts, dampers, an
+anti-roll bar) at a longitudinal station ``x`` from the sprung-mass CG (forward positive:
+``x_f = +a``, ``x_r = -b``). A full-vehicle file says ``model = "full"`` at its top level and has
+``[sprung]`` (with ``pitch_inertia`` and the CG's station between the axles) and ``[axles.front]``,
+``[axles.rear]`` tables holding the half-car's corner, anti-roll-bar and damper tables; an axle may
+say ``same_as = "front"`` and override single keys (docs/vehicle_file.md, "Full vehicle").
+
+The tables are read by the half-car's readers (:mod:`rollplane.vehicle.halfcar`) with the field
+names prefixed ``axles.front.`` / ``axles.rear.``; the default full vehicle ships as
+``data/default_full_vehicle.toml``, the only place its numbers are written down.
+"""
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from types import MappingProxyType
+from typing import ClassVar
+
+from .halfcar import (AntiRollBar, Corner, Vehicle, _RunningGear, _anti_roll_bar, _corners,
+                      _dampers, _validate_cg, _validate_roll_centre, _validate_running_gear,
+                      kinematic_roll_centre)
+from .units import VehicleError, _keys, _point, _positive, _quantity
+
+DEFAULT_FULL_VEHICLE_RESOURCE = "default_full_vehicle.toml"
+AXLE_NAMES = ("front", "rear")
+WHEELBASE_TOLERANCE = 1e-6   # a + b must equal a given wheelbase to this [m]
+
+_TOP = ("model", "name", "gravity", "sprung", "axles")
+_SPRUNG = ("mass", "roll_inertia", "pitch_inertia", "cg")
+_STATIONS = ("x_to_front_axle", "x_to_rear_axle", "wheelbase")
+# an axle table: the half-car's top-level keys without name/gravity/sprung, plus these
+_AXLE = ("critical_damping", "damper", "anti_roll_bar", "corners", "dampers")
+_AXLE_OPTIONAL = ("roll_centre", "same_as")
+
+
+@dataclass(frozen=True)
+class FullSprung:
+    """The sprung mass of a full vehicle (FULLCAR.md 1, 4).
+
+    Attributes
+    ----------
+    mass : float            ``m_s`` [kg]
+    roll_inertia : float    ``I_x`` about the CG [kg m^2]
+    pitch_inertia : float   ``I_y`` about the CG [kg m^2]
+    cg : tuple              ``G0 = (y, z)`` in the rear view [m] (z: CG height)
+    a : float               CG to front axle [m] (> 0)
+    b : float               CG to rear axle [m] (> 0)
+    """
+
+    mass: float
+    roll_inertia: float
+    pitch_inertia: float
+    cg: tuple
+    a: float
+    b: float
+
+    @property
+    def wheelbase(self):
+        """``L = a + b`` [m]."""
+        return self.a + self.b
+
+
+@dataclass(frozen=True)
+class Axle(_RunningGear):
+    """One axle: the roll-plane axle of MODEL.md (two corners, anti-roll bar, dampers).
+
+    Attributes
+    ----------
+    name : str                   ``"front"`` or ``"rear"``
+    x : float                    station from the CG, forward positive: ``+a`` front, ``-b`` rear [m]
+    critical_damping : float     ``C_crit`` of this axle [N s/m]
+    damper : str                 name in ``dampers`` used by both struts of this axle
+    anti_roll_bar : AntiRollBar
+    left, right : Corner
+    dampers : mapping of str to :class:`rollplane.damper.Damper` (built with this axle's C_crit)
+    roll_centre_override : tuple or None   ``(y, z)`` [m]; None: the kinematic roll centre
+
+    ``half_track``, ``corner(side)``, ``corner_damper(side)`` and ``with_damper(damper)`` are the
+    half-car :class:`~rollplane.vehicle.Vehicle`'s, with the same meaning.
+    """
+
+    name: str
+    x: float
+    critical_damping: float
+    damper: str
+    anti_roll_bar: AntiRollBar
+    left: Corner
+    right: Corner
+    dampers: MappingProxyType = field(hash=False)
+    roll_centre_override: tuple | None = None
+
+    @property
+    def _field_prefix(self):
+        return f"axles.{self.name}."
+
+    @functools.cached_property
+    def roll_centre(self):
+        """Roll centre ``Rc_a0`` of this axle at design [m]: the override, or the kinematic one."""
+        if self.roll_centre_override is not None:
+            return self.roll_centre_override
+        return kinematic_roll_centre(self)
+
+
+@dataclass(frozen=True)
+class FullVehicle:
+    """A full vehicle: sprung mass in heave, pitch and roll on two axles (FULLCAR.md).
+
+    Attributes
+    ----------
+    name : str
+    gravity : float        ``g`` [m/s^2]
+    sprung : FullSprung
+    front, rear : Axle     stations ``x = +a`` and ``x = -b``
+    source : str           where the data came from (file path or "default"); not compared
+    model : str            class constant ``"full"``
+    """
+
+    model: ClassVar[str] = "full"
+    name: str
+    gravity: float
+    sprung: FullSprung
+    front: Axle
+    rear: Axle
+    source: str = field(default="default", compare=False)
+
+    @property
+    def axles(self):
+        """``(front, rear)``."""
+        return (self.front, self.rear)
+
+    def axle(self, name):
+        """The ``"front"`` or ``"rear"`` :class:`Axle`."""
+        if name not in AXLE_NAMES:
+            raise ValueError(f"axle must be 'front' or 'rear', got {name!r}")
+        return self.front if name == "front" else self.rear
+
+    @property
+    def wheelbase(self):
+        """``L = a + b`` [m]."""
+        return self.sprung.wheelbase
+
+    @property
+    def total_mass(self):
+        """Sprung plus the four unsprung masses [kg]."""
+        return self.sprung.mass + sum(axle.left.unsprung_mass + axle.right.unsprung_mass
+                                      for axle in self.axles)
+
+    def with_damper(self, damper, axle=None):
+        """A copy whose struts use ``damper`` (a name in the axle's ``dampers`` or a Damper):
+        those of both axles, or of ``axle`` (``"front"`` or ``"rear"``) only."""
+        names = AXLE_NAMES if axle is None else (self.axle(axle).name,)
+        return dataclasses.replace(self, **{name: self.axle(name).with_damper(damper)
+                                            for name in names})
+
+    def replace(self, **changes):
+        """A validated copy with top-level fields replaced (``dataclasses.replace`` + checks)."""
+        vehicle = dataclasses.replace(self, **changes)
+        validate_full(vehicle)
+        return vehicle
+
+
+# --- reading -------------------------------------------------------------------------------
+
+def default_full_vehicle_text():
+    """The packaged default full vehicle file, as text (the template of ``rollplane init
+    --model full``)."""
+    return resources.files("rollplane.data").joinpath(DEFAULT_FULL_VEHICLE_RESOURCE).read_text(
+        "utf-8")
+
+
+@functools.lru_cache(maxsize=1)
+def _default_full_vehicle():
+    """The built-in full vehicle, parsed and validated once (vehicles are immutable)."""
+    return full_vehicle_from_dict(tomllib.loads(default_full_vehicle_text()), "default")
+
+
+def full_vehicle_from_dict(data, source="dict"):
+    """Build and validate a :class:`FullVehicle` from the parsed TOML structure (FULLCAR.md 4).
+
+    Raises
+    ------
+    VehicleError
+        For every invalid field, naming it (e.g. ``axles.rear.corners.right.spring_rate``).
+    """
+    _keys(data, _TOP, (), "top level")
+    if data["model"] != "full":
+        raise VehicleError(f"model: expected \"full\" for a full vehicle, got {data['model']!r}")
+    if not isinstance(data["name"], str):
+        raise VehicleError("name: expected a string")
+    gravity = _positive(data["gravity"], "acceleration", "gravity")
+    sprung_t = data["sprung"]
+    _keys(sprung_t, _SPRUNG, _STATIONS, "sprung")
+    a, b = _stations(sprung_t)
+    sprung = FullSprung(
+        mass=_positive(sprung_t["mass"], "mass", "sprung.mass"),
+        roll_inertia=_positive(sprung_t["roll_inertia"], "inertia", "sprung.roll_inertia"),
+        pitch_inertia=_positive(sprung_t["pitch_inertia"], "inertia", "sprung.pitch_inertia"),
+        cg=_point(sprung_t["cg"], "sprung.cg"), a=a, b=b)
+    tables = _axle_tables(data["axles"])
+    vehicle = FullVehicle(
+        name=data["name"], gravity=gravity, sprung=sprung,
+        front=_axle("front", tables["front"], a), rear=_axle("rear", tables["rear"], -b),
+        source=source)
+    validate_full(vehicle)
+    return vehicle
+
+
+def _stations(table):
+    """``(a, b)`` [m] from ``x_to_front_axle``/``x_to_rear_axle`` or ``wheelbase`` and one of them;
+    the CG must lie between the axles (the error names the key that puts it outside)."""
+    given = {key: _quantity(table[key], "length", f"sprung.{key}") for key in _STATIONS
+             if key in table}
+    front, rear = given.get("x_to_front_axle"), given.get("x_to_rear_axle")
+    if "wheelbase" in given:
+        wheelbase = given["wheelbase"]
+        if not wheelbase > 0:
+            raise VehicleError(f"sprung.wheelbase: must be > 0, got {table['wheelbase']!r}")
+        if front is not None and rear is not None:
+            if abs(front + rear - wheelbase) > WHEELBASE_TOLERANCE:
+                raise VehicleError(
+                    f"sprung.wheelbase: {wheelbase} m differs from x_to_front_axle + "
+                    f"x_to_rear_axle = {front + rear} m (give two of the three)")
+        elif front is None and rear is None:
+            raise VehicleError("sprung: with wheelbase give x_to_front_axle or x_to_rear_axle")
+        derived = "sprung.wheelbase"
+    elif front is None or rear is None:
+        missing = "x_to_front_axle" if front is None else "x_to_rear_axle"
+        raise VehicleError(f"sprung: missing key {missing} (give x_to_front_axle and "
+                           "x_to_rear_axle, or wheelbase and one of them)")
+    else:
+        wheelbase, derived = front + rear, None
+    for key, value in (("x_to_front_axle", front), ("x_to_rear_axle", rear)):
+        if value is not None and not value > 0:
+            raise VehicleError(f"sprung.{key}: must be > 0 (the CG must lie between the axles), "
+                               f"got {table[key]!r}")
+    if front is None:
+        front = wheelbase - rear
+    if rear is None:
+        rear = wheelbase - front
+    if not (front > 0 and rear > 0):
+        raise VehicleError(f"{derived}: the CG must lie between the axles (0 < x_to_front_axle < "
+                           f"wheelbase), got a = {front:g} m, b = {rear:g} m")
+    return front, rear
+
+
+def _axle_tables(axles):
+    """The two axle tables with every ``same_as`` resolved (a deep merge of the named axle's
+    table with this axle's keys: tables merge recursively, other values replace)."""
+    if not isinstance(axles, dict):
+        raise VehicleError(f"axles: expected a table with [axles.front] and [axles.rear], "
+                           f"got {axles!r}")
+    _keys(axles, (), AXLE_NAMES, "axles")
+    for name in AXLE_NAMES:
+        if name not in axles:
+            raise VehicleError(f"axles.{name}: missing (a full vehicle needs [axles.front] and "
+                               "[axles.rear])")
+        if not isinstance(axles[name], dict):
+            raise VehicleError(f"axles.{name}: expected a table, got {axles[name]!r}")
+    resolved = {}
+
+    def resolve(name, chain):
+        if name not in resolved:
+            table = axles[name]
+            if "same_as" not in table:
+                resolved[name] = table
+            else:
+                base = table["same_as"]
+                where = f"axles.{name}.same_as"
+                others = [other for other in AXLE_NAMES if other != name]
+                if not isinstance(base, str) or base not in others:
+                    raise VehicleError(f"{where}: {base!r} names no other axle "
+                                       f"(one of: {', '.join(others)})")
+                if base in chain:
+                    raise VehicleError(f"{where}: circular same_as ({' -> '.join(chain + (name, base))})")
+                overrides = {key: value for key, value in table.items() if key != "same_as"}
+                resolved[name] = _deep_merge(resolve(base, chain + (name,)), overrides)
+        return resolved[name]
+
+    return {name: resolve(name, ()) for name in AXLE_NAMES}
+
+
+def _deep_merge(base, overrides):
+    """A copy of ``base`` with ``overrides`` merged in (tables recursively, values replaced)."""
+    merged = dict(base)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _deep_merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def _axle(name, table, x):
+    """An :class:`Axle` from its (``same_as``-resolved) table, read by the half-car's readers."""
+    prefix = f"axles.{name}."
+    _keys(table, _AXLE, _AXLE_OPTIONAL, f"axles.{name}")
+    arb = _anti_roll_bar(table["anti_roll_bar"], f"{prefix}anti_roll_bar")
+    left, right = _corners(table["corners"], f"{prefix}corners")
+    critical, dampers = _dampers(table["dampers"], table["critical_damping"],
+                                 f"{prefix}critical_damping", f"{prefix}dampers")
+    if not isinstance(table["damper"], str):
+        raise VehicleError(f"{prefix}damper: expected a damper name, got {table['damper']!r}")
+    return Axle(name=name, x=x, critical_damping=critical, damper=table["damper"],
+                anti_roll_bar=arb, left=left, right=right, dampers=dampers,
+                roll_centre_override=(_point(table["roll_centre"], f"{prefix}roll_centre")
+                                      if "roll_centre" in table else None))
+
+
+# --- checks and construction ---------------------------------------------------------------
+
+def validate_full(vehicle):
+    """Check a full vehicle for physical sense; raise :class:`VehicleError` naming the field.
+
+    The half-car's checks per axle (damper names, linkages through their travel, the CG between
+    the wheels, the roll centre below the CG), field names prefixed ``axles.front.`` /
+    ``axles.rear.``; and the CG between the axles, positive masses, inertias and gravity, and the
+    axles at their stations ``+a``, ``-b``.
+    """
+    sprung = vehicle.sprung
+    for where, value in (("gravity", vehicle.gravity), ("sprung.mass", sprung.mass),
+                         ("sprung.roll_inertia", sprung.roll_inertia),
+                         ("sprung.pitch_inertia", sprung.pitch_inertia)):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise VehicleError(f"{where}: must be > 0, got {value!r}")
+    for where, value in (("sprung.x_to_front_axle", sprung.a), ("sprung.x_to_rear_axle", sprung.b)):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise VehicleError(f"{where}: must be > 0 (the CG must lie between the axles), "
+                               f"got {value!r}")
+    for axle, name, station in ((vehicle.front, "front", sprung.a),
+                                (vehicle.rear, "rear", -sprung.b)):
+        prefix = f"axles.{name}."
+        if axle.name != name:
+            raise VehicleError(f"{prefix}name: the {name} axle is named {axle.name!r}")
+        if not abs(axle.x - station) <= 1e-12 * max(1.0, abs(station)):
+            raise VehicleError(f"{prefix}x: the {name} axle must be at x = {station:g} m "
+                               f"({'+a' if name == 'front' else '-b'}), got {axle.x!r}")
+        if not (math.isfinite(axle.critical_damping) and axle.critical_damping > 0):
+            raise VehicleError(f"{prefix}critical_damping: must be > 0, got "
+                               f"{axle.critical_damping!r}")
+        _validate_running_gear(axle, prefix)
+        gz = _validate_cg(sprung.cg, axle.half_track, "sprung.cg",
+                          between=f"the wheels of the {name} axle")
+        where = f"{prefix}roll_centre" if axle.roll_centre_override is not None else \
+            f"{prefix}roll_centre (kinematic, from the hard points)"
+        _validate_roll_centre(axle, gz, where)
+
+
+def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None):
+    """A full vehicle from two copies of a half-car's axle (FULLCAR.md 7.1).
+
+    Both axles get the half-car's corners, anti-roll bar, dampers, critical damping, damper choice
+    and roll-centre override; the sprung mass and roll inertia are doubled, the CG is the
+    half-car's (``(y, z)``), at ``a`` behind the front axle.
+
+    Parameters
+    ----------
+    half : Vehicle
+        The half-car.
+    wheelbase : float
+        ``L`` [m], > 0.
+    a : float
+        CG to front axle [m], ``0 < a < wheelbase`` (``b = wheelbase - a``).
+    pitch_inertia : float
+        ``I_y`` about the CG [kg m^2], > 0.
+    name : str, optional
+        Default: the half-car's name with "(full vehicle: two copies of its axle)".
+
+    Returns
+    -------
+    FullVehicle
+    """
+    if not isinstance(half, Vehicle):
+        raise TypeError(f"half must be a half-car Vehicle, got {type(half).__name__}")
+    for label, value in (("wheelbase", wheelbase), ("a", a), ("pitch_inertia", pitch_inertia)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or \
+                not math.isfinite(value) or not value > 0:
+            raise VehicleError(f"{label}: must be a finite number > 0, got {value!r}")
+    if not a < wheelbase:
+        raise VehicleError(f"a: the CG must lie between the axles (0 < a < wheelbase = "
+                           f"{wheelbase} m), got {a}")
+    wheelbase, a, pitch_inertia = float(wheelbase), float(a), float(pitch_inertia)
+    b = wheelbase - a
+    front = Axle(name="front", x=a, critical_damping=half.critical_damping, damper=half.damper,
+                 anti_roll_bar=half.anti_roll_bar, left=half.left, right=half.right,
+                 dampers=half.dampers, roll_centre_override=half.sprung.roll_centre)
+    sprung = FullSprung(mass=2.0 * half.sprung.mass, roll_inertia=2.0 * half.sprung.roll_inertia,
+                        pitch_inertia=pitch_inertia, cg=half.sprung.cg, a=a, b=b)
+    vehicle = FullVehicle(
+        name=name or f"{half.name} (full vehicle: two copies of its axle)",
+        gravity=half.gravity, sprung=sprung, front=front,
+        rear=dataclasses.replace(front, name="rear", x=-b),
+        source=f"full_from_half({half.source})")
+    validate_full(vehicle)
+    return vehicle
