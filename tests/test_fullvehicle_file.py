@@ -386,3 +386,33 @@ def test_package_keeps_the_old_module_names():
                  "vehicle_from_dict", "read_toml", "kinematic_roll_centre", "validate", "Corner",
                  "Tire", "HardPoints", "Sprung", "AntiRollBar", "ASSEMBLY_CHECK_TRAVEL"):
         assert hasattr(rollplane.vehicle, name), name
+
+
+def test_info_full_vehicle_static_loads(tmp_path, capsys):
+    # FULLCAR.md 3: F_t = (m_s g b / L) / 2 + m_u g per front wheel, a/L for the rear
+    import json
+
+    path = tmp_path / "full.toml"
+    path.write_text(default_full_vehicle_text())
+    assert main(["info", "--vehicle", str(path), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    g, m_s, m_u, a, b = 9.81, 1757.5, 42.27, 1.25, 1.45
+    assert data["model"] == "full"
+    assert data["total_mass_kg"] == pytest.approx(m_s + 4 * m_u)
+    assert data["wheelbase_m"] == pytest.approx(2.70)
+    for name, share in (("front", b), ("rear", a)):
+        axle = data["axles"][name]
+        expected = 0.5 * m_s * g * share / (a + b) + m_u * g
+        assert axle["static_tire_load_N"] == pytest.approx(expected, rel=1e-9)
+        assert axle["left"]["static_tire_load_N"] == pytest.approx(expected, rel=1e-9)
+        assert axle["roll_centre_height_m"] == pytest.approx(0.0532, rel=1e-3)
+        assert axle["motion_ratio"] == pytest.approx(0.738, rel=1e-3)
+    # the stiffer rear spring carries less preload over a shorter free length (same strut length)
+    front, rear = data["axles"]["front"], data["axles"]["rear"]
+    assert rear["spring_free_length_m"] - rear["strut_length_design_m"] == pytest.approx(
+        rear["spring_preload_N"] / 47000.0, rel=1e-9)
+    assert front["spring_free_length_m"] - front["strut_length_design_m"] == pytest.approx(
+        front["spring_preload_N"] / 41000.0, rel=1e-9)
+    assert main(["info", "--vehicle", str(path)]) == 0
+    text = capsys.readouterr().out
+    assert "pitch inertia I_y" in text and "rear axle (x = -1.450 m" in text

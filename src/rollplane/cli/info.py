@@ -40,29 +40,75 @@ def add_parser(subparsers):
 
 
 def run_info(args):
-    from ..model import derived_data
     from ..results import _jsonable
     from ..vehicle import load_vehicle
 
-    data = derived_data(load_vehicle(args.vehicle))
+    vehicle = load_vehicle(args.vehicle)
+    data = _full_data(vehicle) if vehicle.model == "full" else _half_data(vehicle)
     if args.json:
         print(json.dumps(_jsonable(data), indent=2, allow_nan=False))
         return
     print(f"{data['name']}  ({data['source']})")
-    rows = [("roll centre height", data["roll_centre_height_m"] * 1e3, "mm"),
-            ("upper arm length l_MN", data["l_MN_m"] * 1e3, "mm"),
-            ("lower arm length l_OP", data["l_OP_m"] * 1e3, "mm"),
-            ("strut motion ratio -dl/dz_u", data["motion_ratio"], "-"),
-            ("strut length at design", data["strut_length_design_m"] * 1e3, "mm"),
-            ("spring free length", data["spring_free_length_m"] * 1e3, "mm"),
-            ("spring preload", data["spring_preload_N"], "N"),
-            ("static tire deflection", data["static_tire_deflection_m"] * 1e3, "mm"),
-            ("static tire load", data["static_tire_load_N"], "N"),
-            ("track", data["track_m"] * 1e3, "mm"),
-            ("total mass", data["total_mass_kg"], "kg")]
+    if vehicle.model == "full":
+        _print_rows([("sprung mass m_s", data["sprung_mass_kg"], "kg"),
+                     ("roll inertia I_x", data["roll_inertia_kg_m2"], "kg m^2"),
+                     ("pitch inertia I_y", data["pitch_inertia_kg_m2"], "kg m^2"),
+                     ("CG to front axle a", data["a_m"] * 1e3, "mm"),
+                     ("CG to rear axle b", data["b_m"] * 1e3, "mm"),
+                     ("wheelbase", data["wheelbase_m"] * 1e3, "mm"),
+                     ("CG height", data["cg_height_m"] * 1e3, "mm"),
+                     ("total mass", data["total_mass_kg"], "kg")])
+        for name, axle in data["axles"].items():
+            print(f"  {name} axle (x = {axle['x_m']:+.3f} m, static share of the sprung mass "
+                  f"{axle['sprung_mass_share_kg']:.2f} kg)")
+            _print_axle(axle, indent="    ")
+        return
+    _print_axle(data, extra_rows=[("total mass", data["total_mass_kg"], "kg")])
+
+
+def _half_data(vehicle):
+    from ..model import derived_data
+    return derived_data(vehicle)
+
+
+def _full_data(vehicle):
+    """The full vehicle's data: the body's, and per axle the derived data of the half-car carrying
+    the axle's lever-rule share of the sprung mass (its statics, FULLCAR.md 3)."""
+    from ..model import derived_data
+    from ..vehicle import AXLE_NAMES, axle_half_car
+
+    sprung = vehicle.sprung
+    axles = {}
+    for name in AXLE_NAMES:
+        half = axle_half_car(vehicle, name)
+        axle = {key: value for key, value in derived_data(half).items()
+                if key not in ("name", "source", "total_mass_kg", "cg_height_m")}
+        axles[name] = {"x_m": vehicle.axle(name).x, "sprung_mass_share_kg": half.sprung.mass,
+                       **axle}
+    return {"name": vehicle.name, "source": vehicle.source, "model": "full",
+            "sprung_mass_kg": sprung.mass, "roll_inertia_kg_m2": sprung.roll_inertia,
+            "pitch_inertia_kg_m2": sprung.pitch_inertia, "a_m": sprung.a, "b_m": sprung.b,
+            "wheelbase_m": sprung.wheelbase, "cg_height_m": sprung.cg[1],
+            "total_mass_kg": vehicle.total_mass, "axles": axles}
+
+
+def _print_rows(rows, indent="  "):
     for label, value, unit in rows:
-        print(f"  {label:<30s} {value:12.4f} {unit}")
-    print(f"  damper: {data['damper']}  (available: {', '.join(data['dampers'])})")
+        print(f"{indent}{label:<30s} {value:12.4f} {unit}")
+
+
+def _print_axle(data, indent="  ", extra_rows=()):
+    _print_rows([("roll centre height", data["roll_centre_height_m"] * 1e3, "mm"),
+                 ("upper arm length l_MN", data["l_MN_m"] * 1e3, "mm"),
+                 ("lower arm length l_OP", data["l_OP_m"] * 1e3, "mm"),
+                 ("strut motion ratio -dl/dz_u", data["motion_ratio"], "-"),
+                 ("strut length at design", data["strut_length_design_m"] * 1e3, "mm"),
+                 ("spring free length", data["spring_free_length_m"] * 1e3, "mm"),
+                 ("spring preload", data["spring_preload_N"], "N"),
+                 ("static tire deflection", data["static_tire_deflection_m"] * 1e3, "mm"),
+                 ("static tire load", data["static_tire_load_N"], "N"),
+                 ("track", data["track_m"] * 1e3, "mm"), *extra_rows], indent)
+    print(f"{indent}damper: {data['damper']}  (available: {', '.join(data['dampers'])})")
 
 
 _FROM_HALF_OPTIONS = (("--wheelbase", "wheelbase", "length"), ("--a", "a", "length"),

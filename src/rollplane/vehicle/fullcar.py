@@ -22,7 +22,7 @@ from importlib import resources
 from types import MappingProxyType
 from typing import ClassVar
 
-from .halfcar import (AntiRollBar, Corner, Vehicle, _RunningGear, _anti_roll_bar, _corners,
+from .halfcar import (AntiRollBar, Corner, Sprung, Vehicle, _RunningGear, _anti_roll_bar, _corners,
                       _dampers, _validate_cg, _validate_roll_centre, _validate_running_gear,
                       kinematic_roll_centre)
 from .units import VehicleError, _keys, _point, _positive, _quantity
@@ -349,6 +349,36 @@ def validate_full(vehicle):
         where = f"{prefix}roll_centre" if axle.roll_centre_override is not None else \
             f"{prefix}roll_centre (kinematic, from the hard points)"
         _validate_roll_centre(axle, gz, where)
+
+
+def axle_half_car(vehicle, name):
+    """The half-car of one axle with its static share of the sprung mass (FULLCAR.md 3).
+
+    The sprung weight splits by the lever rule, ``b/L`` of it on the front axle and ``a/L`` on the
+    rear, so the axle's static equilibrium (spring preloads, tire loads) is that of a roll-plane
+    half-car with this axle's corners, bar, dampers and roll centre carrying that share at the
+    CG's ``(y, z)``. The roll inertia is shared in the same ratio; the result is a vehicle for
+    per-axle statics and derived data, not a dynamic model of the axle.
+
+    Parameters
+    ----------
+    vehicle : FullVehicle
+    name : {"front", "rear"}
+
+    Returns
+    -------
+    Vehicle
+    """
+    axle = vehicle.axle(name)
+    sprung = vehicle.sprung
+    share = (sprung.b if name == "front" else sprung.a) / sprung.wheelbase
+    return Vehicle(
+        name=f"{vehicle.name}: {name} axle", gravity=vehicle.gravity,
+        critical_damping=axle.critical_damping, damper=axle.damper,
+        sprung=Sprung(mass=share * sprung.mass, roll_inertia=share * sprung.roll_inertia,
+                      cg=sprung.cg, roll_centre=axle.roll_centre),
+        anti_roll_bar=axle.anti_roll_bar, left=axle.left, right=axle.right, dampers=axle.dampers,
+        source=f"{vehicle.source} ({name} axle)")
 
 
 def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None):
