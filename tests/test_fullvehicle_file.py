@@ -72,7 +72,8 @@ def test_default_full_vehicle_values(full):
         for side, sign in (("left", -1.0), ("right", 1.0)):
             corner = axle.corner(side)
             assert corner.spring_rate == pytest.approx(spring_rate)
-            assert (corner.unsprung_mass, corner.unsprung_roll_inertia) == pytest.approx((42.27, 1.86))
+            assert (corner.unsprung_mass, corner.unsprung_roll_inertia) == \
+                pytest.approx((42.27, 1.86))
             tire = corner.tire
             assert (tire.vertical_stiffness, tire.vertical_damping, tire.lateral_stiffness,
                     tire.radius) == pytest.approx((200e3, 352.27, 100e3, 0.35))

@@ -14,8 +14,8 @@ raises a :class:`VehicleError` naming it.
 from __future__ import annotations
 
 from .fullcar import (AXLE_NAMES, DEFAULT_FULL_VEHICLE_RESOURCE, Axle, FullSprung, FullVehicle,
-                      _default_full_vehicle, axle_half_car, default_full_vehicle_text, full_from_half,
-                      full_vehicle_from_dict, validate_full)
+                      _default_full_vehicle, axle_half_car, default_full_vehicle_text,
+                      full_from_half, full_vehicle_from_dict, validate_full)
 from .halfcar import (ASSEMBLY_CHECK_TRAVEL, DEFAULT_VEHICLE_RESOURCE, AntiRollBar, Corner,
                       HardPoints, Sprung, Tire, Vehicle, _corner, _damper, _default_vehicle,
                       default_vehicle_text, kinematic_roll_centre, read_toml, validate,
@@ -27,9 +27,9 @@ from .writing import full_vehicle_to_toml
 __all__ = [
     "ASSEMBLY_CHECK_TRAVEL", "AXLE_NAMES", "AntiRollBar", "Axle", "Corner",
     "DEFAULT_FULL_VEHICLE_RESOURCE", "DEFAULT_VEHICLE_RESOURCE", "FullSprung", "FullVehicle",
-    "HardPoints", "MODELS", "Sprung", "Tire", "Vehicle", "VehicleError", "any_vehicle_from_dict", "axle_half_car",
-    "default_full_vehicle_text", "default_vehicle_text", "file_model", "full_from_half",
-    "full_vehicle_from_dict", "full_vehicle_to_toml", "kinematic_roll_centre",
+    "HardPoints", "MODELS", "Sprung", "Tire", "Vehicle", "VehicleError", "any_vehicle_from_dict",
+    "axle_half_car", "default_full_vehicle_text", "default_vehicle_text", "file_model",
+    "full_from_half", "full_vehicle_from_dict", "full_vehicle_to_toml", "kinematic_roll_centre",
     "load_full_vehicle", "load_vehicle", "read_toml", "validate", "validate_full",
     "vehicle_from_dict",
 ]

@@ -73,7 +73,7 @@ class Axle(_RunningGear):
     Attributes
     ----------
     name : str                   ``"front"`` or ``"rear"``
-    x : float                    station from the CG, forward positive: ``+a`` front, ``-b`` rear [m]
+    x : float                    station from the CG [m], forward positive (``+a``; ``-b`` rear)
     critical_damping : float     ``C_crit`` of this axle [N s/m]
     damper : str                 name in ``dampers`` used by both struts of this axle
     anti_roll_bar : AntiRollBar
@@ -277,7 +277,8 @@ def _axle_tables(axles):
                     raise VehicleError(f"{where}: {base!r} names no other axle "
                                        f"(one of: {', '.join(others)})")
                 if base in chain:
-                    raise VehicleError(f"{where}: circular same_as ({' -> '.join(chain + (name, base))})")
+                    cycle = " -> ".join(chain + (name, base))
+                    raise VehicleError(f"{where}: circular same_as ({cycle})")
                 overrides = {key: value for key, value in table.items() if key != "same_as"}
                 resolved[name] = _deep_merge(resolve(base, chain + (name,)), overrides)
         return resolved[name]

@@ -31,6 +31,11 @@ def _q(value, unit):
     return json.dumps(f"{_number(value)} {unit}")
 
 
+def _kv(assignment, comment):
+    """``key = value`` with its comment in the column of the packaged files."""
+    return f"{assignment:<38s} # {comment}"
+
+
 def _pt(point):
     return f"[{_number(point[0])}, {_number(point[1])}]"
 
@@ -58,19 +63,19 @@ def _damper_lines(damper, critical_damping):
 
 def _corner_lines(corner, table):
     lines = [f"\n[{table}]",
-             f"unsprung_mass = {_q(corner.unsprung_mass, 'kg')}               # m_u",
-             f"unsprung_roll_inertia = {_q(corner.unsprung_roll_inertia, 'kg m^2')}   # I_ux",
-             f"spring_rate = {_q(corner.spring_rate, 'N/m')}                 # K_s"]
+             _kv(f"unsprung_mass = {_q(corner.unsprung_mass, 'kg')}", "m_u"),
+             _kv(f"unsprung_roll_inertia = {_q(corner.unsprung_roll_inertia, 'kg m^2')}", "I_ux"),
+             _kv(f"spring_rate = {_q(corner.spring_rate, 'N/m')}", "K_s")]
     if corner.damper is not None:
         lines.append(f"damper = {json.dumps(corner.damper)}")
     if corner.bump_stop_clearance is not None:
         lines.append(f"bump_stop_clearance = {_q(corner.bump_stop_clearance, 'm')}")
     tire = corner.tire
     lines += [f"\n[{table}.tire]",
-              f"vertical_stiffness = {_q(tire.vertical_stiffness, 'N/m')}   # K_t",
-              f"vertical_damping = {_q(tire.vertical_damping, 'N s/m')}     # C_t",
-              f"lateral_stiffness = {_q(tire.lateral_stiffness, 'N/m')}    # K_tl",
-              f"radius = {_q(tire.radius, 'm')}                   # R",
+              _kv(f"vertical_stiffness = {_q(tire.vertical_stiffness, 'N/m')}", "K_t"),
+              _kv(f"vertical_damping = {_q(tire.vertical_damping, 'N s/m')}", "C_t"),
+              _kv(f"lateral_stiffness = {_q(tire.lateral_stiffness, 'N/m')}", "K_tl"),
+              _kv(f"radius = {_q(tire.radius, 'm')}", "R"),
               f"\n[{table}.hard_points]   # [y, z] m at design"]
     hp = corner.hard_points
     lines += [f"{name} = {_pt(getattr(hp, name))}" for name in HardPoints.POINTS]
@@ -82,14 +87,14 @@ def _corner_lines(corner, table):
 def _axle_lines(axle):
     prefix = f"axles.{axle.name}"
     lines = [f"\n[{prefix}]   # station x = {axle.x:g} m from the CG",
-             f"critical_damping = {_q(axle.critical_damping, 'N s/m')}   # C_crit of this axle",
+             _kv(f"critical_damping = {_q(axle.critical_damping, 'N s/m')}", "C_crit of this axle"),
              f"damper = {json.dumps(axle.damper)}"]
     if axle.roll_centre_override is not None:
-        lines.append(f"roll_centre = {_pt(axle.roll_centre_override)}   # [y, z] m")
+        lines.append(_kv(f"roll_centre = {_pt(axle.roll_centre_override)}", "[y, z] m"))
     arb = axle.anti_roll_bar
     lines += [f"\n[{prefix}.anti_roll_bar]",
-              f"stiffness = {_q(arb.stiffness, 'N m/rad')}   # K_tb",
-              f"lever_length = {_q(arb.lever_length, 'm')}       # L_T"]
+              _kv(f"stiffness = {_q(arb.stiffness, 'N m/rad')}", "K_tb"),
+              _kv(f"lever_length = {_q(arb.lever_length, 'm')}", "L_T")]
     lines += _corner_lines(axle.right, f"{prefix}.corners.right")
     if axle.left != axle.right.mirrored():
         lines += _corner_lines(axle.left, f"{prefix}.corners.left")
@@ -117,14 +122,14 @@ def full_vehicle_to_toml(vehicle, header=None):
     lines = [f"# {line}".rstrip() for line in (header or "").splitlines()]
     lines += ['model = "full"',
               f"name = {json.dumps(vehicle.name)}",
-              f"gravity = {_q(vehicle.gravity, 'm/s^2')}   # g",
+              _kv(f"gravity = {_q(vehicle.gravity, 'm/s^2')}", "g"),
               "\n[sprung]",
-              f"mass = {_q(sprung.mass, 'kg')}                   # m_s",
-              f"roll_inertia = {_q(sprung.roll_inertia, 'kg m^2')}    # I_x about the CG",
-              f"pitch_inertia = {_q(sprung.pitch_inertia, 'kg m^2')}  # I_y about the CG",
-              f"cg = {_pt(sprung.cg)}                   # G0 [y, z] m",
-              f"x_to_front_axle = {_q(sprung.a, 'm')}          # a",
-              f"x_to_rear_axle = {_q(sprung.b, 'm')}           # b"]
+              _kv(f"mass = {_q(sprung.mass, 'kg')}", "m_s"),
+              _kv(f"roll_inertia = {_q(sprung.roll_inertia, 'kg m^2')}", "I_x about the CG"),
+              _kv(f"pitch_inertia = {_q(sprung.pitch_inertia, 'kg m^2')}", "I_y about the CG"),
+              _kv(f"cg = {_pt(sprung.cg)}", "G0 [y, z] m"),
+              _kv(f"x_to_front_axle = {_q(sprung.a, 'm')}", "a"),
+              _kv(f"x_to_rear_axle = {_q(sprung.b, 'm')}", "b")]
     for axle in vehicle.axles:
         lines += _axle_lines(axle)
     return "\n".join(lines) + "\n"
