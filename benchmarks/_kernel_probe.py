@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import time
+import types
 
 import numpy as np
 from numba import njit
@@ -41,15 +42,46 @@ def _evaluate_states(times, states, p, road, lateral, repeat):
     return checksum + xdot[0] + work[0] * 0.0
 
 
-def evaluate_cost_ns(spec, result, repeat=20, rounds=5):
-    """Nanoseconds per ``model.evaluate`` call at the states of ``result`` (best of ``rounds``)."""
+def _probe_template(times, states, p, road, lateral, repeat):
+    """:func:`_evaluate_states` for any model: ``evaluate`` and ``N_STATE`` are bound as globals
+    by :func:`_make_probe`, as ``rollplane.integrator.build`` binds them for the integrator."""
+    xdot = np.empty(N_STATE)
+    work = np.empty(24)
+    p_view = _unowned(p)
+    road_view = _unowned(road)
+    lateral_view = _unowned(lateral)
+    xdot_view = _unowned(xdot)
+    work_view = _unowned(work)
+    states_view = _unowned(states)
+    checksum = 0.0
+    for _ in range(repeat):
+        for k in range(times.shape[0]):
+            evaluate(times[k], states_view[k], p_view, road_view, lateral_view, xdot_view,  # noqa: F821
+                     work_view, work_view[:0])
+            checksum += xdot_view[N_STATE - 1]  # noqa: F821
+    return checksum + xdot[0] + work[0] * 0.0
+
+
+def _make_probe(evaluate, n_state):
+    namespace = dict(globals(), evaluate=evaluate, N_STATE=n_state)
+    return njit(types.FunctionType(_probe_template.__code__, namespace, "probe"))
+
+
+def evaluate_cost_ns(spec, result, repeat=20, rounds=5, model_module=None):
+    """Nanoseconds per ``evaluate`` call at the states of ``result`` (best of ``rounds``); the
+    half-car's ``model.evaluate`` unless ``model_module`` (e.g. ``rollplane.fullcar``) is given."""
+    if model_module is None:
+        probe, names = _evaluate_states, STATE_COLUMNS
+    else:
+        probe = _make_probe(model_module.evaluate, model_module.N_STATE)
+        names = model_module.STATE_NAMES + tuple(f"{n}_dot" for n in model_module.STATE_NAMES)
     times = np.ascontiguousarray(result["t"])
-    states = np.ascontiguousarray(np.column_stack([result[name] for name in STATE_COLUMNS]))
-    _evaluate_states(times[:2], states[:2], spec.params, spec.road_table, spec.lateral_table, 1)
+    states = np.ascontiguousarray(np.column_stack([result[name] for name in names]))
+    probe(times[:2], states[:2], spec.params, spec.road_table, spec.lateral_table, 1)
     best = math.inf
     for _ in range(rounds):
         start = time.perf_counter()
-        _evaluate_states(times, states, spec.params, spec.road_table, spec.lateral_table, repeat)
+        probe(times, states, spec.params, spec.road_table, spec.lateral_table, repeat)
         best = min(best, time.perf_counter() - start)
     return best / (repeat * times.shape[0]) * 1e9
 

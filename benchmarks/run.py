@@ -15,7 +15,9 @@ sizes, under a minute). In one process and one run it measures:
    all cores (``simulate_many`` as a user calls it, and the kernel ``integrate_batch`` alone);
 4. cold start: a fresh process running one simulation, with an empty compile cache
    (``ROLLPLANE_CACHE_DIR`` pointed at a temporary folder) and then with that cache warm;
-5. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
+5. the full vehicle (``benchmarks/bench_fullcar.py``): one run against the half-car's, the cost
+   of an evaluation, a batch;
+6. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
    with ``--no-cyrk``, and in the quick run).
 
 It prints one line per figure, writes ``benchmarks/results.json`` and, when
@@ -53,6 +55,10 @@ TARGETS = (
     ("first_result_warm_cache_s", "<", 3.0, "fresh process, warm compile cache [s]"),
     ("batch_scaling", ">=", 1.7, "batch throughput, all cores / one core"),
     ("batch_runs_per_min_all_cores", ">=", 20000.0, "bump runs per minute, all cores"),
+    ("fullcar_over_halfcar", "<=", 2.5, "full-vehicle 3-s bump run / the half-car's"),
+    ("fullcar_rhs_eval_ns", "<", 1000.0, "full-vehicle right-hand-side evaluation [ns]"),
+    ("fullcar_runs_per_min_all_cores", ">=", 15000.0, "full-vehicle runs per minute, all cores"),
+    ("fullcar_reproduce_warm_s", "<", 5.0, "reproduce --model full, warm [s]"),
 )
 
 
@@ -366,6 +372,9 @@ def run(quick=False, cyrk=True, synthesis=True):
     results.update(bench_reproduce(quick, cores))
     results.update(bench_batch(quick, cores))
     results.update(bench_cold_start())
+    from bench_fullcar import run as bench_fullcar
+
+    results.update(bench_fullcar(quick, _line))
     if cyrk and quick:   # its compile alone is ~10 s of the minute
         _line("CyRK comparison: in the full run only (python benchmarks/run.py)")
     elif cyrk:

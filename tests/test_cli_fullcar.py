@@ -1,0 +1,75 @@
+"""CLI on the full vehicle: ``simulate --model full`` (wheels, braking), and the options that a
+half-car refuses; errors are one line naming the option, exit status 1, no partial files."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+import rollplane
+from rollplane.cli import main
+from rollplane.vehicle import load_vehicle
+
+
+def _run_cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "rollplane", *args], capture_output=True,
+                          text=True, cwd=cwd, timeout=300)
+
+
+def test_simulate_full_vehicle_bump_at_one_wheel(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["simulate", "--model", "full", "--input", "bump", "--wheel", "RL", "--speed",
+                 "5", "--duration", "1.5", "--out", str(out)]) == 0
+    df = pd.read_csv(out / "timeseries.csv")
+    for name in ("pitch_deg", "camber_RL_deg", "F_tRL", "nlt_rear", "llt", "z_front"):
+        assert name in df.columns
+    assert df["z_0RL"].max() == pytest.approx(0.05, rel=1e-4)
+    assert (df[["z_0FL", "z_0FR", "z_0RR"]] == 0.0).all().all()
+    direct = rollplane.simulate(load_vehicle(model="full"), input="bump", wheel="RL", speed=5.0,
+                                duration=1.5).peaks()
+    peaks = json.loads((out / "peaks.json").read_text())
+    for name in ("pitch_deg", "roll_deg", "F_tRL"):
+        assert peaks[name] == pytest.approx(direct[name], rel=1e-9)
+    assert "pitch" in capsys.readouterr().out
+
+
+def test_simulate_braking_through_a_full_vehicle_file(tmp_path):
+    path = tmp_path / "car.toml"
+    assert main(["init", "--model", "full", str(path)]) == 0
+    out = tmp_path / "brake"
+    assert main(["simulate", "--vehicle", str(path), "--input", "braking", "--a-x", "-4",
+                 "--out", str(out)]) == 0
+    df = pd.read_csv(out / "timeseries.csv")
+    assert df["a_x"].iloc[-1] == pytest.approx(-4.0, rel=1e-3)
+    assert df["pitch_deg"].iloc[-1] > 0.0                  # nose down under braking
+
+
+@pytest.mark.parametrize("args, text", [
+    (["--input", "bump", "--wheel", "RR"], "--wheel RR"),
+    (["--input", "braking"], "--input braking"),
+    (["--input", "bump", "--a-x", "-6"], "--a-x"),
+    (["--input", "bump", "--no-wheelbase-delay"], "--no-wheelbase-delay"),
+    (["--input", "bump", "--rtol", "2"], "rtol"),
+    (["--input", "bump", "--rtol", "1"], "rtol"),
+    (["--model", "full", "--input", "bump", "--wheel", "both"], "--wheel both"),
+    (["--model", "full", "--input", "lateral", "--a-x", "-3"], "a_x"),
+])
+def test_bad_options_one_line_error_no_output(tmp_path, args, text):
+    out = tmp_path / "out"
+    proc = _run_cli("simulate", *args, "--out", str(out), cwd=tmp_path)
+    assert proc.returncode == 1, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and text in lines[0], proc.stderr
+    assert not out.exists()
+
+
+def test_model_option_must_match_the_vehicle_file(tmp_path):
+    path = tmp_path / "half.toml"
+    assert main(["init", str(path)]) == 0
+    proc = _run_cli("simulate", "--vehicle", str(path), "--model", "full", "--input", "bump",
+                    "--out", str(tmp_path / "out"))
+    assert proc.returncode == 1
+    assert "--model full" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
