@@ -33,9 +33,7 @@ def source_hash():
     digest = hashlib.sha256()
     here = Path(__file__).parent
     for name in COMPILED_MODULES:
-        path = here / f"{name}.py"
-        if path.exists():
-            digest.update(path.read_bytes())
+        digest.update((here / f"{name}.py").read_bytes())
     digest.update(f"{numba.__version__} {sys.version}".encode())
     return digest.hexdigest()[:16]
 

@@ -142,10 +142,10 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
     Parameters
     ----------
     p : ndarray
-        Model parameter vector (:func:`rollplane.model.parameter_vector`).
+        The model's parameter vector (e.g. :func:`rollplane.model.parameter_vector`).
     road, lateral : ndarray
-        Input tables (:func:`rollplane.model.input_tables`).
-    x0 : ndarray (8,)
+        The model's input tables (e.g. :func:`rollplane.model.input_tables`).
+    x0 : ndarray (N_STATE,)
         Initial state.
     t_end : float
         Duration [s].
@@ -357,7 +357,7 @@ def integrate_batch(params, road, lateral, x0, t_end, output_step, rtol, atol, m
     """Integrate many runs in parallel (one parameter vector per row of ``params``).
 
     Arguments as in :func:`integrate`, with a leading run axis on ``params`` (n, N_PARAMS),
-    ``x0`` (n, 8), ``t_end`` (n,), ``series`` (n, n_samples, N_OUTPUTS) or (n, 0, N_OUTPUTS),
+    ``x0`` (n, N_STATE), ``t_end`` (n,), ``series`` (n, n_samples, N_OUTPUTS) or (n, 0, N_OUTPUTS),
     ``peaks``/``tail_mean`` (n, N_OUTPUTS), ``stats`` (n, N_STATS) and ``status`` (n,). All runs share
     the input tables ``road`` and ``lateral``.
     """
