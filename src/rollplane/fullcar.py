@@ -463,6 +463,25 @@ def energies(t, x, p, road):
     return kinetic, potential
 
 
+@njit(cache=True)
+def next_input_change(t, p):
+    """The next time after ``t`` at which an input starts [s] (``inf`` if none): a rear wheel
+    meeting a road pulse or profile ``L / V`` after the front one, or a delayed step."""
+    soon = t + 1e-9 * max(1.0, t)
+    best = math.inf
+    for k in range(4):
+        off = CORNER_OFFSET[k]
+        kind = p[off + half.S_ROAD_KIND]
+        t0 = p[off + half.S_ROAD_T0]
+        if (kind == ROAD_PULSE or kind == ROAD_TABLE) and soon < t0 < best:
+            best = t0
+    for base in (P_AY, P_AX):
+        t0 = p[base + 3]
+        if (p[base] == LATERAL_STEP or p[base] == LATERAL_TABLE) and soon < t0 < best:
+            best = t0
+    return best
+
+
 # --- Python layer: parameters, statics, derived data -------------------------------------------
 
 def roll_axis(vehicle):
@@ -795,4 +814,4 @@ def derived_data(vehicle):
 
 # --- the model as the solver sees it ------------------------------------------------------------
 
-KERNEL = integrator.build("fullcar", evaluate, N_STATE, N_OUTPUTS)
+KERNEL = integrator.build("fullcar", evaluate, N_STATE, N_OUTPUTS, next_input_change)

@@ -39,6 +39,12 @@ from numba.extending import intrinsic, overload
 
 MODEL_OK = 0   # the status every model's ``evaluate`` returns for a valid state
 
+
+@njit(cache=True)
+def no_input_changes(t, p):
+    """The default ``next_input_change`` of a model whose inputs start at ``t = 0``: none [s]."""
+    return math.inf
+
 # integrator status codes
 STATUS_OK = 0
 STATUS_NOT_ASSEMBLED = 1
@@ -246,8 +252,14 @@ def _integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, t
         if h < h_min:
             result = STATUS_STEP_UNDERFLOW
             break
-        if t + 1.01 * h >= t_end:
-            h = t_end - t
+        # land exactly on the next input onset (a rear wheel meeting a pulse L/V later): the
+        # road's second derivative jumps there, and a step across it would be rejected
+        t_event = next_input_change(t, p)
+        t_stop = t_event if t_event < t_end else t_end
+        landing = False
+        if t + 1.01 * h >= t_stop:
+            h = t_stop - t
+            landing = t_stop < t_end
         # stages
         for i in range(n):
             ys[i] = y[i] + h * A21 * k1[i]
@@ -296,7 +308,7 @@ def _integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, t
             fac = fac11 / fac_old ** beta
             fac = max(0.1, min(5.0, fac / 0.9))
             h_new = h / fac
-            t_new = t + h
+            t_new = t_stop if landing else t + h
             if next_sample < n_samples and next_sample * output_step <= t_new + 1e-12:
                 # dense output coefficients over [t, t + h], only for steps with samples
                 for i in range(n):
@@ -432,7 +444,7 @@ _TEMPLATES = (("_record", dict(cache=True)), ("_integrate", dict(cache=True)),
               ("integrate_scipy", None))
 
 
-def build(name, evaluate, n_state, n_outputs):
+def build(name, evaluate, n_state, n_outputs, next_input_change=no_input_changes):
     """Compile the integrator for one model.
 
     Parameters
@@ -447,6 +459,9 @@ def build(name, evaluate, n_state, n_outputs):
         scratch values, ``row`` the ``n_outputs`` measures (filled only when it has that size).
     n_state, n_outputs : int
         State size and number of output measures.
+    next_input_change : numba dispatcher, optional
+        ``next_input_change(t, p)``: the time [s] of the next onset of an input after ``t``
+        (``inf`` if none), where the integrator ends a step exactly.
 
     Returns
     -------
@@ -455,7 +470,8 @@ def build(name, evaluate, n_state, n_outputs):
     if not name.isidentifier():
         raise ValueError(f"a kernel name must be an identifier, got {name!r}")
     namespace = dict(globals())
-    namespace.update(evaluate=evaluate, N_STATE=int(n_state), N_OUTPUTS=int(n_outputs),
+    namespace.update(evaluate=evaluate, next_input_change=next_input_change,
+                     N_STATE=int(n_state), N_OUTPUTS=int(n_outputs),
                      SCRATCH_SIZE=_N_VECTORS * int(n_state) + 24 + int(n_outputs))
     built = {}
     for function_name, options in _TEMPLATES:
