@@ -1,6 +1,7 @@
 """Tests of rollplane.roads against ROADS.md sections 1-3."""
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import replace
 
@@ -97,7 +98,6 @@ def test_coherence_model_and_presets():
     for letter, (om_p, p, a) in COHERENCE_PRESETS.items():
         expected = (1.0 + (om * TRACK ** a / om_p) ** 2.0) ** (-p)
         assert np.allclose(coherence(om, TRACK, letter), expected, rtol=1e-14, atol=0)
-    assert COHERENCE_PRESETS["C"] == (3.0, 1.3, 1.0)
     for letter in "FGH":
         assert COHERENCE_PRESETS[letter] == COHERENCE_PRESETS["E"]
     assert np.all(coherence(om, TRACK, "correlated") == 1.0)
@@ -108,6 +108,24 @@ def test_coherence_model_and_presets():
     # smoother roads are more coherent at a given Omega
     vals = [float(coherence(2.0, TRACK, c)) for c in "ABCDE"]
     assert vals == sorted(vals, reverse=True)
+
+
+# ROADS.md section 2, written out here (not read from the code's table): (Omega_p [rad/m], p, a)
+ROADS_MD_COHERENCE = {"A": (8.5, 3.5, 1.0), "B": (5.3, 2.2, 1.0), "C": (3.0, 1.3, 1.0),
+                      "D": (1.6, 0.8, 1.0), "E": (0.8, 0.5, 1.0), "F": (0.8, 0.5, 1.0),
+                      "G": (0.8, 0.5, 1.0), "H": (0.8, 0.5, 1.0)}
+
+
+@pytest.mark.parametrize("letter", list(ROADS_MD_COHERENCE))
+def test_coherence_presets_are_the_numbers_of_roads_md(letter):
+    omega_p, p, a = ROADS_MD_COHERENCE[letter]
+    assert COHERENCE_PRESETS[letter] == (omega_p, p, a)
+    assert RoadSpec(road_class=letter, length_m=100, track_width_m=TRACK,
+                    seed=1).coherence_option == (omega_p, p, a)
+    om = np.array([0.0, 0.3, 1.0, 2.0, 5.0, 20.0])
+    expected = (1.0 + (om * TRACK ** a / omega_p) ** 2.0) ** (-p)
+    np.testing.assert_allclose(coherence(om, TRACK, letter), expected, rtol=1e-14, atol=0)
+    np.testing.assert_allclose(coherence(om, TRACK, letter.lower()), expected, rtol=1e-14, atol=0)
 
 
 @pytest.mark.parametrize("args, match", [
@@ -164,7 +182,7 @@ def test_roadspec_normalises_and_resolves():
                     coherence=[2.0, 1.0, 1.0])
     assert spec.coherence == (2.0, 1.0, 1.0)
     hash(spec)  # frozen, hashable
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         spec.seed = 4  # frozen
 
 
@@ -406,6 +424,22 @@ def test_csv_read_errors(tmp_path, text, match):
     path.write_text(text)
     with pytest.raises(ValueError, match=match):
         read_profile_csv(path)
+
+
+@pytest.mark.parametrize("text, shown", [
+    ("x_m,z_L_m,z_R_m\n0,0,0\n1,nan,0\n", "value nan is not a finite number"),
+    ("x_m,z_L_m,z_R_m\n0,0,0\n1,0,inf\n", "value inf is not a finite number"),
+    ("x_m,z_L_m,z_R_m\n0,0,0\n1,0,\n", "value nan is not a finite number"),
+    ("x_m,z_L_m,z_R_m\n0,0,0\n1,abc,0\n", "value 'abc' is not a finite number"),
+    ("x_m,z_L_m,z_R_m\n0,0,0\n1.5,0,0\n1.5,0,0\n", "has x_m = 1.5 after 1.5"),
+])
+def test_csv_errors_print_values_plainly(tmp_path, text, shown):
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    with pytest.raises(ValueError) as info:
+        read_profile_csv(path)
+    message = str(info.value)
+    assert shown in message and "np." not in message and "float64" not in message
 
 
 def test_csv_write_is_atomic(tmp_path, monkeypatch):

@@ -886,16 +886,23 @@ def validate_profile_frame(df, source):
         if bad.size:
             row = int(bad[0])
             raise ValueError(f"{source}: column {name!r}, data row {row} (file line {row + 2}): "
-                             f"value {raw.iloc[row]!r} is not a finite number")
+                             f"value {_plain(raw.iloc[row])} is not a finite number")
         out[name] = values
     step = np.diff(out["x_m"])
     bad = np.flatnonzero(step <= 0.0)
     if bad.size:
         row = int(bad[0]) + 1
         raise ValueError(f"{source}: column 'x_m' must be strictly increasing; data row {row} "
-                         f"(file line {row + 2}) has x_m = {out['x_m'][row]!r} after "
-                         f"{out['x_m'][row - 1]!r}")
+                         f"(file line {row + 2}) has x_m = {_plain(out['x_m'][row])} after "
+                         f"{_plain(out['x_m'][row - 1])}")
     return pd.DataFrame(out)
+
+
+def _plain(value):
+    """A cell value as a user reads it: ``nan``, ``1.5`` or ``'abc'`` (not ``np.float64(nan)``)."""
+    if isinstance(value, (int, float, np.number)) and not isinstance(value, bool):
+        return repr(float(value))
+    return repr(value.item() if isinstance(value, np.generic) else value)
 
 
 def read_profile_csv(path):
