@@ -20,6 +20,18 @@ WK_CHECK = {
     25.0: 0.513, 31.5: 0.405, 40.0: 0.314, 50.0: 0.246, 63.0: 0.186, 80.0: 0.132,
 }
 
+# ISO 2631-1:1997 one-third-octave weighting factors (x 1000, the standard's rounding): Wd from
+# Table 3 (principal weightings), We from Table 4 (additional weightings), as tabulated also in
+# public open-source ISO 2631-1 analysis code ("exact frequency weightings from ISO 2631-1 Tables 3
+# and 4"). That transcription reads 212 for Wd at 10 Hz, a slip: the standard's dB column gives
+# -13.90 dB = 0.202, and its neighbours follow the 1/f slope (8 Hz: 253, 12.5 Hz: 161).
+ISO_BANDS = (0.1, 0.125, 0.16, 0.2, 0.25, 0.315, 0.4, 0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0, 2.5,
+             3.15, 4.0, 5.0, 6.3, 8.0, 10.0, 12.5, 16.0, 20.0, 25.0, 31.5, 40.0, 50.0, 63.0, 80.0)
+WD_TABLE_3 = (62.4, 97.3, 158, 243, 365, 530, 713, 853, 944, 992, 1011, 1008, 968, 890, 776,
+              642, 512, 409, 323, 253, 202, 161, 125, 100, 80.0, 63.2, 49.4, 38.8, 29.5, 21.1)
+WE_TABLE_4 = (62.5, 97.5, 159, 245, 368, 536, 723, 862, 939, 941, 880, 772, 632, 512, 409,
+              323, 253, 202, 160, 125, 100, 80.1, 62.5, 50.0, 39.9, 31.6, 24.7, 19.4, 14.8, 10.5)
+
 
 # ---------------------------------------------------------------------------------------------
 # weightings: analogue prototypes
@@ -29,6 +41,14 @@ def test_wk_check_values_within_half_a_percent():
     f = np.array(list(WK_CHECK))
     ref = np.array(list(WK_CHECK.values()))
     assert np.max(np.abs(weighting_magnitude("Wk", f) / ref - 1.0)) < 0.005
+
+
+@pytest.mark.parametrize("name, table", [("Wd", WD_TABLE_3), ("We", WE_TABLE_4)])
+def test_wd_we_match_the_standards_tables_within_half_a_percent(name, table):
+    f = np.array(ISO_BANDS)
+    ref = np.array(table) / 1000.0
+    deviation = weighting_magnitude(name, f) / ref - 1.0
+    assert np.max(np.abs(deviation)) < 0.005, dict(zip(ISO_BANDS, np.round(100 * deviation, 2)))
 
 
 def _butterworth_hp(f, fc):
