@@ -460,10 +460,12 @@ def test_cli_frf_writes_csv_figures_and_model(tmp_path, capsys):
     (["frf", "--fmin", "0"], "fmin"),
     (["modes", "--a-y", "25"], "lifts off"),
 ])
-def test_cli_errors_are_one_line(tmp_path, capsys, argv, message):
+def test_cli_errors_are_one_line(tmp_path, capsys, monkeypatch, argv, message):
+    monkeypatch.chdir(tmp_path)  # `modes` writes no files: nothing may appear here either
     if argv[0] == "frf":
         argv = argv + ["--out", str(tmp_path / "x")]
     assert main(argv) == 1
-    err = capsys.readouterr().err
-    assert message in err and len(err.strip().splitlines()) == 1
-    assert not (tmp_path / "x").exists()
+    captured = capsys.readouterr()
+    assert message in captured.err and len(captured.err.strip().splitlines()) == 1
+    assert captured.out == ""          # no partial report on stdout
+    assert list(tmp_path.iterdir()) == []

@@ -264,4 +264,4 @@ def test_cli_errors_are_one_line(tmp_path, capsys, argv, message):
     assert main(argv + ["--out", str(tmp_path / "x")]) == 1
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1
-    assert not (tmp_path / "x" / "ride.json").exists()
+    assert not (tmp_path / "x").exists()   # no output folder at all, not even a partial one

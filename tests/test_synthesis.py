@@ -308,6 +308,30 @@ def test_nsga2_is_seeded_and_resumes_from_the_store(tmp_path):
     assert (tmp_path / "a" / "all.csv").read_text() == (tmp_path / "b" / "all.csv").read_text()
 
 
+def test_resume_reevaluates_after_a_case_change_and_reuses_same_cases(tmp_path):
+    """The store key holds the load cases: a resume with other cases must not reuse results."""
+    cases = CaseSet((pulse_case("bump", 3.0, duration=0.6),))
+    changed = CaseSet((pulse_case("bump", 9.0, duration=0.6),))   # same designs, faster bump
+    options = dict(variables="zeta_c=0.1:0.4:2,rho=1.5:4:2", objectives="ride_peak,camber_peak",
+                   scheduler="inprocess", progress=False, figures=False)
+    n_designs = 4 + 3   # the grid and the paper's dampers
+    first = synthesize(tmp_path / "s", cases=cases, **options)
+    assert first.summary["n_new_evaluations"] == n_designs
+    same = synthesize(tmp_path / "s", cases=cases, resume=True, **options)
+    assert same.summary["n_new_evaluations"] == 0
+    assert same.summary["n_from_store"] == n_designs
+    pd.testing.assert_frame_equal(same.all, first.all)
+    other = synthesize(tmp_path / "s", cases=changed, resume=True, **options)
+    assert other.summary["n_new_evaluations"] == n_designs
+    assert other.summary["n_from_store"] == 0
+    # and its numbers are those of the new cases, not the stored ones
+    fresh = synthesize(cases=changed, **options)
+    np.testing.assert_array_equal(other.all["ride_peak"], fresh.all["ride_peak"])
+    assert not np.allclose(other.all["ride_peak"], first.all["ride_peak"])
+    with sqlite3.connect(tmp_path / "s" / "store.sqlite") as db:
+        assert db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0] == 2 * n_designs
+
+
 # --- CLI, kill and resume -----------------------------------------------------------------
 
 def _cli(*args):
@@ -333,9 +357,9 @@ def test_killed_run_resumes_to_the_same_tables(tmp_path):
     total = 36 + 3
     killed = tmp_path / "killed"
     proc = _cli(*args, "--out", str(killed))
-    deadline = time.monotonic() + 120
+    # poll until a few designs are stored (the loop also ends if the run finishes first: then
+    # the count check below fails, not a clock)
     while _stored(killed / "store.sqlite") < 4 and proc.poll() is None:
-        assert time.monotonic() < deadline
         time.sleep(0.005)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()

@@ -1,6 +1,8 @@
 """Vehicle files: the default vehicle, MODEL.md 3.2 check values, units, validation, mirroring."""
 from __future__ import annotations
 
+import dataclasses
+
 import math
 import re
 import tomllib
@@ -207,7 +209,7 @@ def test_unreadable_and_invalid_toml(tmp_path):
 
 
 def test_vehicle_is_frozen(vehicle):
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         vehicle.gravity = 1.0
 
 

@@ -7,7 +7,6 @@ independently of the main implementation.
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -115,10 +114,12 @@ def exact_right_spindle(z_u, pts=POINTS, z_s=0.0, phi_s=0.0, rc0=None):
 
 
 # ---------------------------------------------------------------------------
-def test_build_time(data):
-    t0 = time.perf_counter()
-    build_paper_reference(data)
-    assert time.perf_counter() - t0 < 20.0
+def test_build_gives_finite_matrices(data):
+    # (its build time is not a test condition; the fixture `ref` builds it once per module)
+    ref = build_paper_reference(data)
+    q, qd = np.array([0.01, 0.02, -0.01, 0.015]), np.array([0.1, -0.2, 0.3, -0.1])
+    assert np.all(np.isfinite(ref.mass_matrix(q))) and ref.mass_matrix(q).shape == (4, 4)
+    assert np.all(np.isfinite(ref.generalized_forces(q, qd)))
 
 
 def test_roll_centre_check_value(data):
@@ -143,7 +144,9 @@ def test_exact_solver_reproduces_check_values():
     assert yu_m * 1e3 == pytest.approx(-2.72, rel=2e-3)
 
 
-def test_static_residual(ref, data):
+def test_selfcheck_by_construction_static_residual(ref, data):
+    # holds by construction: delta_u and l_free are solved from this same residual; it checks
+    # only that the solve converged and that Q(0, 0) is that residual
     Q0 = ref.generalized_forces(np.zeros(4), np.zeros(4))
     assert np.max(np.abs(Q0)) < 1e-9 * weight(data)
     assert np.max(np.abs(ref.static_residual)) < 1e-9 * weight(data)
@@ -204,7 +207,9 @@ def test_mass_matrix_symmetric_positive_definite(ref):
         assert np.min(np.linalg.eigvalsh(0.5 * (M + M.T))) > 0.0
 
 
-def test_mass_matrix_is_hessian_of_T(ref):
+def test_selfcheck_by_construction_mass_matrix_is_hessian_of_T(ref):
+    # holds by construction (the reference builds M as the Hessian of T); it guards only the
+    # lambdified functions against a mix-up of q and q_dot
     rng = np.random.default_rng(2)
     for _ in range(5):
         q, qd = random_state(rng)
