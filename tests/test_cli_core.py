@@ -7,6 +7,7 @@ import sys
 
 import pandas as pd
 import pytest
+from figcheck import assert_figure
 
 import rollplane
 from rollplane.cli import main
@@ -27,8 +28,8 @@ def test_simulate_writes_csv_peaks_and_figure(tmp_path, capsys):
     for name in ("z_s_ddot", "roll_deg", "camber_R_deg", "nlt"):
         assert peaks[name] == pytest.approx(direct[name], rel=1e-9)
         assert peaks[name] == pytest.approx(df[name][df[name].abs().idxmax()], rel=1e-9)
-    assert (out / "timeseries.png").stat().st_size > 10_000
     assert (out / "timeseries.svg").exists()
+    assert_figure(out / "timeseries.png", n_axes=8)
     assert "peak" in capsys.readouterr().out
 
 

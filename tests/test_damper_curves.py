@@ -10,6 +10,7 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
+from figcheck import assert_figure
 from scipy import integrate
 
 from rollplane import damper as damper_mod
@@ -113,7 +114,8 @@ def test_cli_default_writes_the_three_columns(tmp_path, capsys):
     summary = json.loads((out / "damper_summary.json").read_text())
     assert summary["critical_damping_N_s_m"] == pytest.approx(C_CRIT)
     for ext in ("png", "svg"):
-        assert (out / f"damper.{ext}").stat().st_size > 1000
+        assert (out / f"damper.{ext}").exists()
+    assert_figure(out / "damper.png", n_axes=1)
 
 
 def test_cli_parametric_and_unknown_dampers(tmp_path, capsys):

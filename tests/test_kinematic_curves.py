@@ -13,6 +13,7 @@ import re
 import numpy as np
 import pandas as pd
 import pytest
+from figcheck import assert_figure
 from scipy import optimize
 
 from reference.sympy_paper import instant_centre_roll_centre, mirror_point
@@ -362,5 +363,6 @@ def test_cli_writes_tables_summary_and_figures(tmp_path, capsys):
     assert summary["camber_gain_deg_per_mm"] < 0   # bump -> negative camber (MODEL.md 3.2)
     for stem in ("bump_curves", "roll_curves", "linkage_bump", "linkage_roll"):
         for ext in ("png", "svg"):
-            assert (out / f"{stem}.{ext}").stat().st_size > 1000
+            assert (out / f"{stem}.{ext}").exists()
+        assert_figure(out / f"{stem}.png", n_axes=1)
     assert not list(out.glob("*.part"))

@@ -19,6 +19,7 @@ import zlib
 import numpy as np
 import pandas as pd
 import pytest
+from figcheck import assert_figure
 
 import rollplane
 from rollplane import report
@@ -106,6 +107,7 @@ def test_every_file_is_written_and_readable(written):
     for name in FIGURE_NAMES:
         assert (written / f"{name}.png").read_bytes().startswith(PNG)
         assert "<svg" in (written / f"{name}.svg").read_text()[:2000]
+        assert_figure(written / f"{name}.png", n_axes=1)
         table = pd.read_csv(written / f"{name}.csv")
         assert len(table) > 0
         numeric = table.select_dtypes("number")

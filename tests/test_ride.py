@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+from figcheck import assert_figure
 
 from rollplane import comfort, linear, measures, ride, roads
 from rollplane.cli import main
@@ -217,7 +218,8 @@ def test_cli_road_writes_csv_json_and_figure(tmp_path):
     info = json.loads((out / "road.json").read_text())
     assert info["iso_class"] == "D" and info["coherence"] == "independent"
     assert abs(info["correlation_LR"]) < 0.2
-    assert (out / "road.png").stat().st_size > 20_000 and (out / "road.svg").exists()
+    assert (out / "road.svg").exists()
+    assert_figure(out / "road.png", n_axes=3)
 
 
 def test_cli_ride_single_run_and_profile(tmp_path):
@@ -233,7 +235,7 @@ def test_cli_ride_single_run_and_profile(tmp_path):
     series = pd.read_csv(out / "timeseries.csv")
     assert {"t", "seat_z_ddot", "a_w_vertical", "travel_L"} <= set(series.columns)
     for name in ("ride_spectra", "ride_timeseries"):
-        assert (out / f"{name}.png").stat().st_size > 20_000
+        assert_figure(out / f"{name}.png", n_axes={"ride_spectra": 3, "ride_timeseries": 8}[name])
     # a measured profile (here the road of `rollplane road`) in the time domain
     assert main(["road", "--class", "C", "--length", "200", "--out", str(tmp_path / "r")]) == 0
     assert main(["ride", "--profile", str(tmp_path / "r" / "road.csv"), "--speed", "20",
@@ -249,7 +251,7 @@ def test_cli_ride_map(tmp_path, capsys):
                  "--no-progress", "--out", str(out)]) == 0
     frame = pd.read_csv(out / "ride_map.csv")
     assert len(frame) == 2 * 2 * 3
-    assert (out / "ride_map_a_w_vertical_m_s2.png").exists()
+    assert_figure(out / "ride_map_a_w_vertical_m_s2.png", n_axes=1)
     assert "weighted vertical acceleration" in capsys.readouterr().out
 
 

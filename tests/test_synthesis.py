@@ -18,6 +18,7 @@ import tomllib
 import numpy as np
 import pandas as pd
 import pytest
+from figcheck import assert_figure
 
 import rollplane
 from rollplane import comfort
@@ -412,8 +413,9 @@ def test_cli_writes_figures_and_report(tmp_path, capsys):
                  "--out", str(out)]) == 0
     assert "knee:" in capsys.readouterr().out
     for name in ("pareto_matrix", "design_space", "knee_responses"):
-        assert (out / "figures" / f"{name}.png").stat().st_size > 20_000
         assert (out / "figures" / f"{name}.svg").exists()
+        expected_axes = {"pareto_matrix": 4, "design_space": 2, "knee_responses": 12}[name]
+        assert_figure(out / "figures" / f"{name}.png", n_axes=expected_axes)
     html = (out / "report.html").read_text()
     assert html.count("data:image/png;base64") == 3 and "bilinear_0.1_5" in html
     summary = json.loads((out / "summary.json").read_text())
