@@ -1,0 +1,180 @@
+"""Per-corner data and non-linear dampers inside a simulation, against independent references.
+
+Multi-stage and tabulated dampers are loaded from a vehicle file written here and checked sample by
+sample against their force law written out by hand (MODEL.md 3.3); per-corner geometry and dampers
+are checked by the direction (and, where a hand estimate exists, the size) that mechanics demands;
+the jacking of an asymmetric damper (STUDIES.md) against the mean-force balance of a harmonic run.
+"""
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+import rollplane
+from rollplane.inputs import RoadProfile
+from rollplane.vehicle import default_vehicle_text, load_vehicle
+
+# A two-stage damper (MODEL.md 3.3) and its law written out by hand: slopes [N s/m], knees [m/s]
+C_LOW, C_KNEE, C_HIGH = 3000.0, 0.15, 800.0     # compression
+R_LOW, R_KNEE, R_HIGH = 9000.0, 0.10, 1500.0    # rebound (knee at -R_KNEE)
+
+
+def two_stage_law(v):
+    """Force [N] of the two-stage damper above at strut rates ``v`` [m/s], compression positive."""
+    v = np.asarray(v, dtype=float)
+    compression = np.where(v <= C_KNEE, C_LOW * v, C_LOW * C_KNEE + C_HIGH * (v - C_KNEE))
+    rebound = np.where(v >= -R_KNEE, R_LOW * v, -R_LOW * R_KNEE + R_HIGH * (v + R_KNEE))
+    return np.where(v >= 0.0, compression, rebound)
+
+
+# the same law as a measured table, with breakpoints of its own (collinear extra points, ends far
+# out), in mm/s and kN to exercise the units
+TABLE_V = (-3.0, -1.0, -R_KNEE, -0.05, 0.0, 0.1, C_KNEE, 0.5, 3.0)
+DAMPERS_TOML = f"""
+[dampers.two_stage]
+type = "multistage"
+compression_low = "{C_LOW / 1e3} kN s/m"
+compression_knee = "{C_KNEE * 1e3} mm/s"
+compression_high = {C_HIGH}
+rebound_low = "{R_LOW} N s/m"
+rebound_knee = "{R_KNEE * 1e3} mm/s"
+rebound_high = {R_HIGH}
+
+[dampers.two_stage_table]
+type = "tabulated"
+velocity = [{", ".join(f'"{v * 1e3:g} mm/s"' for v in TABLE_V)}]
+force = [{", ".join(f'"{float(f) / 1e3!r} kN"' for f in two_stage_law(TABLE_V))}]
+
+[dampers.stiff]
+type = "linear"
+coefficient = "9000 N s/m"
+"""
+LINEAR_C = 3593.4     # the default file's `linear` damper [N s/m]
+
+
+def _right_corner_text(text):
+    """The ``[corners.right...]`` tables of a vehicle file."""
+    start = text.index("[corners.right]")
+    end = text.index("# Dampers that can be selected")
+    return text[start:end]
+
+
+def _mirrored_left_text(right):
+    """An explicit left corner: the right tables with every y coordinate negated."""
+    left = right.replace("[corners.right", "[corners.left")
+    return re.sub(r"\[(\d\.\d+), ", r"[-\1, ", left)
+
+
+def write_vehicle(tmp_path, name="v.toml", left=None, right_damper=None, left_damper=None):
+    """A vehicle file: the default one plus the dampers above and the given corner changes."""
+    text = default_vehicle_text()
+    right = _right_corner_text(text)
+    new_right = right
+    if right_damper is not None:
+        new_right = right.replace('# damper = "linear"', f'damper = "{right_damper}"')
+        assert new_right != right
+    text = text.replace(right, new_right)
+    if left is not None or left_damper is not None:
+        left_text = left(_mirrored_left_text(right)) if left else _mirrored_left_text(right)
+        if left_damper is not None:
+            left_text = left_text.replace('# damper = "linear"', f'damper = "{left_damper}"')
+        text = text.replace(new_right, new_right + left_text)
+    path = tmp_path / name
+    path.write_text(text + DAMPERS_TOML)
+    return load_vehicle(path)
+
+
+@pytest.fixture(scope="module")
+def file_vehicle(tmp_path_factory):
+    return write_vehicle(tmp_path_factory.mktemp("vehicle"))
+
+
+# ---------------------------------------------------------------------------------------------
+# multi-stage and tabulated dampers in a run (issue item 1)
+# ---------------------------------------------------------------------------------------------
+
+FAST_BUMP = dict(input="bump", speed=10.0, duration=1.5)
+# two runs of one force law given by different breakpoints differ by rounding only, which the
+# adaptive step sequence amplifies to the integration error: compare them at a tight tolerance
+TIGHT = dict(rtol=1e-10, atol=1e-13)
+
+
+def test_dampers_load_from_a_vehicle_file_with_units(file_vehicle):
+    two_stage = file_vehicle.dampers["two_stage"]
+    assert two_stage.kind == "multistage"
+    assert two_stage.parameters == pytest.approx(dict(
+        compression_low=C_LOW, compression_knee=C_KNEE, compression_high=C_HIGH,
+        rebound_low=R_LOW, rebound_knee=R_KNEE, rebound_high=R_HIGH), rel=1e-12)
+    table = file_vehicle.dampers["two_stage_table"]
+    assert table.kind == "tabulated"
+    np.testing.assert_allclose(table.velocity, TABLE_V, rtol=1e-12)
+    v = np.linspace(-4.0, 4.0, 801)
+    np.testing.assert_allclose(two_stage.force_at(v), two_stage_law(v), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(table.force_at(v), two_stage_law(v), rtol=1e-12, atol=1e-9)
+
+
+@pytest.mark.parametrize("damper", ["two_stage", "two_stage_table"])
+def test_damper_force_in_the_run_is_the_hand_law_sample_by_sample(file_vehicle, damper):
+    run = rollplane.simulate(file_vehicle, damper=damper, **FAST_BUMP)
+    assert run.ok, run.message
+    rate = run["dl_dot_R"]
+    # the run crosses both knees well into the high-speed stages
+    assert rate.max() > 4 * C_KNEE and rate.min() < -4 * R_KNEE
+    for side in ("L", "R"):
+        np.testing.assert_allclose(run[f"f_damper_{side}"], two_stage_law(run[f"dl_dot_{side}"]),
+                                   rtol=1e-9, atol=1e-9)
+    # the peak force is the law at the peak rate (high-speed slope beyond the knee)
+    k = int(np.argmax(rate))
+    assert run["f_damper_R"][k] == pytest.approx(
+        C_LOW * C_KNEE + C_HIGH * (rate[k] - C_KNEE), rel=1e-9)
+
+
+def test_tabulated_law_runs_like_the_multistage_damper(file_vehicle):
+    table_run = rollplane.simulate(file_vehicle, damper="two_stage_table", **FAST_BUMP, **TIGHT)
+    law_run = rollplane.simulate(file_vehicle, damper="two_stage", **FAST_BUMP, **TIGHT)
+    for name in ("z_s", "roll_deg", "dl_R", "dl_dot_R", "f_damper_R", "f_damper_L", "F_tR"):
+        scale = np.abs(law_run[name]).max()
+        np.testing.assert_allclose(table_run[name], law_run[name], rtol=0, atol=1e-7 * scale)
+
+
+def test_multistage_equals_bilinear_below_its_knees_and_is_softer_beyond(file_vehicle, tmp_path):
+    c_c = 0.1 * file_vehicle.critical_damping     # the paper's damper (a): zeta_c 0.1, rho 5
+    extra = f"""
+[dampers.far_knees]       # knees far beyond the rates reached: the bilinear damper in effect
+type = "multistage"
+compression_low = {c_c!r}
+compression_knee = 50.0
+compression_high = 10.0
+rebound_low = {5 * c_c!r}
+rebound_knee = 50.0
+rebound_high = 10.0
+
+[dampers.blow_off]        # the same low-speed slopes, blowing off at 0.2 m/s to softer slopes
+type = "multistage"
+compression_low = {c_c!r}
+compression_knee = 0.2
+compression_high = {0.3 * c_c!r}
+rebound_low = {5 * c_c!r}
+rebound_knee = 0.2
+rebound_high = {1.5 * c_c!r}
+"""
+    path = tmp_path / "knees.toml"
+    path.write_text(default_vehicle_text() + extra)
+    vehicle = load_vehicle(path)
+    bilinear = rollplane.simulate(vehicle, damper="bilinear_0.1_5", **FAST_BUMP, **TIGHT)
+    far = rollplane.simulate(vehicle, damper="far_knees", **FAST_BUMP, **TIGHT)
+    blow_off = rollplane.simulate(vehicle, damper="blow_off", **FAST_BUMP)
+    assert np.abs(bilinear["dl_dot_R"]).max() < 50.0
+    for name in ("z_s", "roll_deg", "dl_R", "dl_dot_R", "f_damper_R", "f_damper_L", "F_tR"):
+        scale = np.abs(bilinear[name]).max()
+        np.testing.assert_allclose(far[name], bilinear[name], rtol=0, atol=1e-7 * scale)
+    bilinear = rollplane.simulate(vehicle, damper="bilinear_0.1_5", **FAST_BUMP)
+    # beyond the knees: lower peak damper forces both ways, more strut travel, a softer ride
+    assert blow_off["dl_dot_R"].max() > 0.2 and blow_off["dl_dot_R"].min() < -0.2
+    assert blow_off["f_damper_R"].max() < 0.8 * bilinear["f_damper_R"].max()
+    assert blow_off["f_damper_R"].min() > 0.8 * bilinear["f_damper_R"].min()
+    assert blow_off["dl_R"].max() > bilinear["dl_R"].max()
+    assert np.abs(blow_off["z_s_ddot"]).max() < np.abs(bilinear["z_s_ddot"]).max()
