@@ -178,3 +178,102 @@ rebound_high = {1.5 * c_c!r}
     assert blow_off["f_damper_R"].min() > 0.8 * bilinear["f_damper_R"].min()
     assert blow_off["dl_R"].max() > bilinear["dl_R"].max()
     assert np.abs(blow_off["z_s_ddot"]).max() < np.abs(bilinear["z_s_ddot"]).max()
+
+
+# ---------------------------------------------------------------------------------------------
+# per-corner data in the time domain (issue item 2)
+# ---------------------------------------------------------------------------------------------
+
+def test_explicit_mirrored_left_corner_runs_like_the_default(tmp_path, vehicle):
+    mirrored = write_vehicle(tmp_path, left=lambda text: text)
+    assert "[corners.left]" in (tmp_path / "v.toml").read_text()
+    assert mirrored.left == vehicle.left and mirrored.right == vehicle.right
+    for wheel in ("left", "right"):
+        a = rollplane.simulate(mirrored, input="bump", wheel=wheel, speed=8.0, duration=1.0)
+        b = rollplane.simulate(vehicle, input="bump", wheel=wheel, speed=8.0, duration=1.0)
+        np.testing.assert_array_equal(a.series, b.series)
+
+
+def _hand_motion_ratio(hp):
+    """Strut motion ratio of a corner from its hard points, by hand (MODEL.md 3.2, 4).
+
+    The lower arm turns about O; the strut's lower mount A = O + r (P - O) moves along the normal
+    of O->P, so per unit arm rotation the strut shortens by ``r |perp(P - O) . u|`` with ``u``
+    the strut's unit vector. The wheel travel per unit arm rotation does not depend on ``r``, so
+    only ratios between corners of the same linkage are formed from this.
+    """
+    o, p, b = (np.array(x, dtype=float) for x in (hp.lower_arm_pivot, hp.lower_ball_joint,
+                                                   hp.strut_upper_mount))
+    r = hp.strut_lower_mount_ratio
+    a = o + r * (p - o)
+    u = (a - b) / np.linalg.norm(a - b)
+    normal = np.array([-(p - o)[1], (p - o)[0]])
+    return r * abs(normal @ u)
+
+
+@pytest.fixture(scope="module")
+def soft_left(tmp_path_factory):
+    """The left strut mounted nearer the lower-arm pivot (ratio 0.60 instead of 0.75): a lower
+    motion ratio, so a softer left wheel rate ``K_s MR^2``; the linkage (roll centre) unchanged."""
+    return write_vehicle(tmp_path_factory.mktemp("soft_left"), left=lambda text: text.replace(
+        "strut_lower_mount_ratio = 0.75", "strut_lower_mount_ratio = 0.60"))
+
+
+def _travel(run, side):
+    """Largest strut compression from rest [m]."""
+    return float((run[f"dl_{side}"] - run[f"dl_{side}"][0]).max())
+
+
+def test_left_geometry_is_the_left_corners_own(soft_left, vehicle):
+    from rollplane import model
+
+    assert soft_left.left.hard_points.strut_lower_mount_ratio == 0.60
+    assert soft_left.roll_centre == pytest.approx(vehicle.roll_centre, abs=1e-12)
+    hand = (_hand_motion_ratio(soft_left.left.hard_points.mirrored())
+            / _hand_motion_ratio(vehicle.right.hard_points))
+    ratios = model.static_equilibrium(soft_left).motion_ratio
+    assert ratios[0] / ratios[1] == pytest.approx(hand, rel=2e-3)
+    assert ratios[1] == pytest.approx(0.738, rel=1e-3)     # MODEL.md check value, right unchanged
+    assert hand < 0.85
+
+
+def test_softer_left_corner_changes_the_left_side_of_the_runs(soft_left, vehicle):
+    runs = {}
+    for name, v in (("soft", soft_left), ("sym", vehicle)):
+        for wheel in ("left", "right"):
+            runs[name, wheel] = rollplane.simulate(v, input="bump", wheel=wheel, speed=10.0,
+                                                   duration=1.5)
+        runs[name, "lateral"] = rollplane.simulate(v, input="lateral", duration=4.0)
+    soft, sym = (lambda w: runs["soft", w]), (lambda w: runs["sym", w])
+    # a left bump: the lower-ratio left strut travels less and the softer corner passes less
+    # force into the body, so it rolls less; the right strut hardly notices
+    assert _travel(soft("left"), "L") < 0.97 * _travel(sym("left"), "L")
+    assert abs(soft("left").peaks()["roll_deg"]) < 0.95 * abs(sym("left").peaks()["roll_deg"])
+    # a right bump: the right strut's own travel is unchanged (its corner is the same) while the
+    # softer left side resists the roll less
+    assert _travel(soft("right"), "R") == pytest.approx(_travel(sym("right"), "R"), rel=2e-3)
+    assert abs(soft("right").peaks()["roll_deg"]) > abs(sym("right").peaks()["roll_deg"])
+    # a steady lateral step (right side down): less roll stiffness, more steady roll
+    assert soft("lateral").tail_mean("roll_deg") > 1.05 * sym("lateral").tail_mean("roll_deg") > 0
+
+
+@pytest.mark.parametrize("stiff_side", ["right", "left"])
+def test_each_corner_uses_its_own_damper(tmp_path, vehicle, stiff_side):
+    # an explicit left table (a mirrored right corner would carry the right's damper key along)
+    asym = write_vehicle(tmp_path, left=lambda text: text, **{f"{stiff_side}_damper": "stiff"})
+    other = "left" if stiff_side == "right" else "right"
+    assert asym.corner_damper(stiff_side).label == "stiff"
+    assert asym.corner_damper(other).label == "linear"
+    coefficient = {stiff_side[0].upper(): 9000.0, other[0].upper(): LINEAR_C}
+    bump = dict(input="bump", speed=6.0, duration=1.5)
+    for wheel in ("left", "right"):
+        run = rollplane.simulate(asym, wheel=wheel, **bump)
+        for side in "LR":     # each strut's force is its own damper's law, sample by sample
+            np.testing.assert_allclose(run[f"f_damper_{side}"],
+                                       coefficient[side] * run[f"dl_dot_{side}"],
+                                       rtol=1e-12, atol=1e-9)
+        # the stiffer damper lets its own strut travel less under its own wheel's bump
+        if wheel == stiff_side:
+            base = rollplane.simulate(vehicle, wheel=wheel, damper="linear", **bump)
+            side = stiff_side[0].upper()
+            assert _travel(run, side) < 0.9 * _travel(base, side)
