@@ -277,3 +277,60 @@ def test_each_corner_uses_its_own_damper(tmp_path, vehicle, stiff_side):
             base = rollplane.simulate(vehicle, wheel=wheel, damper="linear", **bump)
             side = stiff_side[0].upper()
             assert _travel(run, side) < 0.9 * _travel(base, side)
+
+
+# ---------------------------------------------------------------------------------------------
+# jacking of an asymmetric damper (issue item 6; STUDIES.md headline number)
+# ---------------------------------------------------------------------------------------------
+
+HARMONIC_HZ, HARMONIC_SPEED, HARMONIC_AMPLITUDE = 2.0, 10.0, 0.01   # [Hz], [m/s], [m]
+HARMONIC_DURATION = 10.0   # [s]; the jacking window (last 0.5 s) is one whole cycle at 2 Hz
+
+
+def _harmonic_heave_road():
+    """Equal sine profiles under both wheels (pure heave), faded in over two wavelengths."""
+    wavelength = HARMONIC_SPEED / HARMONIC_HZ
+    x = np.arange(0.0, HARMONIC_SPEED * HARMONIC_DURATION + 5.0, 0.01)
+    z = HARMONIC_AMPLITUDE * np.sin(2 * np.pi * x / wavelength) * np.clip(x / (2 * wavelength),
+                                                                         0.0, 1.0)
+    return RoadProfile(x, z, z)
+
+
+@pytest.mark.parametrize("zeta_c, rho", [(0.1, 5.0), (0.3, 0.5), (0.15, 1.0)])
+def test_jacking_equals_the_mean_damper_force_over_the_spring(vehicle, zeta_c, rho):
+    """Independent estimate: in a periodic steady state the mean accelerations vanish, so the mean
+    strut force equals the static preload: the mean damper force ``<f_d>`` (the hand-written
+    bilinear law at the run's strut rates) is carried by an extra mean spring compression
+    ``-<f_d>/K_s``, i.e. a mean ride-height change ``<f_d>/(K_s MR)`` with MR = 0.738 (MODEL.md
+    3.2; a chassis heave moves the strut like an opposite wheel travel). Rebound stronger than
+    compression (rho > 1) pulls the body down, weaker (rho < 1) pushes it up, rho = 1 none."""
+    from rollplane.solve import JACKING_WINDOW
+
+    case = dict(input="road", road=_harmonic_heave_road(), speed=HARMONIC_SPEED,
+                duration=HARMONIC_DURATION, damper="bilinear", zeta_c=zeta_c, rho=rho)
+    run = rollplane.simulate(vehicle, **case)
+    headline = rollplane.simulate_many([case], vehicle, series=False).iloc[0]["jacking_m"]
+    assert JACKING_WINDOW * HARMONIC_HZ == pytest.approx(round(JACKING_WINDOW * HARMONIC_HZ))
+    cycle = run.time > run.time[-1] - JACKING_WINDOW + 1e-9          # one whole cycle of samples
+    assert cycle.sum() == round(JACKING_WINDOW * run.metadata["output_rate_Hz"])
+    c_c = zeta_c * vehicle.critical_damping
+    rate = run["dl_dot_R"][cycle]
+    mean_force = np.mean(np.where(rate > 0.0, c_c * rate, rho * c_c * rate))
+    k_s = vehicle.right.spring_rate
+    estimate = mean_force / (k_s * 0.738)
+    jacking = run["z_s"][cycle].mean()
+    assert headline == pytest.approx(run.tail_mean("z_s", JACKING_WINDOW), rel=1e-9, abs=1e-12)
+    assert abs(rate).max() > 0.05          # a real oscillation (some 0.1 m/s)
+    if rho == 1.0:
+        # a symmetric damper: no jacking beyond the kinematic second-order offset
+        assert abs(jacking) < 3e-4 and abs(headline) < 3e-4
+        return
+    expected_sign = -1.0 if rho > 1.0 else 1.0
+    assert np.sign(jacking) == expected_sign == np.sign(headline)
+    assert abs(estimate) > 2e-3            # millimetres: well above the kinematic offset
+    assert jacking == pytest.approx(estimate, rel=0.08)
+    assert headline == pytest.approx(estimate, rel=0.08)
+    # the balance itself: extra mean spring force = minus the mean damper force (to the varying
+    # lever arms and the lateral tire forces, 10 %)
+    extra_spring = run["f_spring_R"][cycle].mean() - run["f_spring_R"][0]
+    assert extra_spring == pytest.approx(-mean_force, rel=0.1)
