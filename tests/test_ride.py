@@ -129,6 +129,41 @@ def test_gaussian_peak_factor_grows_with_duration():
     assert ride.gaussian_peak_factor(f, np.zeros_like(f), 10.0) is None
 
 
+BAND_HZ, RECORD_S = (0.5, 3.0), 100.0   # an ideal band-limited Gaussian process, its records
+
+
+def test_gaussian_peak_factor_is_the_closed_form_of_a_band_limited_spectrum():
+    # flat one-sided PSD on [f1, f2]: m0 = S (f2 - f1), m2 = S (f2^3 - f1^3) / 3, so the
+    # zero up-crossing rate is nu0 = sqrt(m2 / m0); Davenport with the 2 nu0 T peaks of |x|
+    f1, f2 = BAND_HZ
+    f = np.linspace(0.0, 10.0, 20001)
+    psd = np.where((f >= f1) & (f <= f2), 1.0, 0.0)
+    nu0 = math.sqrt((f2 ** 3 - f1 ** 3) / (3.0 * (f2 - f1)))
+    k = math.sqrt(2.0 * math.log(2.0 * nu0 * RECORD_S))
+    assert ride.gaussian_peak_factor(f, psd, RECORD_S) == pytest.approx(k + 0.5772 / k, rel=1e-4)
+
+
+def test_gaussian_peak_factor_matches_the_largest_peaks_of_gaussian_records():
+    """Mean of max |x| / sigma over 400 records of a band-limited Gaussian process (random
+    Fourier coefficients, 50 Hz sampling) against the estimate: within 2 % (the ensemble's
+    standard error is 0.5 %; dropping the Euler-constant term or halving the rate moves the
+    estimate by 5 %)."""
+    f1, f2 = BAND_HZ
+    fs, n_records = 50.0, 400
+    n = int(RECORD_S * fs)
+    rng = np.random.default_rng(20261215)
+    freqs = np.fft.rfftfreq(n, 1.0 / fs)
+    band = (freqs >= f1) & (freqs <= f2)
+    coefficients = (rng.standard_normal((n_records, freqs.size))
+                    + 1j * rng.standard_normal((n_records, freqs.size))) * band
+    records = np.fft.irfft(coefficients, n=n, axis=1)
+    sigma = np.sqrt(np.mean(records ** 2))
+    observed = float(np.mean(np.abs(records).max(axis=1) / sigma))
+    f = np.linspace(0.0, 10.0, 20001)
+    psd = np.where((f >= f1) & (f <= f2), 1.0, 0.0)
+    assert ride.gaussian_peak_factor(f, psd, RECORD_S) == pytest.approx(observed, rel=0.02)
+
+
 # ---------------------------------------------------------------------------------------------
 # roads as inputs
 # ---------------------------------------------------------------------------------------------
