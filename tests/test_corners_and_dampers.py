@@ -213,10 +213,16 @@ def _hand_motion_ratio(hp):
 
 @pytest.fixture(scope="module")
 def soft_left(tmp_path_factory):
-    """The left strut mounted nearer the lower-arm pivot (ratio 0.60 instead of 0.75): a lower
-    motion ratio, so a softer left wheel rate ``K_s MR^2``; the linkage (roll centre) unchanged."""
-    return write_vehicle(tmp_path_factory.mktemp("soft_left"), left=lambda text: text.replace(
-        "strut_lower_mount_ratio = 0.75", "strut_lower_mount_ratio = 0.60"))
+    """The left strut mounted nearer the lower-arm pivot (ratio 0.60 instead of 0.75) and its top
+    mount B 110 mm further inboard: a lower motion ratio, so a softer left wheel rate
+    ``K_s MR^2``; the linkage (hence the roll centre) unchanged."""
+    def soften(text):
+        changed = text.replace("strut_lower_mount_ratio = 0.75", "strut_lower_mount_ratio = 0.60")
+        changed = changed.replace("strut_upper_mount = [-0.560, 0.700]",
+                                  "strut_upper_mount = [-0.450, 0.700]")
+        assert "ratio = 0.60" in changed and "[-0.450, 0.700]" in changed   # both edits made
+        return changed
+    return write_vehicle(tmp_path_factory.mktemp("soft_left"), left=soften)
 
 
 def _travel(run, side):
@@ -228,6 +234,7 @@ def test_left_geometry_is_the_left_corners_own(soft_left, vehicle):
     from rollplane import model
 
     assert soft_left.left.hard_points.strut_lower_mount_ratio == 0.60
+    assert soft_left.left.hard_points.strut_upper_mount == (-0.45, 0.70)
     assert soft_left.roll_centre == pytest.approx(vehicle.roll_centre, abs=1e-12)
     hand = (_hand_motion_ratio(soft_left.left.hard_points.mirrored())
             / _hand_motion_ratio(vehicle.right.hard_points))
