@@ -302,3 +302,13 @@ def test_cli_errors_are_one_line(tmp_path, capsys, argv, message):
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "x").exists()   # no output folder at all, not even a partial one
+
+
+def test_cli_profile_error_prints_the_value_plainly(tmp_path, capsys):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("x_m,z_L_m,z_R_m\n0,0,0\n1,nan,0\n2,0,0\n")
+    assert main(["ride", "--profile", str(bad), "--speed", "20", "--out", str(tmp_path / "x")]) == 1
+    err = capsys.readouterr().err
+    assert "column 'z_L_m', data row 1 (file line 3): value nan is not a finite number" in err
+    assert "np." not in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "x").exists()
