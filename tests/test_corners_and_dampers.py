@@ -7,7 +7,6 @@ the jacking of an asymmetric damper (STUDIES.md) against the mean-force balance 
 """
 from __future__ import annotations
 
-import math
 import re
 
 import numpy as np
