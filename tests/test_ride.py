@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+from figcheck import assert_figure
 
 from rollplane import comfort, linear, measures, ride, roads
 from rollplane.cli import main
@@ -128,6 +129,41 @@ def test_gaussian_peak_factor_grows_with_duration():
     assert ride.gaussian_peak_factor(f, np.zeros_like(f), 10.0) is None
 
 
+BAND_HZ, RECORD_S = (0.5, 3.0), 100.0   # an ideal band-limited Gaussian process, its records
+
+
+def test_gaussian_peak_factor_is_the_closed_form_of_a_band_limited_spectrum():
+    # flat one-sided PSD on [f1, f2]: m0 = S (f2 - f1), m2 = S (f2^3 - f1^3) / 3, so the
+    # zero up-crossing rate is nu0 = sqrt(m2 / m0); Davenport with the 2 nu0 T peaks of |x|
+    f1, f2 = BAND_HZ
+    f = np.linspace(0.0, 10.0, 20001)
+    psd = np.where((f >= f1) & (f <= f2), 1.0, 0.0)
+    nu0 = math.sqrt((f2 ** 3 - f1 ** 3) / (3.0 * (f2 - f1)))
+    k = math.sqrt(2.0 * math.log(2.0 * nu0 * RECORD_S))
+    assert ride.gaussian_peak_factor(f, psd, RECORD_S) == pytest.approx(k + 0.5772 / k, rel=1e-4)
+
+
+def test_gaussian_peak_factor_matches_the_largest_peaks_of_gaussian_records():
+    """Mean of max |x| / sigma over 400 records of a band-limited Gaussian process (random
+    Fourier coefficients, 50 Hz sampling) against the estimate: within 2 % (the ensemble's
+    standard error is 0.5 %; dropping the Euler-constant term or halving the rate moves the
+    estimate by 5 %)."""
+    f1, f2 = BAND_HZ
+    fs, n_records = 50.0, 400
+    n = int(RECORD_S * fs)
+    rng = np.random.default_rng(20261215)
+    freqs = np.fft.rfftfreq(n, 1.0 / fs)
+    band = (freqs >= f1) & (freqs <= f2)
+    coefficients = (rng.standard_normal((n_records, freqs.size))
+                    + 1j * rng.standard_normal((n_records, freqs.size))) * band
+    records = np.fft.irfft(coefficients, n=n, axis=1)
+    sigma = np.sqrt(np.mean(records ** 2))
+    observed = float(np.mean(np.abs(records).max(axis=1) / sigma))
+    f = np.linspace(0.0, 10.0, 20001)
+    psd = np.where((f >= f1) & (f <= f2), 1.0, 0.0)
+    assert ride.gaussian_peak_factor(f, psd, RECORD_S) == pytest.approx(observed, rel=0.02)
+
+
 # ---------------------------------------------------------------------------------------------
 # roads as inputs
 # ---------------------------------------------------------------------------------------------
@@ -217,7 +253,8 @@ def test_cli_road_writes_csv_json_and_figure(tmp_path):
     info = json.loads((out / "road.json").read_text())
     assert info["iso_class"] == "D" and info["coherence"] == "independent"
     assert abs(info["correlation_LR"]) < 0.2
-    assert (out / "road.png").stat().st_size > 20_000 and (out / "road.svg").exists()
+    assert (out / "road.svg").exists()
+    assert_figure(out / "road.png", n_axes=3)
 
 
 def test_cli_ride_single_run_and_profile(tmp_path):
@@ -233,7 +270,7 @@ def test_cli_ride_single_run_and_profile(tmp_path):
     series = pd.read_csv(out / "timeseries.csv")
     assert {"t", "seat_z_ddot", "a_w_vertical", "travel_L"} <= set(series.columns)
     for name in ("ride_spectra", "ride_timeseries"):
-        assert (out / f"{name}.png").stat().st_size > 20_000
+        assert_figure(out / f"{name}.png", n_axes={"ride_spectra": 3, "ride_timeseries": 8}[name])
     # a measured profile (here the road of `rollplane road`) in the time domain
     assert main(["road", "--class", "C", "--length", "200", "--out", str(tmp_path / "r")]) == 0
     assert main(["ride", "--profile", str(tmp_path / "r" / "road.csv"), "--speed", "20",
@@ -249,7 +286,7 @@ def test_cli_ride_map(tmp_path, capsys):
                  "--no-progress", "--out", str(out)]) == 0
     frame = pd.read_csv(out / "ride_map.csv")
     assert len(frame) == 2 * 2 * 3
-    assert (out / "ride_map_a_w_vertical_m_s2.png").exists()
+    assert_figure(out / "ride_map_a_w_vertical_m_s2.png", n_axes=1)
     assert "weighted vertical acceleration" in capsys.readouterr().out
 
 
@@ -264,4 +301,14 @@ def test_cli_errors_are_one_line(tmp_path, capsys, argv, message):
     assert main(argv + ["--out", str(tmp_path / "x")]) == 1
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1
-    assert not (tmp_path / "x" / "ride.json").exists()
+    assert not (tmp_path / "x").exists()   # no output folder at all, not even a partial one
+
+
+def test_cli_profile_error_prints_the_value_plainly(tmp_path, capsys):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("x_m,z_L_m,z_R_m\n0,0,0\n1,nan,0\n2,0,0\n")
+    assert main(["ride", "--profile", str(bad), "--speed", "20", "--out", str(tmp_path / "x")]) == 1
+    err = capsys.readouterr().err
+    assert "column 'z_L_m', data row 1 (file line 3): value nan is not a finite number" in err
+    assert "np." not in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "x").exists()
