@@ -77,6 +77,27 @@ def _quantity(value, dimension, where):
     return number
 
 
+def quantity_si(value, where):
+    """A vehicle-file value in SI, whatever its dimension: a number, or ``"number unit"`` with
+    any unit of the vehicle file (``"247 kg m^2"`` -> 247.0, ``"200 kN/m"`` -> 200000.0).
+
+    Parameters
+    ----------
+    value : float or str
+    where : str
+        The field, named in the :class:`VehicleError` of an unreadable value.
+    """
+    if isinstance(value, str):
+        match = _NUMBER_UNIT.match(value)
+        unit = re.sub(r"[\s*·.]", "", match.group(2)).lower() if match else None
+        for dimension, factors in _UNITS.items():
+            if unit in factors:
+                return _quantity(value, dimension, where)
+        if match:
+            raise VehicleError(f"{where}: unknown unit {match.group(2)!r}")
+    return _quantity(value, "dimensionless", where)
+
+
 def _positive(value, dimension, where):
     number = _quantity(value, dimension, where)
     if not number > 0:

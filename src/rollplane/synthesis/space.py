@@ -12,7 +12,9 @@ Three families, freely combined (except the two damper families with each other)
   [N m/rad] or ``corners.right.spring_rate`` [N/m], always in SI units. A path under
   ``corners.right`` (or ``corners.left``) is applied to both corners when the file defines both,
   so that the vehicle stays symmetric (without ``[corners.left]`` the left corner is the mirror
-  of the right one anyway). The vehicle is rebuilt from the modified file data by
+  of the right one anyway). A coordinate of a ``[y, z]`` point is addressed as ``path.y`` or
+  ``path.z`` (``sprung.cg.z``, the CG height [m]; the mirrored corner gets ``-y``). The vehicle
+  is rebuilt from the modified file data by
   :func:`rollplane.vehicle.vehicle_from_dict`, so every validation of the vehicle file applies.
 
 A variable is given as ``name=lower:upper`` (searched), ``name=lower:upper:levels`` (searched;
@@ -86,17 +88,36 @@ def _family(name):
         "anti_roll_bar.stiffness)")
 
 
+POINT_COORDINATES = ("y", "z")   # a ``[y, z]`` point's coordinates, addressed as ``path.y``
+
+
 def _lookup(data, path):
-    """The value at a dotted TOML path, or a DesignSpaceError naming what exists there."""
+    """The value at a dotted TOML path, or a DesignSpaceError naming what exists there.
+
+    A coordinate of a ``[y, z]`` point is addressed by a last part ``y`` or ``z``
+    (``sprung.cg.z``: the CG height [m]).
+    """
     node = data
     parts = path.split(".")
     for i, part in enumerate(parts):
+        if (isinstance(node, list) and len(node) == 2 and i == len(parts) - 1
+                and part in POINT_COORDINATES):
+            node = node[POINT_COORDINATES.index(part)]
+            break
         if not isinstance(node, dict) or part not in node:
             where = ".".join(parts[:i]) or "top level"
-            keys = ", ".join(sorted(node)) if isinstance(node, dict) else "(not a table)"
+            if isinstance(node, dict):
+                keys = ", ".join(sorted(node))
+            elif isinstance(node, list) and len(node) == 2:
+                keys = "a point [y, z]: address a coordinate as .y or .z"
+            else:
+                keys = "(not a table)"
             raise DesignSpaceError(f"variable {path!r}: the vehicle file has no {part!r} under "
                                    f"{where} (it has: {keys})")
         node = node[part]
+    if isinstance(node, list) and len(node) == 2:
+        raise DesignSpaceError(f"variable {path!r}: a point [y, z]; address one coordinate as "
+                               f"{path}.y or {path}.z")
     if isinstance(node, bool) or not isinstance(node, (int, float, str)):
         raise DesignSpaceError(f"variable {path!r}: not a number in the vehicle file "
                                f"(got {type(node).__name__})")
@@ -129,7 +150,13 @@ def apply_vehicle_values(data, values):
             node = out
             for part in parts[:-1]:
                 node = node[part]
-            node[parts[-1]] = float(value)
+            if isinstance(node, list):   # a coordinate of a [y, z] point
+                # the other corner is the mirror image: its y has the opposite sign
+                mirrored = parts[-1] == "y" and target.split(".")[1] != path.split(".")[1]
+                node[POINT_COORDINATES.index(parts[-1])] = -float(value) if mirrored \
+                    else float(value)
+            else:
+                node[parts[-1]] = float(value)
     return out
 
 
@@ -143,11 +170,21 @@ def _parse_number(text, where):
     return value
 
 
-def parse_variables(spec):
+def parse_variables(spec, third="levels", option="--vars"):
     """``{name: (lower, upper, levels) or value}`` from ``"zeta_c=0.05:0.6,rho=5"`` or a dict.
 
     A dict may map a name to a number (fixed), a pair ``(lower, upper)`` or a triple
     ``(lower, upper, levels)``.
+
+    Parameters
+    ----------
+    spec : str or dict
+    third : {"levels", "start"}
+        Meaning of an optional third field ``lower:upper:x``: grid levels (an integer >= 2,
+        synthesis) or a start value within the bounds (calibration, ``rollplane calibrate
+        --params``), returned as a float.
+    option : str
+        The option named in messages.
     """
     if isinstance(spec, dict):
         items = dict(spec)
@@ -160,7 +197,7 @@ def parse_variables(spec):
             name, sep, value = part.partition("=")
             name = name.strip()
             if not sep or not name:
-                raise DesignSpaceError(f"--vars: expected name=lower:upper or name=value, "
+                raise DesignSpaceError(f"{option}: expected name=lower:upper or name=value, "
                                        f"got {part!r}")
             if name in items:
                 raise DesignSpaceError(f"variable {name!r}: given twice")
@@ -170,11 +207,10 @@ def parse_variables(spec):
             elif len(fields) in (2, 3):
                 bounds = [_parse_number(f, f"variable {name!r}") for f in fields[:2]]
                 if len(fields) == 3:
-                    levels = _parse_number(fields[2], f"variable {name!r} levels")
-                    bounds.append(levels)
+                    bounds.append(_parse_number(fields[2], f"variable {name!r} {third}"))
                 items[name] = tuple(bounds)
             else:
-                raise DesignSpaceError(f"variable {name!r}: expected lower:upper[:levels] or a "
+                raise DesignSpaceError(f"variable {name!r}: expected lower:upper[:{third}] or a "
                                        f"value, got {value!r}")
     out = {}
     for name, value in items.items():
@@ -187,21 +223,28 @@ def parse_variables(spec):
             raise DesignSpaceError(f"variable {name!r}: expected a value or (lower, upper)"
                                    f"[, levels], got {value!r}") from None
         if len(bounds) not in (2, 3):
-            raise DesignSpaceError(f"variable {name!r}: expected (lower, upper[, levels])")
+            raise DesignSpaceError(f"variable {name!r}: expected (lower, upper[, {third}])")
         lower, upper = float(bounds[0]), float(bounds[1])
-        levels = None
-        if len(bounds) == 3:
-            levels = bounds[2]
-            if float(levels) != int(levels) or int(levels) < 2:
+        extra = None
+        if len(bounds) == 3 and third == "start":
+            extra = float(bounds[2])
+            if not math.isfinite(extra):
+                raise DesignSpaceError(f"variable {name!r}: start must be finite, got {extra!r}")
+        elif len(bounds) == 3:
+            extra = bounds[2]
+            if float(extra) != int(extra) or int(extra) < 2:
                 raise DesignSpaceError(f"variable {name!r}: levels must be an integer >= 2, "
-                                       f"got {levels!r}")
-            levels = int(levels)
+                                       f"got {extra!r}")
+            extra = int(extra)
         if not (math.isfinite(lower) and math.isfinite(upper) and lower < upper):
             raise DesignSpaceError(f"variable {name!r}: bounds must be finite with lower < upper,"
                                    f" got {lower!r}:{upper!r}")
-        out[name] = (lower, upper, levels)
+        if extra is not None and third == "start" and not lower <= extra <= upper:
+            raise DesignSpaceError(f"variable {name!r}: start {extra!r} lies outside the bounds "
+                                   f"{lower!r}:{upper!r}")
+        out[name] = (lower, upper, extra)
     if not out:
-        raise DesignSpaceError("--vars: no design variables given")
+        raise DesignSpaceError(f"{option}: no variables given")
     return out
 
 
