@@ -1,0 +1,821 @@
+"""Calibration of a vehicle against measured runs, and the comparison of model and measurement.
+
+:func:`compare` drives the model with the inputs of one or more measured runs
+(:mod:`rollplane.measured`) and reports, per measured channel, the RMS and peak error and the
+correlation of model and measurement. :func:`calibrate` fits chosen parameters of the vehicle --
+any numeric vehicle-file field by its TOML path, or ``zeta_c`` and ``rho`` of a bilinear damper on
+both struts (MODEL.md 3.3) -- to the runs by bounded nonlinear least squares
+(:func:`scipy.optimize.least_squares`), and reports what the data can and cannot determine:
+
+* residual of run ``r``, channel ``c``, sample ``i``: ``(y_model - y_measured) / sigma_rc``, the
+  model output interpolated linearly onto the measured sample times; ``sigma_rc`` the channel's
+  noise (given, or estimated from the data) or, by default, :data:`RANGE_FRACTION` of its range;
+* covariance of the estimate ``s^2 (J^T J)^-1`` with ``J`` the Jacobian of the weighted
+  residuals at the solution (central differences) and ``s^2`` the residual variance
+  ``sum r^2 / (m - n)``; 95 % confidence intervals with Student's t at ``m - n`` degrees of
+  freedom; the correlation matrix from the covariance;
+* a parameter is *not identifiable* when its correlation with another exceeds
+  :data:`CORRELATION_LIMIT` in magnitude, its interval is wider than :data:`RELATIVE_CI_LIMIT`
+  of its value, or the data carry no information on it (a zero direction of ``J``).
+
+The fitted vehicle is the vehicle file with the fitted values written in (SI numbers); a fitted
+bilinear damper becomes the damper ``calibrated`` of both struts. See docs/calibration.md.
+"""
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import damper as damper_mod
+from .measured import INPUT_COLUMNS, MeasuredRun, MeasuredRunError, read_measured
+from .results import UNITS
+from .synthesis.space import (BILINEAR, MULTISTAGE, DesignSpaceError, _lookup,
+                              apply_vehicle_values, parse_variables)
+from .vehicle import VehicleError, default_vehicle_text, quantity_si, read_toml, vehicle_from_dict
+
+CONFIDENCE = 0.95             # level of the reported intervals
+CORRELATION_LIMIT = 0.95      # |correlation| above this: the data cannot separate the two
+RELATIVE_CI_LIMIT = 0.5       # interval width / |value| above this: not determined
+RANGE_FRACTION = 0.01         # default channel weight: 1 / (this fraction of its range)
+DEFAULT_RTOL = 1e-9           # integrator tolerance: smooth finite-difference Jacobians
+DIFF_STEP = 1e-4              # finite-difference step, as a fraction of the bound range
+DEFAULT_MAX_NFEV = 200        # model evaluations of the least-squares search
+START_INSET = 1e-3            # a start on a bound begins the search this fraction inside
+RANK_TOLERANCE = 1e-9         # singular values of J below this x the largest: no information
+CALIBRATED_DAMPER = "calibrated"
+WEIGHTINGS = ("range", "noise")
+
+# units of vehicle-file fields by their key (the fit works in SI)
+_FIELD_UNITS = {
+    "mass": "kg", "unsprung_mass": "kg", "roll_inertia": "kg m^2",
+    "unsprung_roll_inertia": "kg m^2", "spring_rate": "N/m", "vertical_stiffness": "N/m",
+    "lateral_stiffness": "N/m", "vertical_damping": "N s/m", "coefficient": "N s/m",
+    "critical_damping": "N s/m", "stiffness": "N m/rad", "lever_length": "m", "radius": "m",
+    "y": "m", "z": "m", "bump_stop_clearance": "m", "gravity": "m/s^2", "zeta_c": "-",
+    "rho": "-", "compression_low": "N s/m", "compression_high": "N s/m", "rebound_low": "N s/m",
+    "rebound_high": "N s/m", "compression_knee": "m/s", "rebound_knee": "m/s",
+    "strut_lower_mount_ratio": "-", "arb_link_ratio": "-",
+}
+
+
+class CalibrationError(ValueError):
+    """An invalid calibration set-up or a model that cannot be evaluated; one line."""
+
+
+@dataclass(frozen=True)
+class FitParameter:
+    """One fitted parameter.
+
+    Attributes
+    ----------
+    name : str
+        ``zeta_c``, ``rho`` or a vehicle-file path (``sprung.roll_inertia``).
+    lower, upper, start : float
+        Bounds and start value (SI, see :attr:`unit`).
+    unit : str
+    """
+
+    name: str
+    lower: float
+    upper: float
+    start: float
+    unit: str
+
+
+@dataclass(frozen=True)
+class ParameterEstimate:
+    """A fitted value with its uncertainty (module docstring).
+
+    ``std``, ``ci_low`` and ``ci_high`` are None when the data carry no information on the
+    parameter. ``identifiable`` is False with the reason in ``note`` when the data cannot
+    determine it; ``at_bound`` when the fit stopped on a bound (the interval is then only
+    indicative).
+    """
+
+    name: str
+    unit: str
+    value: float
+    start: float
+    lower: float
+    upper: float
+    std: float | None
+    ci_low: float | None
+    ci_high: float | None
+    at_bound: bool
+    identifiable: bool
+    note: str
+
+
+# --- parameters --------------------------------------------------------------------------------
+
+def parse_parameters(spec, vehicle_data, vehicle):
+    """The fitted and fixed parameters of a ``--params`` text (or dict).
+
+    Syntax of ``synthesize --vars`` (:func:`rollplane.synthesis.space.parse_variables`):
+    ``path=lower:upper`` (fitted, starting from the vehicle file's value),
+    ``path=lower:upper:start`` or ``path=value`` (held at a value), comma-separated; SI units.
+
+    Parameters
+    ----------
+    spec : str or dict
+    vehicle_data : dict
+        The parsed vehicle file.
+    vehicle : Vehicle
+        The vehicle built from it (start values of ``zeta_c`` and ``rho``: the compression
+        slope at the origin of the right strut's damper over ``C_crit``, and the rebound over
+        compression slope ratio).
+
+    Returns
+    -------
+    parameters : tuple of FitParameter
+    fixed : dict
+        ``{name: value}`` of the parameters held at a value.
+    """
+    try:
+        parsed = parse_variables(spec, third="start", option="--params")
+    except DesignSpaceError as exc:
+        raise CalibrationError(_params_message(exc)) from None
+    damper_start = _damper_start(vehicle)
+    used_dampers = {vehicle.damper} | {c.damper for c in (vehicle.left, vehicle.right)
+                                       if c.damper is not None}
+    fits_damper = bool(set(parsed) & set(BILINEAR))
+    parameters, fixed = [], {}
+    for name, value in parsed.items():
+        if name in MULTISTAGE:
+            raise CalibrationError(
+                f"--params: parameter {name!r} is a synthesis variable; calibrate a multi-stage "
+                f"damper by its vehicle-file fields, e.g. dampers.NAME.compression_low")
+        if name in BILINEAR:
+            current, unit = damper_start[name], "-"
+        elif "." in name:
+            try:
+                current = quantity_si(_lookup(vehicle_data, name), name)
+            except DesignSpaceError as exc:
+                raise CalibrationError(_params_message(exc)) from None
+            except VehicleError as exc:
+                raise CalibrationError(f"--params: parameter {exc}") from None
+            unit = _FIELD_UNITS.get(name.rsplit(".", 1)[-1], "SI")
+            if name.startswith("dampers."):
+                damper_name = name.split(".")[1]
+                if fits_damper:
+                    raise CalibrationError(f"--params: parameter {name!r}: the struts get the "
+                                           "fitted bilinear damper (zeta_c, rho); its damper "
+                                           f"{damper_name!r} is not used")
+                if damper_name not in used_dampers:
+                    raise CalibrationError(f"--params: parameter {name!r}: damper "
+                                           f"{damper_name!r} is not on the struts (they use "
+                                           f"{', '.join(sorted(used_dampers))})")
+        else:
+            raise CalibrationError(
+                f"--params: parameter {name!r} does not exist (zeta_c, rho, or a vehicle-file "
+                "path such as sprung.roll_inertia or corners.right.tire.vertical_damping)")
+        if isinstance(value, float):
+            fixed[name] = value
+            continue
+        lower, upper, start = value
+        if start is None:
+            start = current
+            if not lower <= start <= upper:
+                raise CalibrationError(
+                    f"--params: parameter {name!r}: the start value {start:.6g} (from the "
+                    f"vehicle) lies outside the bounds {lower:g}:{upper:g}; widen them or give a "
+                    f"start as {name}=lower:upper:start")
+        parameters.append(FitParameter(name, lower, upper, float(start), unit))
+    if not parameters:
+        raise CalibrationError("--params: at least one parameter must be fitted "
+                               "(path=lower:upper)")
+    return tuple(parameters), fixed
+
+
+def _params_message(exc):
+    text = str(exc)
+    text = text.replace("variable ", "parameter ", 1)
+    return text if text.startswith("--params") else f"--params: {text}"
+
+
+def _damper_start(vehicle):
+    c_comp, c_reb = vehicle.corner_damper("right").origin_slopes()
+    if not c_comp > 0:
+        return {"zeta_c": math.nan, "rho": math.nan}
+    return {"zeta_c": c_comp / vehicle.critical_damping, "rho": c_reb / c_comp}
+
+
+def fitted_vehicle_data(vehicle_data, values):
+    """The vehicle file data with parameter values written in (SI numbers).
+
+    ``zeta_c`` and ``rho`` (both present) become the bilinear damper :data:`CALIBRATED_DAMPER`
+    of both struts (corner overrides removed); other names are vehicle-file paths
+    (:func:`rollplane.synthesis.space.apply_vehicle_values`).
+
+    Parameters
+    ----------
+    vehicle_data : dict
+    values : dict
+        ``{name: value}``.
+    """
+    paths = {k: v for k, v in values.items() if k not in BILINEAR}
+    data = apply_vehicle_values(vehicle_data, paths)
+    if set(BILINEAR) & set(values):
+        data["dampers"][CALIBRATED_DAMPER] = {"type": "bilinear",
+                                              "zeta_c": float(values["zeta_c"]),
+                                              "rho": float(values["rho"])}
+        data["damper"] = CALIBRATED_DAMPER
+        for corner in data["corners"].values():
+            corner.pop("damper", None)
+    return data
+
+
+def vehicle_toml(data, header=""):
+    """The TOML text of vehicle file data (tomli-w), with ``header`` as leading comments."""
+    import tomli_w
+
+    comments = "".join(f"# {line}\n".replace("# \n", "#\n") for line in header.splitlines())
+    text = comments + tomli_w.dumps(data)
+    tomllib.loads(text)   # what we write must read back
+    return text
+
+
+# --- the model of the measured runs ------------------------------------------------------------
+
+class RunModel:
+    """The model driven by the inputs of measured runs, for parameter values.
+
+    Parameters
+    ----------
+    runs : sequence of MeasuredRun
+    vehicle_data : dict
+        Parsed vehicle file.
+    source : str
+        Where the vehicle came from (messages).
+    base_values : dict
+        Values always applied (start values of the damper pair, fixed parameters).
+    preset : {"exact", "paper"}
+    rtol : float
+        Integrator relative tolerance.
+    output_rate : float
+        Model output rate [Hz], interpolated onto the measured times.
+    """
+
+    def __init__(self, runs, vehicle_data, source, base_values, preset, rtol, output_rate):
+        self.runs = tuple(runs)
+        self.vehicle_data = vehicle_data
+        self.source = source
+        self.base_values = dict(base_values)
+        self.preset = preset
+        self.rtol = rtol
+        self.output_rate = output_rate
+        self._cache = {}
+
+    def vehicle(self, values):
+        """The :class:`Vehicle` for parameter values ``{name: value}``."""
+        merged = {**self.base_values, **values}
+        return vehicle_from_dict(fitted_vehicle_data(self.vehicle_data, merged), self.source)
+
+    def simulate(self, values):
+        """One :class:`SimulationResult` per run for parameter values (CalibrationError if the
+        vehicle is invalid or a run fails)."""
+        from .solve import simulate
+
+        key = tuple(sorted(values.items()))
+        if key in self._cache:
+            return self._cache[key]
+        try:
+            vehicle = self.vehicle(values)
+        except VehicleError as exc:
+            raise CalibrationError(f"the vehicle is invalid at {_describe(values)}: {exc}") \
+                from None
+        results = []
+        for run in self.runs:
+            options = run.simulate_options()
+            # one output step past the last sample so that every measured time is covered
+            options["duration"] += 1.0 / self.output_rate
+            result = simulate(vehicle, preset=self.preset, rtol=self.rtol,
+                              output_rate=self.output_rate, **options)
+            if not result.ok:
+                raise CalibrationError(f"run {run.name}: the model failed at "
+                                       f"{_describe(values)}: {result.message}")
+            results.append(result)
+        if len(self._cache) > 64:
+            self._cache.clear()
+        self._cache[key] = results
+        return results
+
+    def predictions(self, values):
+        """``[{channel: model output at the measured times}]`` per run."""
+        return [predictions_at(run, result)
+                for run, result in zip(self.runs, self.simulate(values))]
+
+
+def predictions_at(run, result):
+    """The model outputs of ``result`` at the sample times of ``run``, per measured channel."""
+    t = result.time
+    return {name: np.interp(run.model_time, t, result[name]) for name in run.channel_names}
+
+
+def _describe(values):
+    return ", ".join(f"{k} = {v:.6g}" for k, v in values.items()) or "the start values"
+
+
+def channel_sigmas(runs, weighting="range", noise=None):
+    """Weights of the measured channels: ``{(run name, channel): sigma}`` [channel units].
+
+    Parameters
+    ----------
+    runs : sequence of MeasuredRun
+    weighting : {"range", "noise"}
+        ``range``: :data:`RANGE_FRACTION` of the channel's peak-to-peak range; ``noise``: the
+        noise estimated from the data, ``1.4826 MAD(second difference) / sqrt(6)`` (white noise
+        of standard deviation sigma has second differences of variance ``6 sigma^2``; the median
+        keeps the signal's own curvature out on densely sampled runs).
+    noise : dict, optional
+        ``{channel: sigma}`` given by the user; wins over ``weighting``.
+    """
+    if weighting not in WEIGHTINGS:
+        raise CalibrationError(f"weighting must be one of {', '.join(WEIGHTINGS)}, "
+                               f"got {weighting!r}")
+    noise = dict(noise or {})
+    known = {name for run in runs for name in run.channel_names}
+    for name, sigma in noise.items():
+        if name not in known:
+            raise CalibrationError(f"--noise: {name!r} is not a measured channel "
+                                   f"({', '.join(sorted(known))})")
+        if not (math.isfinite(sigma) and sigma > 0):
+            raise CalibrationError(f"--noise: {name}: must be a number > 0, got {sigma!r}")
+    out = {}
+    for run in runs:
+        for name, values in run.channels.items():
+            if name in noise:
+                sigma = float(noise[name])
+            elif weighting == "range":
+                sigma = RANGE_FRACTION * float(np.ptp(values))
+            else:
+                d2 = np.diff(values, 2)
+                sigma = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0)
+            if not sigma > 0:
+                raise CalibrationError(f"run {run.name}: channel {name!r} gives no weight "
+                                       f"(constant or noise-free with weighting {weighting!r}); "
+                                       f"give --noise {name}=SIGMA")
+            out[(run.name, name)] = sigma
+    return out
+
+
+def channel_metrics(run, predicted):
+    """Error metrics of each measured channel of ``run`` against ``predicted`` (same times).
+
+    Returns a list of dicts: ``run``, ``channel``, ``unit``, ``rms_error`` (model minus
+    measurement), ``peak_error`` (largest magnitude of the difference, signed), ``nrms_error``
+    (RMS error over the measured range), ``correlation`` (Pearson; None for a constant
+    signal), ``measured_peak``, ``model_peak`` (signed peaks), ``n_samples``.
+    """
+    from .results import signed_peak
+
+    rows = []
+    for name, measured in run.channels.items():
+        model_values = predicted[name]
+        error = model_values - measured
+        span = float(np.ptp(measured))
+        if np.std(measured) > 0 and np.std(model_values) > 0:
+            correlation = float(np.corrcoef(measured, model_values)[0, 1])
+        else:
+            correlation = None
+        rows.append({"run": run.name, "channel": name, "unit": UNITS[name],
+                     "rms_error": float(np.sqrt(np.mean(error ** 2))),
+                     "peak_error": signed_peak(error),
+                     "nrms_error": float(np.sqrt(np.mean(error ** 2))) / span if span > 0
+                     else None,
+                     "correlation": correlation, "measured_peak": signed_peak(measured),
+                     "model_peak": signed_peak(model_values), "n_samples": int(measured.size)})
+    return rows
+
+
+# --- comparison -------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Comparison:
+    """The model against measured runs (:func:`compare`).
+
+    Attributes
+    ----------
+    runs : tuple of MeasuredRun
+    results : tuple of SimulationResult
+        The model runs driven by each run's inputs.
+    metrics : list of dict
+        Per run and channel (:func:`channel_metrics`).
+    settings : dict
+    """
+
+    runs: tuple
+    results: tuple
+    metrics: list
+    settings: dict = field(default_factory=dict)
+
+    def predictions(self):
+        """``[{channel: model at the measured times}]`` per run."""
+        return [predictions_at(r, s) for r, s in zip(self.runs, self.results)]
+
+    def to_pandas(self):
+        """The metrics as a DataFrame (one row per run and channel)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.metrics)
+
+
+def load_runs(measured):
+    """A tuple of :class:`MeasuredRun` from a run, a path, or a sequence of them (unique names)."""
+    items = [measured] if isinstance(measured, (str, MeasuredRun)) or hasattr(measured,
+                                                                              "__fspath__") \
+        else list(measured)
+    if not items:
+        raise MeasuredRunError("no measured run given")
+    runs = [item if isinstance(item, MeasuredRun) else read_measured(item) for item in items]
+    names = [run.name for run in runs]
+    out = []
+    for i, run in enumerate(runs):
+        if names.count(run.name) > 1:
+            run = MeasuredRun(f"{run.name}_{i + 1}", run.time, run.inputs, run.channels,
+                              run.source)
+        out.append(run)
+    return tuple(out)
+
+
+def load_vehicle_data(vehicle=None):
+    """``(data, source)`` of a vehicle file path (None: the built-in vehicle)."""
+    if vehicle is None:
+        return tomllib.loads(default_vehicle_text()), "default"
+    return read_toml(vehicle, "vehicle file", VehicleError), str(vehicle)
+
+
+def compare(measured, vehicle=None, *, preset="exact", rtol=DEFAULT_RTOL, output_rate=1000.0):
+    """Drive the model with the inputs of measured runs and measure its error per channel.
+
+    Parameters
+    ----------
+    measured : MeasuredRun, path, or a sequence of them
+    vehicle : str or Path, optional
+        Vehicle file (default: the built-in vehicle).
+    preset : {"exact", "paper"}
+    rtol : float
+        Integrator relative tolerance.
+    output_rate : float
+        Model output rate [Hz] (interpolated linearly onto the measured times).
+
+    Returns
+    -------
+    Comparison
+    """
+    runs = load_runs(measured)
+    data, source = load_vehicle_data(vehicle)
+    try:
+        vehicle_from_dict(data, source)
+    except VehicleError as exc:
+        raise VehicleError(f"vehicle file {source}: {exc}") from None
+    model = RunModel(runs, data, source, {}, preset, rtol, output_rate)
+    results = model.simulate({})
+    metrics = [row for run, result in zip(runs, results)
+               for row in channel_metrics(run, predictions_at(run, result))]
+    settings = {"vehicle": source, "preset": preset, "rtol": rtol,
+                "output_rate_Hz": output_rate, "runs": [_run_summary(r) for r in runs]}
+    return Comparison(runs, tuple(results), metrics, settings)
+
+
+def _run_summary(run):
+    return {"name": run.name, "source": run.source, "samples": int(run.time.size),
+            "duration_s": run.duration,
+            "inputs": {name: ("measured" if name in run.inputs else "zero (not in the file)")
+                       for name in INPUT_COLUMNS},
+            "channels": list(run.channel_names)}
+
+
+# --- calibration --------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class CalibrationResult:
+    """The outcome of :func:`calibrate`.
+
+    Attributes
+    ----------
+    parameters : tuple of ParameterEstimate
+    correlation : ndarray (n, n)
+        Correlation of the estimates (NaN where a parameter is undetermined).
+    cost : float
+        ``1/2 sum r^2`` of the weighted residuals at the solution (as least_squares).
+    start_cost : float
+        The same at the start values.
+    residual_std : float
+        ``s``, the RMS weighted residual ``sqrt(sum r^2 / (m - n))`` [-].
+    dof : int
+        Degrees of freedom ``m - n``.
+    runs : tuple of MeasuredRun
+    start_results, fitted_results : tuple of SimulationResult
+        The model at the start and at the fitted values, per run.
+    sigmas : dict
+        ``{(run, channel): sigma}`` weights used [channel units].
+    vehicle_data : dict
+        The fitted vehicle file (:func:`vehicle_toml` writes it).
+    converged : bool
+    message : str
+        The optimizer's message.
+    nfev : int
+        Model evaluations of the search (each runs every measured run).
+    settings : dict
+    """
+
+    parameters: tuple
+    correlation: np.ndarray
+    cost: float
+    start_cost: float
+    residual_std: float
+    dof: int
+    runs: tuple
+    start_results: tuple
+    fitted_results: tuple
+    sigmas: dict
+    vehicle_data: dict
+    converged: bool
+    message: str
+    nfev: int
+    settings: dict = field(default_factory=dict)
+
+    @property
+    def names(self):
+        """Names of the fitted parameters."""
+        return tuple(p.name for p in self.parameters)
+
+    @property
+    def values(self):
+        """``{name: fitted value}``."""
+        return {p.name: p.value for p in self.parameters}
+
+    def __getitem__(self, name):
+        for p in self.parameters:
+            if p.name == name:
+                return p
+        raise KeyError(f"no fitted parameter {name!r}; fitted: {', '.join(self.names)}")
+
+    @property
+    def vehicle(self):
+        """The fitted :class:`Vehicle`."""
+        return vehicle_from_dict(self.vehicle_data, "calibrated")
+
+    @property
+    def identifiable(self):
+        """True when every fitted parameter is determined by the data."""
+        return all(p.identifiable for p in self.parameters)
+
+    def to_pandas(self):
+        """The estimates as a DataFrame (one row per parameter)."""
+        import pandas as pd
+
+        return pd.DataFrame([vars(p) for p in self.parameters])
+
+    def correlation_frame(self):
+        """The correlation matrix as a labelled DataFrame."""
+        import pandas as pd
+
+        return pd.DataFrame(self.correlation, index=self.names, columns=self.names)
+
+    def metrics(self, which="fitted"):
+        """Per-channel error metrics (:func:`channel_metrics`) at ``start`` or ``fitted``."""
+        results = self.fitted_results if which == "fitted" else self.start_results
+        return [row for run, result in zip(self.runs, results)
+                for row in channel_metrics(run, predictions_at(run, result))]
+
+    def residuals_frame(self):
+        """Long table: run, t, channel, measured, start and fitted model, residual, sigma."""
+        import pandas as pd
+
+        frames = []
+        for run, start, fitted in zip(self.runs, self.start_results, self.fitted_results):
+            before, after = predictions_at(run, start), predictions_at(run, fitted)
+            for name, measured in run.channels.items():
+                frames.append(pd.DataFrame({
+                    "run": run.name, "t": run.time, "channel": name, "measured": measured,
+                    "model_start": before[name], "model_fitted": after[name],
+                    "residual": after[name] - measured,
+                    "weighted_residual": (after[name] - measured) / self.sigmas[(run.name,
+                                                                                  name)]}))
+        return pd.concat(frames, ignore_index=True)
+
+    def to_dict(self):
+        """Plain data of the result (``calibration.json``; undetermined numbers are None)."""
+        def num(value):
+            return None if value is None or not math.isfinite(value) else float(value)
+
+        corr = [[num(v) for v in row] for row in self.correlation]
+        return {
+            "parameters": {p.name: {"value": p.value, "start": p.start, "ci_low": num(p.ci_low),
+                                    "ci_high": num(p.ci_high), "std": num(p.std),
+                                    "lower": p.lower, "upper": p.upper, "unit": p.unit,
+                                    "at_bound": p.at_bound, "identifiable": p.identifiable,
+                                    "note": p.note} for p in self.parameters},
+            "correlation": {"names": list(self.names), "matrix": corr},
+            "cost": self.cost, "start_cost": self.start_cost,
+            "residual_std": self.residual_std, "dof": self.dof,
+            "confidence": CONFIDENCE, "converged": self.converged, "message": self.message,
+            "nfev": self.nfev, "identifiable": self.identifiable,
+            "limits": {"correlation": CORRELATION_LIMIT, "relative_ci_width": RELATIVE_CI_LIMIT},
+            "weights": [{"run": r, "channel": c, "sigma": s, "unit": UNITS[c]}
+                        for (r, c), s in self.sigmas.items()],
+            "metrics": {"start": self.metrics("start"), "fitted": self.metrics("fitted")},
+            "settings": self.settings,
+        }
+
+
+def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="range", noise=None,
+              rtol=DEFAULT_RTOL, output_rate=1000.0, max_nfev=DEFAULT_MAX_NFEV):
+    """Fit vehicle parameters to measured runs by bounded nonlinear least squares.
+
+    Parameters
+    ----------
+    measured : MeasuredRun, path, or a sequence of them
+        The runs fitted together (:mod:`rollplane.measured`).
+    params : str or dict
+        Fitted parameters, ``"zeta_c=0.05:0.6,rho=1:6,sprung.roll_inertia=150:400"``
+        (:func:`parse_parameters`; SI units).
+    vehicle : str or Path, optional
+        Vehicle file (default: the built-in vehicle): the start values and everything not fitted.
+    preset : {"exact", "paper"}
+    weighting : {"range", "noise"}
+        Channel weights without a ``noise`` entry (:func:`channel_sigmas`).
+    noise : dict, optional
+        ``{channel: sigma}`` [channel units].
+    rtol : float
+        Integrator relative tolerance (tight, so that finite differences are smooth).
+    output_rate : float
+        Model output rate [Hz].
+    max_nfev : int
+        Largest number of model evaluations of the search.
+
+    Returns
+    -------
+    CalibrationResult
+    """
+    from scipy import optimize, stats
+
+    runs = load_runs(measured)
+    data, source = load_vehicle_data(vehicle)
+    try:
+        base_vehicle = vehicle_from_dict(data, source)
+    except VehicleError as exc:
+        raise VehicleError(f"vehicle file {source}: {exc}") from None
+    parameters, fixed = parse_parameters(params, data, base_vehicle)
+    sigmas = channel_sigmas(runs, weighting, noise)
+    base = dict(fixed)
+    if set(BILINEAR) & ({p.name for p in parameters} | set(fixed)):
+        start_damper = _damper_start(base_vehicle)
+        for name in BILINEAR:
+            base.setdefault(name, start_damper[name])
+    model = RunModel(runs, data, source, base, preset, rtol, output_rate)
+    names = [p.name for p in parameters]
+    lower = np.array([p.lower for p in parameters])
+    upper = np.array([p.upper for p in parameters])
+    span = upper - lower
+    start = np.array([p.start for p in parameters])
+    _check_bounds_valid(model, parameters)
+
+    def values_of(u):
+        return dict(zip(names, (lower + u * span).tolist()))
+
+    def residuals(u):
+        out = []
+        for run, predicted in zip(runs, model.predictions(values_of(u))):
+            for name, measured in run.channels.items():
+                out.append((predicted[name] - measured) / sigmas[(run.name, name)])
+        return np.concatenate(out)
+
+    u0 = (start - lower) / span
+    r0 = residuals(u0)
+    # the trust-region reflective method cannot leave a start on a bound (its scaling vanishes
+    # there): begin the search a little inside; the start cost stays that of the given start
+    u_search = np.clip(u0, START_INSET, 1.0 - START_INSET)
+    solution = optimize.least_squares(residuals, u_search, bounds=(0.0, 1.0), method="trf",
+                                      diff_step=DIFF_STEP, x_scale=1.0, max_nfev=max_nfev)
+    u = solution.x
+    r = residuals(u)
+    m, n = r.size, len(names)
+    dof = m - n
+    if dof <= 0:
+        raise CalibrationError(f"{m} residuals for {n} parameters: measure more samples")
+    jac = _central_jacobian(residuals, u, r)
+    s2 = float(r @ r) / dof
+    cov_u, undetermined = _covariance(jac, s2)
+    cov = cov_u * np.outer(span, span)
+    std = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    std[undetermined] = np.nan
+    with np.errstate(invalid="ignore", divide="ignore"):
+        corr = cov / np.outer(std, std)
+    corr[undetermined, :] = np.nan
+    corr[:, undetermined] = np.nan
+    np.fill_diagonal(corr, 1.0)
+    t_value = float(stats.t.ppf(0.5 + CONFIDENCE / 2, dof))
+    value = lower + u * span
+    estimates = []
+    for j, p in enumerate(parameters):
+        estimates.append(_estimate(p, value[j], std[j], t_value, corr[j], names, u[j]))
+    fitted_values = dict(zip(names, value.tolist()))
+    fitted_data = fitted_vehicle_data(data, {**base, **fitted_values})
+    fitted_data["name"] = f"{data['name']} (calibrated)"
+    settings = {"vehicle": source, "preset": preset, "rtol": rtol, "output_rate_Hz": output_rate,
+                "weighting": weighting, "noise": dict(noise or {}), "max_nfev": max_nfev,
+                "diff_step_fraction_of_range": DIFF_STEP, "fixed": fixed,
+                "held": {k: v for k, v in base.items() if k not in fixed},
+                "runs": [_run_summary(run) for run in runs], "n_residuals": m}
+    return CalibrationResult(
+        parameters=tuple(estimates), correlation=corr, cost=0.5 * float(r @ r),
+        start_cost=0.5 * float(r0 @ r0), residual_std=math.sqrt(s2), dof=dof, runs=runs,
+        start_results=tuple(model.simulate(values_of(u0))),
+        fitted_results=tuple(model.simulate(fitted_values)), sigmas=sigmas,
+        vehicle_data=fitted_data, converged=bool(solution.status > 0),
+        message=str(solution.message), nfev=int(solution.nfev), settings=settings)
+
+
+def _check_bounds_valid(model, parameters):
+    """Every bound gives a valid vehicle (the others at their start), checked before the fit."""
+    starts = {p.name: p.start for p in parameters}
+    for p in parameters:
+        for label, bound in (("lower", p.lower), ("upper", p.upper)):
+            try:
+                model.vehicle({**starts, p.name: bound})
+            except VehicleError as exc:
+                raise CalibrationError(f"--params: parameter {p.name!r}: the vehicle is invalid "
+                                       f"at the {label} bound {bound:g}: {exc}") from None
+            except ValueError as exc:   # e.g. a damper parameter that must be > 0
+                raise CalibrationError(f"--params: parameter {p.name!r}: invalid at the {label}"
+                                       f" bound {bound:g}: {exc}") from None
+
+
+def _central_jacobian(fun, u, r):
+    """Jacobian of ``fun`` at ``u`` by central differences (one-sided at a bound)."""
+    jac = np.empty((r.size, u.size))
+    for j in range(u.size):
+        h = DIFF_STEP
+        up, down = u.copy(), u.copy()
+        if u[j] + h <= 1.0 and u[j] - h >= 0.0:
+            up[j] += h
+            down[j] -= h
+            jac[:, j] = (fun(up) - fun(down)) / (2 * h)
+        elif u[j] + h <= 1.0:
+            up[j] += h
+            jac[:, j] = (fun(up) - r) / h
+        else:
+            down[j] -= h
+            jac[:, j] = (r - fun(down)) / h
+    return jac
+
+
+def _covariance(jac, s2):
+    """``s^2 (J^T J)^-1`` by the SVD of J, and which parameters the data do not determine."""
+    _, sv, vt = np.linalg.svd(jac, full_matrices=False)
+    keep = sv > RANK_TOLERANCE * (sv[0] if sv.size and sv[0] > 0 else 1.0)
+    inv = np.zeros_like(sv)
+    inv[keep] = 1.0 / sv[keep] ** 2
+    cov = s2 * (vt.T * inv) @ vt
+    undetermined = np.zeros(jac.shape[1], dtype=bool)
+    for k in np.flatnonzero(~keep):
+        undetermined |= np.abs(vt[k]) > 1e-3
+    return cov, undetermined
+
+
+def _estimate(p, value, std, t_value, corr_row, names, u):
+    at_bound = bool(u <= 1e-6 or u >= 1.0 - 1e-6)
+    notes = []
+    if not math.isfinite(std):
+        ci_low = ci_high = std_out = None
+        notes.append("the data carry no information on it")
+    else:
+        std_out = float(std)
+        ci_low, ci_high = float(value - t_value * std), float(value + t_value * std)
+        width = (ci_high - ci_low) / abs(value) if value != 0 else math.inf
+        if width > RELATIVE_CI_LIMIT:
+            notes.append(f"interval {100 * width:.0f} % of the value wide "
+                         f"(limit {100 * RELATIVE_CI_LIMIT:.0f} %)")
+    for other, c in zip(names, corr_row):
+        if other != p.name and math.isfinite(c) and abs(c) > CORRELATION_LIMIT:
+            notes.append(f"correlation {c:+.3f} with {other}: the data cannot separate them")
+    identifiable = not notes
+    if at_bound:
+        notes.append("stopped at a bound (interval indicative only)")
+    return ParameterEstimate(p.name, p.unit, float(value), p.start, p.lower, p.upper, std_out,
+                             ci_low, ci_high, at_bound, identifiable, "; ".join(notes))
+
+
+def parse_noise(text):
+    """``{channel: sigma}`` from ``"roll_deg=0.02,z_s_ddot=0.1"`` (``--noise``)."""
+    out = {}
+    for part in (text or "").split(","):
+        part = part.strip()
+        if not part:
+            continue
+        name, sep, value = part.partition("=")
+        try:
+            sigma = float(value)
+        except ValueError:
+            sigma = None
+        if not sep or sigma is None:
+            raise CalibrationError(f"--noise: expected channel=sigma, got {part!r}")
+        out[name.strip()] = sigma
+    return out
+
