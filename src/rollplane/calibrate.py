@@ -24,14 +24,15 @@ bilinear damper becomes the damper ``calibrated`` of both struts. See docs/calib
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import damper as damper_mod
-from .measured import INPUT_COLUMNS, MeasuredRun, MeasuredRunError, read_measured
-from .results import UNITS
+from .measured import (DEFAULT_RTOL, channel_metrics, load_runs, predictions_at, run_summary,
+                       simulate_runs)
+from .results import UNITS, SimulationError
 from .synthesis.space import (BILINEAR, MULTISTAGE, DesignSpaceError, _lookup,
                               apply_vehicle_values, parse_variables)
 from .vehicle import VehicleError, default_vehicle_text, quantity_si, read_toml, vehicle_from_dict
@@ -40,12 +41,12 @@ CONFIDENCE = 0.95             # level of the reported intervals
 CORRELATION_LIMIT = 0.95      # |correlation| above this: the data cannot separate the two
 RELATIVE_CI_LIMIT = 0.5       # interval width / |value| above this: not determined
 RANGE_FRACTION = 0.01         # default channel weight: 1 / (this fraction of its range)
-DEFAULT_RTOL = 1e-9           # integrator tolerance: smooth finite-difference Jacobians
 DIFF_STEP = 1e-4              # finite-difference step, as a fraction of the bound range
 DEFAULT_MAX_NFEV = 200        # model evaluations of the least-squares search
 START_INSET = 1e-3            # a start on a bound begins the search this fraction inside
 RANK_TOLERANCE = 1e-9         # singular values of J below this x the largest: no information
 CALIBRATED_DAMPER = "calibrated"
+_SHORT_ARRAY = re.compile(r"\[\n((?:[ \t]+[-+0-9.eE]+,\n){1,4})\]")
 WEIGHTINGS = ("range", "noise")
 
 # units of vehicle-file fields by their key (the fit works in SI)
@@ -233,8 +234,12 @@ def vehicle_toml(data, header=""):
     import tomli_w
 
     comments = "".join(f"# {line}\n".replace("# \n", "#\n") for line in header.splitlines())
-    text = comments + tomli_w.dumps(data)
-    tomllib.loads(text)   # what we write must read back
+    # points [y, z] and short number lists on one line, as in the hand-written files
+    body = _SHORT_ARRAY.sub(lambda m: "[" + ", ".join(x.rstrip(",") for x in m.group(1).split())
+                            + "]", tomli_w.dumps(data))
+    text = comments + body
+    if tomllib.loads(text) != data:   # what we write must read back as the same data
+        raise RuntimeError("vehicle_toml: the TOML text does not read back as the data")
     return text
 
 
@@ -277,8 +282,6 @@ class RunModel:
     def simulate(self, values):
         """One :class:`SimulationResult` per run for parameter values (CalibrationError if the
         vehicle is invalid or a run fails)."""
-        from .solve import simulate
-
         key = tuple(sorted(values.items()))
         if key in self._cache:
             return self._cache[key]
@@ -287,17 +290,11 @@ class RunModel:
         except VehicleError as exc:
             raise CalibrationError(f"the vehicle is invalid at {_describe(values)}: {exc}") \
                 from None
-        results = []
-        for run in self.runs:
-            options = run.simulate_options()
-            # one output step past the last sample so that every measured time is covered
-            options["duration"] += 1.0 / self.output_rate
-            result = simulate(vehicle, preset=self.preset, rtol=self.rtol,
-                              output_rate=self.output_rate, **options)
-            if not result.ok:
-                raise CalibrationError(f"run {run.name}: the model failed at "
-                                       f"{_describe(values)}: {result.message}")
-            results.append(result)
+        try:
+            results = simulate_runs(self.runs, vehicle, preset=self.preset, rtol=self.rtol,
+                                    output_rate=self.output_rate)
+        except SimulationError as exc:
+            raise CalibrationError(f"the model failed at {_describe(values)}: {exc}") from None
         if len(self._cache) > 64:
             self._cache.clear()
         self._cache[key] = results
@@ -309,10 +306,11 @@ class RunModel:
                 for run, result in zip(self.runs, self.simulate(values))]
 
 
-def predictions_at(run, result):
-    """The model outputs of ``result`` at the sample times of ``run``, per measured channel."""
-    t = result.time
-    return {name: np.interp(run.model_time, t, result[name]) for name in run.channel_names}
+def load_vehicle_data(vehicle=None):
+    """``(data, source)`` of a vehicle file path (None: the built-in vehicle)."""
+    if vehicle is None:
+        return tomllib.loads(default_vehicle_text()), "default"
+    return read_toml(vehicle, "vehicle file", VehicleError), str(vehicle)
 
 
 def _describe(values):
@@ -360,133 +358,6 @@ def channel_sigmas(runs, weighting="range", noise=None):
                                        f"give --noise {name}=SIGMA")
             out[(run.name, name)] = sigma
     return out
-
-
-def channel_metrics(run, predicted):
-    """Error metrics of each measured channel of ``run`` against ``predicted`` (same times).
-
-    Returns a list of dicts: ``run``, ``channel``, ``unit``, ``rms_error`` (model minus
-    measurement), ``peak_error`` (largest magnitude of the difference, signed), ``nrms_error``
-    (RMS error over the measured range), ``correlation`` (Pearson; None for a constant
-    signal), ``measured_peak``, ``model_peak`` (signed peaks), ``n_samples``.
-    """
-    from .results import signed_peak
-
-    rows = []
-    for name, measured in run.channels.items():
-        model_values = predicted[name]
-        error = model_values - measured
-        span = float(np.ptp(measured))
-        if np.std(measured) > 0 and np.std(model_values) > 0:
-            correlation = float(np.corrcoef(measured, model_values)[0, 1])
-        else:
-            correlation = None
-        rows.append({"run": run.name, "channel": name, "unit": UNITS[name],
-                     "rms_error": float(np.sqrt(np.mean(error ** 2))),
-                     "peak_error": signed_peak(error),
-                     "nrms_error": float(np.sqrt(np.mean(error ** 2))) / span if span > 0
-                     else None,
-                     "correlation": correlation, "measured_peak": signed_peak(measured),
-                     "model_peak": signed_peak(model_values), "n_samples": int(measured.size)})
-    return rows
-
-
-# --- comparison -------------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class Comparison:
-    """The model against measured runs (:func:`compare`).
-
-    Attributes
-    ----------
-    runs : tuple of MeasuredRun
-    results : tuple of SimulationResult
-        The model runs driven by each run's inputs.
-    metrics : list of dict
-        Per run and channel (:func:`channel_metrics`).
-    settings : dict
-    """
-
-    runs: tuple
-    results: tuple
-    metrics: list
-    settings: dict = field(default_factory=dict)
-
-    def predictions(self):
-        """``[{channel: model at the measured times}]`` per run."""
-        return [predictions_at(r, s) for r, s in zip(self.runs, self.results)]
-
-    def to_pandas(self):
-        """The metrics as a DataFrame (one row per run and channel)."""
-        import pandas as pd
-
-        return pd.DataFrame(self.metrics)
-
-
-def load_runs(measured):
-    """A tuple of :class:`MeasuredRun` from a run, a path, or a sequence of them (unique names)."""
-    items = [measured] if isinstance(measured, (str, MeasuredRun)) or hasattr(measured,
-                                                                              "__fspath__") \
-        else list(measured)
-    if not items:
-        raise MeasuredRunError("no measured run given")
-    runs = [item if isinstance(item, MeasuredRun) else read_measured(item) for item in items]
-    names = [run.name for run in runs]
-    out = []
-    for i, run in enumerate(runs):
-        if names.count(run.name) > 1:
-            run = MeasuredRun(f"{run.name}_{i + 1}", run.time, run.inputs, run.channels,
-                              run.source)
-        out.append(run)
-    return tuple(out)
-
-
-def load_vehicle_data(vehicle=None):
-    """``(data, source)`` of a vehicle file path (None: the built-in vehicle)."""
-    if vehicle is None:
-        return tomllib.loads(default_vehicle_text()), "default"
-    return read_toml(vehicle, "vehicle file", VehicleError), str(vehicle)
-
-
-def compare(measured, vehicle=None, *, preset="exact", rtol=DEFAULT_RTOL, output_rate=1000.0):
-    """Drive the model with the inputs of measured runs and measure its error per channel.
-
-    Parameters
-    ----------
-    measured : MeasuredRun, path, or a sequence of them
-    vehicle : str or Path, optional
-        Vehicle file (default: the built-in vehicle).
-    preset : {"exact", "paper"}
-    rtol : float
-        Integrator relative tolerance.
-    output_rate : float
-        Model output rate [Hz] (interpolated linearly onto the measured times).
-
-    Returns
-    -------
-    Comparison
-    """
-    runs = load_runs(measured)
-    data, source = load_vehicle_data(vehicle)
-    try:
-        vehicle_from_dict(data, source)
-    except VehicleError as exc:
-        raise VehicleError(f"vehicle file {source}: {exc}") from None
-    model = RunModel(runs, data, source, {}, preset, rtol, output_rate)
-    results = model.simulate({})
-    metrics = [row for run, result in zip(runs, results)
-               for row in channel_metrics(run, predictions_at(run, result))]
-    settings = {"vehicle": source, "preset": preset, "rtol": rtol,
-                "output_rate_Hz": output_rate, "runs": [_run_summary(r) for r in runs]}
-    return Comparison(runs, tuple(results), metrics, settings)
-
-
-def _run_summary(run):
-    return {"name": run.name, "source": run.source, "samples": int(run.time.size),
-            "duration_s": run.duration,
-            "inputs": {name: ("measured" if name in run.inputs else "zero (not in the file)")
-                       for name in INPUT_COLUMNS},
-            "channels": list(run.channel_names)}
 
 
 # --- calibration --------------------------------------------------------------------------------
@@ -722,7 +593,7 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
                 "weighting": weighting, "noise": dict(noise or {}), "max_nfev": max_nfev,
                 "diff_step_fraction_of_range": DIFF_STEP, "fixed": fixed,
                 "held": {k: v for k, v in base.items() if k not in fixed},
-                "runs": [_run_summary(run) for run in runs], "n_residuals": m}
+                "runs": [run_summary(run) for run in runs], "n_residuals": m}
     return CalibrationResult(
         parameters=tuple(estimates), correlation=corr, cost=0.5 * float(r @ r),
         start_cost=0.5 * float(r0 @ r0), residual_std=math.sqrt(s2), dof=dof, runs=runs,

@@ -18,13 +18,13 @@ from __future__ import annotations
 import csv
 import difflib
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from .inputs import LateralProfile, RoadProfile
-from .results import COLUMNS, UNITS
+from .results import COLUMNS, UNITS, signed_peak
 
 TIME_COLUMN = "t"
 INPUT_COLUMNS = ("z_0L", "z_0R", "a_y")
@@ -32,6 +32,7 @@ MIN_SAMPLES = 10
 # A road table over distance read at this speed is a table over time: x = V t with V = 1 m/s
 # (inputs.RoadProfile; the model reads the road rate as V dz/dx = dz/dt).
 TIME_TABLE_SPEED = 1.0   # [m/s]
+DEFAULT_RTOL = 1e-9      # integrator tolerance of model runs against measurements
 
 
 class MeasuredRunError(ValueError):
@@ -250,3 +251,160 @@ def _checked(columns, name, source, line_offset):
     inputs = {k: v for k, v in arrays.items() if k in INPUT_COLUMNS}
     channels = {k: v for k, v in arrays.items() if k not in INPUT_COLUMNS}
     return MeasuredRun(name, t, inputs, channels, source)
+
+
+def predictions_at(run, result):
+    """The model outputs of ``result`` at the sample times of ``run``, per measured channel."""
+    t = result.time
+    return {name: np.interp(run.model_time, t, result[name]) for name in run.channel_names}
+
+
+def channel_metrics(run, predicted):
+    """Error metrics of each measured channel of ``run`` against ``predicted`` (same times).
+
+    Returns a list of dicts: ``run``, ``channel``, ``unit``, ``rms_error`` (model minus
+    measurement), ``peak_error`` (largest magnitude of the difference, signed), ``nrms_error``
+    (RMS error over the measured range), ``correlation`` (Pearson; None for a constant
+    signal), ``measured_peak``, ``model_peak`` (signed peaks), ``n_samples``.
+    """
+    rows = []
+    for name, measured in run.channels.items():
+        model_values = predicted[name]
+        error = model_values - measured
+        span = float(np.ptp(measured))
+        if np.std(measured) > 0 and np.std(model_values) > 0:
+            correlation = float(np.corrcoef(measured, model_values)[0, 1])
+        else:
+            correlation = None
+        rows.append({"run": run.name, "channel": name, "unit": UNITS[name],
+                     "rms_error": float(np.sqrt(np.mean(error ** 2))),
+                     "peak_error": signed_peak(error),
+                     "nrms_error": float(np.sqrt(np.mean(error ** 2))) / span if span > 0
+                     else None,
+                     "correlation": correlation, "measured_peak": signed_peak(measured),
+                     "model_peak": signed_peak(model_values), "n_samples": int(measured.size)})
+    return rows
+
+
+# --- comparison with the model -------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Comparison:
+    """The model against measured runs (:func:`compare`).
+
+    Attributes
+    ----------
+    runs : tuple of MeasuredRun
+    results : tuple of SimulationResult
+        The model runs driven by each run's inputs.
+    metrics : list of dict
+        Per run and channel (:func:`channel_metrics`).
+    settings : dict
+    """
+
+    runs: tuple
+    results: tuple
+    metrics: list
+    settings: dict = field(default_factory=dict)
+
+    def predictions(self):
+        """``[{channel: model at the measured times}]`` per run."""
+        return [predictions_at(r, s) for r, s in zip(self.runs, self.results)]
+
+    def to_pandas(self):
+        """The metrics as a DataFrame (one row per run and channel)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.metrics)
+
+
+def load_runs(measured):
+    """A tuple of :class:`MeasuredRun` from a run, a path, or a sequence of them (unique names)."""
+    items = [measured] if isinstance(measured, (str, MeasuredRun)) or hasattr(measured,
+                                                                              "__fspath__") \
+        else list(measured)
+    if not items:
+        raise MeasuredRunError("no measured run given")
+    runs = [item if isinstance(item, MeasuredRun) else read_measured(item) for item in items]
+    names = [run.name for run in runs]
+    out = []
+    for i, run in enumerate(runs):
+        if names.count(run.name) > 1:
+            run = MeasuredRun(f"{run.name}_{i + 1}", run.time, run.inputs, run.channels,
+                              run.source)
+        out.append(run)
+    return tuple(out)
+
+
+def simulate_runs(runs, vehicle, *, preset="exact", rtol=DEFAULT_RTOL, output_rate=1000.0):
+    """The model driven by the inputs of each run: one :class:`SimulationResult` per run.
+
+    Parameters
+    ----------
+    runs : sequence of MeasuredRun
+    vehicle : Vehicle
+    preset : {"exact", "paper"}
+    rtol : float
+        Integrator relative tolerance.
+    output_rate : float
+        Model output rate [Hz] (interpolated linearly onto the measured times).
+
+    Raises
+    ------
+    SimulationError
+        A run that does not complete, naming the run, the time and the cause.
+    """
+    from .results import SimulationError
+    from .solve import simulate
+
+    results = []
+    for run in runs:
+        options = run.simulate_options()
+        # one output step past the last sample so that every measured time is covered
+        options["duration"] += 1.0 / output_rate
+        result = simulate(vehicle, preset=preset, rtol=rtol, output_rate=output_rate, **options)
+        if not result.ok:
+            raise SimulationError(f"run {run.name}: {result.message}")
+        results.append(result)
+    return results
+
+
+def compare(measured, vehicle=None, *, preset="exact", rtol=DEFAULT_RTOL, output_rate=1000.0):
+    """Drive the model with the inputs of measured runs and measure its error per channel.
+
+    Parameters
+    ----------
+    measured : MeasuredRun, path, or a sequence of them
+    vehicle : Vehicle, str or Path, optional
+        The vehicle or its file (default: the built-in vehicle).
+    preset : {"exact", "paper"}
+    rtol : float
+        Integrator relative tolerance.
+    output_rate : float
+        Model output rate [Hz] (interpolated linearly onto the measured times).
+
+    Returns
+    -------
+    Comparison
+    """
+    from .vehicle import Vehicle, load_vehicle
+
+    runs = load_runs(measured)
+    if not isinstance(vehicle, Vehicle):
+        vehicle = load_vehicle(vehicle)
+    results = simulate_runs(runs, vehicle, preset=preset, rtol=rtol, output_rate=output_rate)
+    metrics = [row for run, result in zip(runs, results)
+               for row in channel_metrics(run, predictions_at(run, result))]
+    settings = {"vehicle": vehicle.source, "vehicle_name": vehicle.name, "preset": preset,
+                "damper": vehicle.damper, "rtol": rtol, "output_rate_Hz": output_rate,
+                "runs": [run_summary(r) for r in runs]}
+    return Comparison(runs, tuple(results), metrics, settings)
+
+
+def run_summary(run):
+    """Plain data describing a run (name, source, samples, inputs, channels)."""
+    return {"name": run.name, "source": run.source, "samples": int(run.time.size),
+            "duration_s": run.duration,
+            "inputs": {name: ("measured" if name in run.inputs else "zero (not in the file)")
+                       for name in INPUT_COLUMNS},
+            "channels": list(run.channel_names)}

@@ -516,19 +516,19 @@ def presets_comparison_table(reproduction):
 
 # --- writing ---------------------------------------------------------------------------------
 
-def check_output_folder(out):
+def check_output_folder(out, marker=MARKER_FILE, command="reproduce"):
     """Refuse an output folder that would lose someone's files when replaced.
 
-    ``out`` may be missing, empty, or an earlier result of this module (it holds
-    :data:`MARKER_FILE`); anything else raises ValueError naming it.
+    ``out`` may be missing, empty, or an earlier result of ``rollplane command`` (it holds the
+    file ``marker``, default :data:`MARKER_FILE`); anything else raises ValueError naming it.
     """
     out = Path(out)
     if out.exists() or out.is_symlink():
         if not out.is_dir():
             raise ValueError(f"out: {out} exists and is not a folder")
-        if any(out.iterdir()) and not (out / MARKER_FILE).is_file():
+        if any(out.iterdir()) and not (out / marker).is_file():
             raise ValueError(f"out: {out} is not empty and was not written by rollplane "
-                             f"reproduce (no {MARKER_FILE} file); choose a new or empty folder")
+                             f"{command} (no {marker} file); choose a new or empty folder")
 
 
 def write_reproduction(reproduction, out, *, progress=False):
