@@ -660,7 +660,10 @@ def _estimate(p, value, std, t_value, corr_row, names, u):
         std_out = float(std)
         ci_low, ci_high = float(value - t_value * std), float(value + t_value * std)
         width = (ci_high - ci_low) / abs(value) if value != 0 else math.inf
-        if width > RELATIVE_CI_LIMIT:
+        if ci_high - ci_low > p.upper - p.lower:
+            notes.append("the data carry almost no information on it (its interval is wider "
+                         "than the bounds)")
+        elif width > RELATIVE_CI_LIMIT:
             notes.append(f"interval {100 * width:.0f} % of the value wide "
                          f"(limit {100 * RELATIVE_CI_LIMIT:.0f} %)")
     for other, c in zip(names, corr_row):

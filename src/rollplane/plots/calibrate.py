@@ -32,9 +32,12 @@ def overlay_figure(run, curves, title=None):
     matplotlib.figure.Figure
     """
     names = run.channel_names
-    fig, axes = plt.subplots(len(names), 2, figsize=(12, 2.3 * len(names) + 0.8), squeeze=False,
-                             sharex=True, constrained_layout=True,
+    height = 2.3 * len(names) + 0.8
+    fig, axes = plt.subplots(len(names), 2, figsize=(12, height), squeeze=False, sharex=True,
                              gridspec_kw={"width_ratios": (2.2, 1)})
+    # fixed margins: a layout engine would redraw these dense noisy lines several times
+    fig.subplots_adjust(left=0.08, right=0.985, bottom=0.5 / height, top=1 - 0.55 / height,
+                        hspace=0.12, wspace=0.22)
     t = run.time
     for row, name in zip(axes, names):
         signal_ax, residual_ax = row
