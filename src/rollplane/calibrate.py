@@ -24,6 +24,7 @@ bilinear damper becomes the damper ``calibrated`` of both struts. See docs/calib
 from __future__ import annotations
 
 import math
+import os
 import re
 import tomllib
 from dataclasses import dataclass, field
@@ -310,6 +311,9 @@ def load_vehicle_data(vehicle=None):
     """``(data, source)`` of a vehicle file path (None: the built-in vehicle)."""
     if vehicle is None:
         return tomllib.loads(default_vehicle_text()), "default"
+    if not isinstance(vehicle, (str, os.PathLike)):
+        raise TypeError("vehicle: give the vehicle file's path (the fitted vehicle file is "
+                        f"written from it), got {type(vehicle).__name__}")
     return read_toml(vehicle, "vehicle file", VehicleError), str(vehicle)
 
 

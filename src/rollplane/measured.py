@@ -86,22 +86,35 @@ class MeasuredRun:
             raise KeyError(f"{name!r} is not an input column ({', '.join(INPUT_COLUMNS)})")
         return self.inputs.get(name, np.zeros_like(self.time))
 
+    def input_grid(self):
+        """Uniform times of the input tables [s, model clock]: the median sample spacing.
+
+        For uniform samples these are the sample times; between irregular ones the inputs are
+        interpolated linearly (a few very close samples do not blow up the table, as the
+        smallest spacing would).
+        """
+        step = float(np.median(np.diff(self.time)))
+        n = max(int(round(self.duration / step)), 1) + 1
+        return np.linspace(0.0, self.duration, n)
+
     def road(self):
         """The road under both wheels as a :class:`~rollplane.inputs.RoadProfile` over time.
 
         Positions are times [s] read at :data:`TIME_TABLE_SPEED` (1 m/s), so the road is given
-        sample by sample in time; None when the file has no road column.
+        in time (:meth:`input_grid`); None when the file has no road column.
         """
         if not ({"z_0L", "z_0R"} & set(self.inputs)):
             return None
-        return RoadProfile(x=self.model_time, z_left=self.input("z_0L"),
-                           z_right=self.input("z_0R"))
+        grid = self.input_grid()
+        return RoadProfile(x=grid, z_left=np.interp(grid, self.model_time, self.input("z_0L")),
+                           z_right=np.interp(grid, self.model_time, self.input("z_0R")))
 
     def lateral(self):
         """The lateral acceleration as a :class:`~rollplane.inputs.LateralProfile` (or None)."""
         if "a_y" not in self.inputs:
             return None
-        return LateralProfile(t=self.model_time, a_y=self.inputs["a_y"])
+        grid = self.input_grid()
+        return LateralProfile(t=grid, a_y=np.interp(grid, self.model_time, self.inputs["a_y"]))
 
     def simulate_options(self):
         """Keyword arguments of :func:`rollplane.simulate` that drive the model with this run's
@@ -407,4 +420,6 @@ def run_summary(run):
             "duration_s": run.duration,
             "inputs": {name: ("measured" if name in run.inputs else "zero (not in the file)")
                        for name in INPUT_COLUMNS},
+            # the model starts at rest on a level road: inputs should start at zero
+            "first_inputs": {name: float(values[0]) for name, values in run.inputs.items()},
             "channels": list(run.channel_names)}
