@@ -557,12 +557,16 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
     def residuals(u):
         out = []
         for run, predicted in zip(runs, model.predictions(values_of(u))):
-            for name, measured in run.channels.items():
-                out.append((predicted[name] - measured) / sigmas[(run.name, name)])
+            for name, values in run.channels.items():
+                out.append((predicted[name] - values) / sigmas[(run.name, name)])
         return np.concatenate(out)
 
     u0 = (start - lower) / span
     r0 = residuals(u0)
+    m, n = r0.size, len(names)
+    dof = m - n
+    if dof <= 0:
+        raise CalibrationError(f"{m} measured samples for {n} parameters: measure more")
     # the trust-region reflective method cannot leave a start on a bound (its scaling vanishes
     # there): begin the search a little inside; the start cost stays that of the given start
     u_search = np.clip(u0, START_INSET, 1.0 - START_INSET)
@@ -570,10 +574,6 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
                                       diff_step=DIFF_STEP, x_scale=1.0, max_nfev=max_nfev)
     u = solution.x
     r = residuals(u)
-    m, n = r.size, len(names)
-    dof = m - n
-    if dof <= 0:
-        raise CalibrationError(f"{m} residuals for {n} parameters: measure more samples")
     jac = _central_jacobian(residuals, u, r)
     s2 = float(r @ r) / dof
     cov_u, undetermined = _covariance(jac, s2)

@@ -147,11 +147,16 @@ def measured_run(time, inputs, channels, name="run", source="arrays"):
         Measured model outputs by their column names (SI units of the model's output).
     name, source : str
     """
+    where = f"measured run {source}"
+    for key in inputs:
+        if key not in INPUT_COLUMNS:
+            raise MeasuredRunError(f"{where}: {key!r} is not an input column "
+                                   f"({', '.join(INPUT_COLUMNS)})")
+    for key in channels:
+        if key in INPUT_COLUMNS or key == TIME_COLUMN:
+            raise MeasuredRunError(f"{where}: {key!r} is not a measured output (give it as "
+                                   "an input or as the time)")
     columns = {TIME_COLUMN: time, **dict(inputs), **dict(channels)}
-    clash = set(inputs) & set(channels)
-    if clash:
-        raise MeasuredRunError(f"measured run {source}: column {sorted(clash)[0]!r} given both "
-                               "as an input and as a measured output")
     return _checked(columns, name, source, line_offset=None)
 
 
