@@ -122,10 +122,11 @@ def test_residuals_at_the_solution_are_the_added_noise(fit, measured):
 
 def test_noise_weighting_estimates_the_added_noise(measured):
     runs, truth = measured
-    sigmas = channel_sigmas(runs, weighting="noise")
+    sigmas, excluded = channel_sigmas(runs, weighting="noise")
+    assert not excluded and len(sigmas) == len(BUMP_CHANNELS) + len(LATERAL_CHANNELS)
     for (run, channel), sigma in sigmas.items():
         assert sigma == pytest.approx(truth[run][channel], rel=0.15), (run, channel)
-    given = channel_sigmas(runs, weighting="noise", noise={"roll_deg": 0.5})
+    given, _ = channel_sigmas(runs, weighting="noise", noise={"roll_deg": 0.5})
     assert given[("bump", "roll_deg")] == given[("lateral", "roll_deg")] == 0.5
 
 
@@ -250,6 +251,21 @@ def test_parameter_paths_start_from_the_vehicle_file():
     assert v.sprung.cg == (0.0, 0.45)
     assert v.corner_damper("right").parameters == pytest.approx(
         {"zeta_c": 0.25, "rho": 1.5, "C_c": 0.25 * 11978, "C_r": 1.5 * 0.25 * 11978})
+
+
+def test_a_complete_simulate_timeseries_is_a_measured_run(tmp_path):
+    # the layout of the measured file is that of `rollplane simulate`: its whole output file
+    # (every column) can be used; constant channels (the contact flags) are left out, reported
+    out = tmp_path / "sim"
+    assert main(["simulate", "--input", "bump", "--duration", "1.5", "--rtol", "1e-10",
+                 "--out", str(out)]) == 0
+    run = read_measured(out / "timeseries.csv")
+    assert set(run.inputs) == {"z_0L", "z_0R", "a_y"} and "z_s_ddot" in run.channels
+    result = calibrate(run, "dampers.linear.coefficient=1000:8000:2000")
+    p = result["dampers.linear.coefficient"]
+    assert p.value == pytest.approx(3593.4, rel=1e-5) and p.ci_low < 3593.4 < p.ci_high
+    assert set(result.excluded) == {("timeseries", "contact_L"), ("timeseries", "contact_R")}
+    assert "contact_L" not in set(result.residuals_frame()["channel"])
 
 
 def test_measured_road_over_time_drives_the_model_like_the_pulse():

@@ -322,7 +322,13 @@ def _describe(values):
 
 
 def channel_sigmas(runs, weighting="range", noise=None):
-    """Weights of the measured channels: ``{(run name, channel): sigma}`` [channel units].
+    """Weights of the measured channels: ``{(run name, channel): sigma}`` [channel units], and
+    the channels left out of the fit, ``{(run name, channel): reason}``.
+
+    A channel without a given noise whose weight would be infinite -- a constant signal (its
+    range is zero) or, with ``noise`` weighting, one without noise (e.g. a contact flag) -- is
+    left out and reported rather than refused, so that a complete ``timeseries.csv`` can be
+    used as it is.
 
     Parameters
     ----------
@@ -346,7 +352,7 @@ def channel_sigmas(runs, weighting="range", noise=None):
                                    f"({', '.join(sorted(known))})")
         if not (math.isfinite(sigma) and sigma > 0):
             raise CalibrationError(f"--noise: {name}: must be a number > 0, got {sigma!r}")
-    out = {}
+    out, excluded = {}, {}
     for run in runs:
         for name, values in run.channels.items():
             if name in noise:
@@ -356,12 +362,16 @@ def channel_sigmas(runs, weighting="range", noise=None):
             else:
                 d2 = np.diff(values, 2)
                 sigma = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0)
-            if not sigma > 0:
-                raise CalibrationError(f"run {run.name}: channel {name!r} gives no weight "
-                                       f"(constant or noise-free with weighting {weighting!r}); "
-                                       f"give --noise {name}=SIGMA")
-            out[(run.name, name)] = sigma
-    return out
+            if sigma > 0:
+                out[(run.name, name)] = sigma
+            else:
+                excluded[(run.name, name)] = (
+                    f"left out of the fit: {'constant' if np.ptp(values) == 0 else 'no noise'}"
+                    f" with weighting {weighting!r} (give --noise {name}=SIGMA to use it)")
+    if not out:
+        raise CalibrationError("no measured channel has a weight (all constant or noise-free); "
+                               "give --noise CHANNEL=SIGMA")
+    return out, excluded
 
 
 # --- calibration --------------------------------------------------------------------------------
@@ -388,6 +398,8 @@ class CalibrationResult:
         The model at the start and at the fitted values, per run.
     sigmas : dict
         ``{(run, channel): sigma}`` weights used [channel units].
+    excluded : dict
+        ``{(run, channel): reason}`` of measured channels left out of the fit.
     vehicle_data : dict
         The fitted vehicle file (:func:`vehicle_toml` writes it).
     converged : bool
@@ -408,6 +420,7 @@ class CalibrationResult:
     start_results: tuple
     fitted_results: tuple
     sigmas: dict
+    excluded: dict
     vehicle_data: dict
     converged: bool
     message: str
@@ -459,13 +472,16 @@ class CalibrationResult:
                 for row in channel_metrics(run, predictions_at(run, result))]
 
     def residuals_frame(self):
-        """Long table: run, t, channel, measured, start and fitted model, residual, sigma."""
+        """Long table of the fitted channels: run, t, channel, measured, model at the start and
+        fitted values, residual (model - measured) and weighted residual."""
         import pandas as pd
 
         frames = []
         for run, start, fitted in zip(self.runs, self.start_results, self.fitted_results):
             before, after = predictions_at(run, start), predictions_at(run, fitted)
             for name, measured in run.channels.items():
+                if (run.name, name) not in self.sigmas:
+                    continue   # left out of the fit
                 frames.append(pd.DataFrame({
                     "run": run.name, "t": run.time, "channel": name, "measured": measured,
                     "model_start": before[name], "model_fitted": after[name],
@@ -494,6 +510,8 @@ class CalibrationResult:
             "limits": {"correlation": CORRELATION_LIMIT, "relative_ci_width": RELATIVE_CI_LIMIT},
             "weights": [{"run": r, "channel": c, "sigma": s, "unit": UNITS[c]}
                         for (r, c), s in self.sigmas.items()],
+            "excluded_channels": [{"run": r, "channel": c, "reason": why}
+                                  for (r, c), why in self.excluded.items()],
             "metrics": {"start": self.metrics("start"), "fitted": self.metrics("fitted")},
             "settings": self.settings,
         }
@@ -537,7 +555,7 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
     except VehicleError as exc:
         raise VehicleError(f"vehicle file {source}: {exc}") from None
     parameters, fixed = parse_parameters(params, data, base_vehicle)
-    sigmas = channel_sigmas(runs, weighting, noise)
+    sigmas, excluded = channel_sigmas(runs, weighting, noise)
     base = dict(fixed)
     if set(BILINEAR) & ({p.name for p in parameters} | set(fixed)):
         start_damper = _damper_start(base_vehicle)
@@ -558,7 +576,8 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
         out = []
         for run, predicted in zip(runs, model.predictions(values_of(u))):
             for name, values in run.channels.items():
-                out.append((predicted[name] - values) / sigmas[(run.name, name)])
+                if (run.name, name) in sigmas:
+                    out.append((predicted[name] - values) / sigmas[(run.name, name)])
         return np.concatenate(out)
 
     u0 = (start - lower) / span
@@ -602,7 +621,7 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
         parameters=tuple(estimates), correlation=corr, cost=0.5 * float(r @ r),
         start_cost=0.5 * float(r0 @ r0), residual_std=math.sqrt(s2), dof=dof, runs=runs,
         start_results=tuple(model.simulate(values_of(u0))),
-        fitted_results=tuple(model.simulate(fitted_values)), sigmas=sigmas,
+        fitted_results=tuple(model.simulate(fitted_values)), sigmas=sigmas, excluded=excluded,
         vehicle_data=fitted_data, converged=bool(solution.status > 0),
         message=str(solution.message), nfev=int(solution.nfev), settings=settings)
 

@@ -76,18 +76,26 @@ def _write_csv(path, frame):
 
 
 def _overlays(runs, curve_sets, folder, titles):
-    """Write ``overlay_<run>`` figures; returns report Figures."""
+    """Write ``overlay_<run>`` figures (``overlay_<run>_<k>`` for more than
+    :data:`~rollplane.plots.calibrate.MAX_CHANNELS_PER_FIGURE` channels); returns report
+    Figures."""
     from .plots import save_figure
-    from .plots.calibrate import overlay_figure
+    from .plots.calibrate import MAX_CHANNELS_PER_FIGURE, overlay_figure
 
     figures = []
     for run, curves, title in zip(runs, curve_sets, titles):
-        stem = f"overlay_{file_stem(run.name)}"
-        save_figure(overlay_figure(run, curves, title), folder / stem)
-        figures.append(rep.Figure.from_file(
-            folder / f"{stem}.png", caption=title,
-            links=(("SVG", f"{stem}.svg"), ("measured data", run.source))
-            if run.source != "arrays" else (("SVG", f"{stem}.svg"),)))
+        names = run.channel_names
+        groups = [names[i:i + MAX_CHANNELS_PER_FIGURE]
+                  for i in range(0, len(names), MAX_CHANNELS_PER_FIGURE)]
+        for k, group in enumerate(groups, 1):
+            stem = f"overlay_{file_stem(run.name)}" + (f"_{k}" if len(groups) > 1 else "")
+            caption = title + (f" ({k}/{len(groups)})" if len(groups) > 1 else "")
+            save_figure(overlay_figure(run, curves, caption, group), folder / stem)
+            links = (("SVG", f"{stem}.svg"),)
+            if run.source != "arrays":
+                links += (("measured data", run.source),)
+            figures.append(rep.Figure.from_file(folder / f"{stem}.png", caption=caption,
+                                                links=links))
     return figures
 
 
@@ -222,6 +230,12 @@ def _calibration_report(result, figures, metrics, confidence, corr_limit, ci_lim
                         f"{100 * ci_limit:.0f} % of its value).") if not flagged else
                rep.Bullets(tuple(["NOT IDENTIFIABLE from these data (fix it, or measure a run "
                                   "that excites it):"] + flagged)))
+    if result.excluded:
+        verdict_blocks = (verdict, rep.Bullets(tuple(
+            f"run {run}, channel {channel}: {why}" for (run, channel), why in
+            result.excluded.items())))
+    else:
+        verdict_blocks = (verdict,)
     s = result.settings
     held = ", ".join(f"{k} = {v:.6g}" for k, v in {**s["held"], **s["fixed"]}.items()) or "none"
     method = rep.Text(
@@ -249,7 +263,8 @@ def _calibration_report(result, figures, metrics, confidence, corr_limit, ci_lim
                ("fitted vehicle", FITTED_VEHICLE_FILE), ("generated", _generated())),
         sections=(
             rep.Section("Fitted parameters", (
-                rep.Table(table, caption="parameters.csv (SI units)", digits=5), verdict)),
+                rep.Table(table, caption="parameters.csv (SI units)", digits=5),
+                *verdict_blocks)),
             rep.Section("Correlation of the estimates", (
                 rep.Figure.from_file(corr_png, caption="Correlation matrix (correlation.csv); "
                                      f"|r| > {corr_limit:g}: the data cannot separate the two",

@@ -109,6 +109,9 @@ def run_calibrate(args):
         return
     print(f"cost {result.start_cost:.6g} -> {result.cost:.6g} in {result.nfev} evaluations"
           f"{'' if result.converged else ' (NOT converged: ' + result.message + ')'}")
+    if result.excluded:
+        print(f"  {len(result.excluded)} constant or noise-free channel(s) left out: "
+              + ", ".join(f"{run}/{channel}" for run, channel in result.excluded))
     for p in result.parameters:
         interval = ("no information" if p.ci_low is None
                     else f"95 % interval [{p.ci_low:.6g}, {p.ci_high:.6g}]")

@@ -16,7 +16,10 @@ MODEL_STYLES = ({"color": "#1f77b4", "lw": 1.3, "ls": "--"},
                 {"color": "#d62728", "lw": 1.3, "ls": "-"})
 
 
-def overlay_figure(run, curves, title=None):
+MAX_CHANNELS_PER_FIGURE = 8
+
+
+def overlay_figure(run, curves, title=None, channels=None):
     """Measured channels of one run against model curves, with their residuals.
 
     Parameters
@@ -26,12 +29,14 @@ def overlay_figure(run, curves, title=None):
         ``{label: {channel: model values at the measured times}}``, e.g.
         ``{"start": ..., "fitted": ...}`` (at most two).
     title : str, optional
+    channels : sequence of str, optional
+        The channels shown (default: all of the run's).
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    names = run.channel_names
+    names = tuple(run.channel_names if channels is None else channels)
     height = 2.3 * len(names) + 0.8
     fig, axes = plt.subplots(len(names), 2, figsize=(12, height), squeeze=False, sharex=True,
                              gridspec_kw={"width_ratios": (2.2, 1)})
