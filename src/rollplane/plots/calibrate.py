@@ -47,8 +47,10 @@ def overlay_figure(run, curves, title=None, channels=None):
     for row, name in zip(axes, names):
         signal_ax, residual_ax = row
         signal_ax.plot(t, run.channels[name], **MEASURED_STYLE)
-        for (label, values), style in zip(curves.items(), MODEL_STYLES):
-            signal_ax.plot(t, values[name], label=f"model, {label}", **style)
+        # one curve (a comparison) is drawn solid, two as start (dashed) and fitted (solid)
+        for (label, values), style in zip(curves.items(), MODEL_STYLES[-len(curves):]):
+            signal_ax.plot(t, values[name], label=label if label.startswith("model")
+                           else f"model, {label}", **style)
             residual_ax.plot(t, values[name] - run.channels[name], label=label,
                              **dict(style, lw=0.9))
         signal_ax.set_ylabel(axis_label(name))
