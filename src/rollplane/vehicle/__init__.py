@@ -21,7 +21,7 @@ from .halfcar import (ASSEMBLY_CHECK_TRAVEL, DEFAULT_VEHICLE_RESOURCE, AntiRollB
                       default_vehicle_text, kinematic_roll_centre, read_toml, validate,
                       vehicle_from_dict)
 from .loading import MODELS, any_vehicle_from_dict, file_model, load_full_vehicle, load_vehicle
-from .units import VehicleError, _keys, _point, _positive, _quantity
+from .units import VehicleError, _keys, _point, _positive, _quantity, quantity_si
 from .writing import full_vehicle_to_toml
 
 __all__ = [
@@ -30,6 +30,6 @@ __all__ = [
     "HardPoints", "MODELS", "Sprung", "Tire", "Vehicle", "VehicleError", "any_vehicle_from_dict",
     "axle_half_car", "default_full_vehicle_text", "default_vehicle_text", "file_model",
     "full_from_half", "full_vehicle_from_dict", "full_vehicle_to_toml", "kinematic_roll_centre",
-    "load_full_vehicle", "load_vehicle", "read_toml", "validate", "validate_full",
+    "load_full_vehicle", "load_vehicle", "quantity_si", "read_toml", "validate", "validate_full",
     "vehicle_from_dict",
 ]
