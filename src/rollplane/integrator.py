@@ -123,16 +123,16 @@ def _record(t, y, p, road, lateral, work, scratch, row, series, k, peaks, tail_s
     status = evaluate(t, y, p, road, lateral, scratch, work, row)
     if status != MODEL_OK:
         return status
-    keep_series = series.shape[0] > 0
-    in_tail = t >= tail_start
+    # one branch-free loop per task (the compiler vectorizes them; a model has ~50-100 measures)
     for j in range(N_OUTPUTS):
         value = row[j]
-        if abs(value) > abs(peaks[j]):
-            peaks[j] = value
-        if in_tail:
-            tail_sum[j] += value
-        if keep_series:
-            series[k, j] = value
+        peaks[j] = value if abs(value) > abs(peaks[j]) else peaks[j]
+    if t >= tail_start:
+        for j in range(N_OUTPUTS):
+            tail_sum[j] += row[j]
+    if series.shape[0] > 0:
+        for j in range(N_OUTPUTS):
+            series[k, j] = row[j]
     return MODEL_OK
 
 
