@@ -1,0 +1,570 @@
+"""The roll-plane half-car as an independent multibody system in Exudyn.
+
+An independent reference for the ``exact`` preset (docs/validation.md): the same vehicle data
+(hard points, masses, rates, tire data, damper tables), but none of rollplane's kinematics or
+equations of motion. Exudyn assembles and integrates the constrained system itself:
+
+- rigid bodies (``NodeRigidBody2D`` + ``ObjectRigidBody2D``): the chassis (node at its CG ``G``)
+  and one spindle per corner (node at the wheel centre ``C``), with their masses and roll
+  inertias; gravity on every body (``LoadMassProportional``);
+- the massless control arms as distance constraints (``ObjectConnectorDistance``) between the
+  chassis pivots ``M``, ``O`` and the ball joints ``N``, ``P`` (MODEL.md 4.2, Eq. 2);
+- the chassis guided in heave and roll only: its roll-centre point ``Rc`` slides on the vertical
+  line ``y = Rc0_y`` (``ObjectJointPrismatic2D`` against the ground, rotation free);
+- the force elements of an axle (struts, anti-roll bar, tires) as one generalized force on its
+  three bodies (``ObjectGenericODE2`` with a Python force user function) computed from the
+  Cartesian positions and velocities of the attachment points: a strut is a spring and a damper
+  (``rollplane.damper.Damper.table()`` as its force law) between ``B`` on the chassis and ``A`` on
+  the lower arm; because a massless arm carries a force at ``A = O + r (P - O)`` to its two ends
+  by virtual work, ``(1 - r)`` of it acts at ``O`` on the chassis and ``r`` at ``P`` on the
+  spindle (exact, ``A`` is a fixed linear combination of ``O`` and ``P``); the anti-roll bar is the
+  potential ``K_tb theta_T^2 / 2`` of the lever heights (MODEL.md 4.4), i.e. vertical forces at
+  ``Ts`` (lower arm, split the same way) and ``Tc``; a tire is a vertical spring-damper on the
+  wheel centre with lift-off and a lateral spring on the contact patch (the spindle point a
+  radius ``R`` below ``C``), acting only in contact (MODEL.md 5);
+- the lateral load ``m_s a_y(t)`` at ``G`` (``LoadForceVector`` with a time user function).
+
+Static equilibrium (spring preloads, static tire loads) is computed by Exudyn too, independently
+of :func:`rollplane.model.static_equilibrium`: the design pose is held by four coordinate
+constraints and the preloads are chosen so that the chassis constraints carry nothing (virtual
+work through Exudyn's own constraint reactions; :func:`static_preloads`).
+
+Exudyn's plane is ``(x, y)``: ``x`` is rollplane's ``y`` (toward the right wheel), ``y`` is ``z``
+(up), and its rotation angle (counter-clockwise positive) is minus rollplane's roll/spindle angle
+(MODEL.md 2: positive turns the right side down).
+"""
+from __future__ import annotations
+
+import bisect
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..inputs import (LateralProfile, RoadProfile, RoundedPulse, RoundedStep, profile_elevation,
+                      rounded_pulse, rounded_step, series_value)
+
+SIDES = ("left", "right")
+
+
+def import_exudyn():
+    """Import Exudyn, or raise an ImportError that says how to install it."""
+    try:
+        import exudyn
+        import exudyn.itemInterface  # noqa: F401
+    except ImportError:
+        raise ImportError("the multibody engine needs Exudyn: pip install 'rollplane[validate]'"
+                          " (or pip install exudyn)") from None
+    return exudyn
+
+
+# --- data of one corner, taken from the vehicle only ------------------------------------------
+
+@dataclass(frozen=True)
+class CornerData:
+    """One corner's data in Exudyn's plane (``(y, z)`` of MODEL.md as ``(x, y)``) [SI].
+
+    Points are at design; ``preload`` [N] and ``tire_load`` [N] come from :func:`static_preloads`.
+    """
+
+    side: str
+    C0: tuple
+    N0: tuple
+    P0: tuple
+    M0: tuple
+    O0: tuple
+    B0: tuple
+    Tc0: tuple
+    ratio_a: float
+    ratio_ts: float
+    unsprung_mass: float
+    spindle_inertia: float
+    spring_rate: float
+    tire_stiffness: float
+    tire_damping: float
+    tire_lateral_stiffness: float
+    radius: float
+    damper_v: tuple
+    damper_f: tuple
+    preload: float = 0.0
+    tire_load: float = 0.0
+
+    @property
+    def A0(self):
+        return _on_arm(self.O0, self.P0, self.ratio_a)
+
+    @property
+    def Ts0(self):
+        return _on_arm(self.O0, self.P0, self.ratio_ts)
+
+    @property
+    def strut_design_length(self):
+        return math.dist(self.A0, self.B0)
+
+    @property
+    def free_length(self):
+        """Spring free length ``l_free`` [m] = design length + preload / rate."""
+        return self.strut_design_length + self.preload / self.spring_rate
+
+    @property
+    def static_deflection(self):
+        """Static tire deflection ``delta_u`` [m]."""
+        return self.tire_load / self.tire_stiffness
+
+
+def _on_arm(o, p, ratio):
+    return (o[0] + ratio * (p[0] - o[0]), o[1] + ratio * (p[1] - o[1]))
+
+
+def corner_data(vehicle, side, damper=None, tire_damping=True):
+    """The :class:`CornerData` of one side of a :class:`~rollplane.vehicle.Vehicle`."""
+    corner = vehicle.corner(side)
+    hp = corner.hard_points
+    damper = damper or vehicle.corner_damper(side)
+    velocity, force = damper.table()
+    return CornerData(
+        side=side, C0=tuple(hp.wheel_centre), N0=tuple(hp.upper_ball_joint),
+        P0=tuple(hp.lower_ball_joint), M0=tuple(hp.upper_arm_pivot), O0=tuple(hp.lower_arm_pivot),
+        B0=tuple(hp.strut_upper_mount), Tc0=tuple(hp.arb_chassis_mount),
+        ratio_a=hp.strut_lower_mount_ratio, ratio_ts=hp.arb_link_ratio,
+        unsprung_mass=corner.unsprung_mass, spindle_inertia=corner.unsprung_roll_inertia,
+        spring_rate=corner.spring_rate, tire_stiffness=corner.tire.vertical_stiffness,
+        tire_damping=corner.tire.vertical_damping if tire_damping else 0.0,
+        tire_lateral_stiffness=corner.tire.lateral_stiffness, radius=corner.tire.radius,
+        damper_v=tuple(float(v) for v in velocity), damper_f=tuple(float(f) for f in force))
+
+
+def table_force(v, table_v, table_f):
+    """Piecewise-linear force law through the damper table, end segments extended [N]."""
+    n = len(table_v)
+    i = bisect.bisect_left(table_v, v, 1, n - 1) - 1
+    v0 = table_v[i]
+    f0 = table_f[i]
+    return f0 + (table_f[i + 1] - f0) * (v - v0) / (table_v[i + 1] - v0)
+
+
+# --- inputs (the same input objects as rollplane.simulate: data plumbing, not physics) ---------
+
+def road_functions(road, speed):
+    """``(left, right)`` callables ``t -> (z_0 [m], z_0_dot [m/s])`` for a road input object."""
+    def flat(t):
+        return 0.0, 0.0
+
+    if road is None:
+        return flat, flat
+    if isinstance(road, RoundedPulse):
+        def pulse(t):
+            return rounded_pulse(t, road.amplitude, road.length, speed)
+        return tuple(pulse if road.wheel in (side, "both") else flat for side in SIDES)
+    if isinstance(road, RoadProfile):
+        table = road.table()
+        x0 = float(table[0, 0])
+        dx = float(table[0, 1] - table[0, 0])
+
+        def profile(row):
+            z = np.ascontiguousarray(table[1 + row])
+            slope = np.ascontiguousarray(table[3 + row])
+
+            def at(t):
+                value, dzdx = profile_elevation(x0 + speed * t, x0, dx, z, slope)
+                return value, dzdx * speed
+            return at
+        return profile(0), profile(1)
+    raise TypeError(f"road must be a RoundedPulse or RoadProfile, got {type(road).__name__}")
+
+
+def lateral_function(lateral):
+    """Callable ``t -> a_y [m/s^2]`` for a lateral input object (None: zero)."""
+    if lateral is None:
+        return lambda t: 0.0
+    if isinstance(lateral, RoundedStep):
+        return lambda t: rounded_step(t, lateral.a_max, lateral.sigma)
+    if isinstance(lateral, LateralProfile):
+        table = lateral.table()
+        t0 = float(table[0, 0])
+        dt = float(table[0, 1] - table[0, 0])
+        values = np.ascontiguousarray(table[1])
+        return lambda t: series_value(t, t0, dt, values)
+    raise TypeError(f"lateral must be a RoundedStep or LateralProfile, got {type(lateral).__name__}")
+
+
+# --- planar rigid-body helpers -----------------------------------------------------------------
+
+def _point(state, ref, local):
+    """Global position and velocity of a body point: ``state = (x, y, th, vx, vy, w)`` are the
+    node's displacement coordinates and rates, ``ref`` its reference position, ``local`` the
+    point's offset from the node in the body frame (the design offset)."""
+    x, y, th, vx, vy, w = state
+    c = math.cos(th)
+    s = math.sin(th)
+    rx = c * local[0] - s * local[1]
+    ry = s * local[0] + c * local[1]
+    return ref[0] + x + rx, ref[1] + y + ry, vx - w * ry, vy + w * rx, rx, ry
+
+
+def _add_force(f, body, r, fx, fy):
+    """Add a force ``(fx, fy)`` acting at offset ``r`` from the node of ``body`` to ``f``."""
+    k = 3 * body
+    f[k] += fx
+    f[k + 1] += fy
+    f[k + 2] += r[0] * fy - r[1] * fx
+
+
+@dataclass
+class Axle:
+    """One axle in an Exudyn system: its spindle nodes and the force element (see
+    :func:`add_axle`); ``corners`` are ``(left, right)`` :class:`CornerData`."""
+
+    corners: tuple
+    spindle_nodes: tuple
+    spindle_bodies: tuple
+    constraints: tuple
+    force_object: int
+    force_function: object
+
+
+def axle_forces(t, q, qd, chassis_ref, corners, arb_stiffness, lever_length, theta0, roads,
+                measures=None):
+    """Generalized forces of one axle's struts, anti-roll bar and tires on its three bodies.
+
+    Parameters
+    ----------
+    t : float
+        Time [s].
+    q, qd : sequence of 9 floats
+        Displacement coordinates ``(x, y, angle)`` of the chassis, left and right spindle nodes
+        (relative to their reference positions) [m, rad] and their rates [m/s, rad/s].
+    chassis_ref : tuple
+        Chassis node reference position (its CG at design) [m].
+    corners : (CornerData, CornerData)
+        Left and right corners (with preloads).
+    arb_stiffness, lever_length : float
+        Anti-roll bar ``K_tb`` [N m/rad] and ``L_T`` [m].
+    theta0 : float
+        Design lever-height difference ``(Ts_R - Tc_R) - (Ts_L - Tc_L)`` [m].
+    roads : (callable, callable)
+        Road elevation and rate under each wheel, ``t -> (z_0, z_0_dot)`` [m, m/s].
+    measures : dict, optional
+        Filled with the force elements' measures (strut deflections, tire forces, ...).
+
+    Returns
+    -------
+    list of 9 floats
+        Generalized forces on the node coordinates [N, N m] (right-hand side).
+    """
+    f = [0.0] * 9
+    chassis = (q[0], q[1], q[2], qd[0], qd[1], qd[2])
+    heights = [0.0, 0.0]
+    arb_points = []
+    for k, corner in enumerate(corners):
+        b = 1 + k
+        spindle = (q[3 * b], q[3 * b + 1], q[3 * b + 2], qd[3 * b], qd[3 * b + 1], qd[3 * b + 2])
+        c0 = corner.C0
+        ox, oy, ovx, ovy, o_rx, o_ry = _point(chassis, chassis_ref, _sub(corner.O0, chassis_ref))
+        px, py, pvx, pvy, p_rx, p_ry = _point(spindle, c0, _sub(corner.P0, c0))
+        bx, by, bvx, bvy, b_rx, b_ry = _point(chassis, chassis_ref, _sub(corner.B0, chassis_ref))
+        # strut between B (chassis) and A on the lower arm
+        r = corner.ratio_a
+        ax, ay = ox + r * (px - ox), oy + r * (py - oy)
+        avx, avy = ovx + r * (pvx - ovx), ovy + r * (pvy - ovy)
+        dx, dy = bx - ax, by - ay
+        length = math.hypot(dx, dy)
+        ex, ey = dx / length, dy / length
+        dl = corner.free_length - length
+        dl_dot = -(ex * (bvx - avx) + ey * (bvy - avy))
+        f_spring = corner.spring_rate * dl
+        f_damper = table_force(dl_dot, corner.damper_v, corner.damper_f)
+        f_strut = f_spring + f_damper          # compression positive: pushes B and A apart
+        _add_force(f, 0, (b_rx, b_ry), f_strut * ex, f_strut * ey)
+        _add_force(f, 0, (o_rx, o_ry), -(1.0 - r) * f_strut * ex, -(1.0 - r) * f_strut * ey)
+        _add_force(f, b, (p_rx, p_ry), -r * f_strut * ex, -r * f_strut * ey)
+        # anti-roll-bar lever: link point Ts on the lower arm, mount Tc on the chassis
+        rt = corner.ratio_ts
+        tcx, tcy, _, _, tc_rx, tc_ry = _point(chassis, chassis_ref, _sub(corner.Tc0, chassis_ref))
+        heights[k] = (oy + rt * (py - oy)) - tcy
+        arb_points.append((rt, (o_rx, o_ry), (p_rx, p_ry), (tc_rx, tc_ry)))
+        # tire: vertical spring-damper on the wheel centre with lift-off, lateral spring on the
+        # contact patch while in contact
+        z_u = spindle[1]
+        z_u_dot = spindle[4]
+        z0, z0_dot = roads[k](t)
+        d_t = corner.static_deflection + z0 - z_u
+        contact = d_t > 0.0
+        f_tire = 0.0
+        f_lat = 0.0
+        patch = 0.0
+        if contact:
+            f_tire = max(0.0, corner.tire_stiffness * d_t
+                         + corner.tire_damping * (z0_dot - z_u_dot))
+            f[3 * b + 1] += f_tire
+        qx, _, _, _, q_rx, q_ry = _point(spindle, c0, (0.0, -corner.radius))
+        patch = qx - c0[0]
+        if contact:
+            f_lat = -corner.tire_lateral_stiffness * patch
+            _add_force(f, b, (q_rx, q_ry), f_lat, 0.0)
+        if measures is not None:
+            suffix = "L" if k == 0 else "R"
+            measures.update({
+                f"dl_{suffix}": dl, f"dl_dot_{suffix}": dl_dot, f"f_spring_{suffix}": f_spring,
+                f"f_damper_{suffix}": f_damper, f"F_t{suffix}": f_tire, f"F_y{suffix}": f_lat,
+                f"contact_{suffix}": 1.0 if contact else 0.0, f"s_{suffix}": patch,
+                f"d_t{suffix}": d_t, f"z_0{suffix}": z0})
+    # anti-roll bar: U = K_tb theta^2 / 2, theta = (h_R - h_L - theta0) / L_T (MODEL.md 4.4);
+    # the force -dU/d(height) acts up on the link point and down on the mount of each side
+    theta = (heights[1] - heights[0] - theta0) / lever_length
+    lever_force = arb_stiffness * theta / lever_length
+    for k, (rt, o_r, p_r, tc_r) in enumerate(arb_points):
+        fz = -lever_force if k == 1 else lever_force      # on Ts_k, upward positive
+        _add_force(f, 0, o_r, 0.0, (1.0 - rt) * fz)
+        _add_force(f, 1 + k, p_r, 0.0, rt * fz)
+        _add_force(f, 0, tc_r, 0.0, -fz)
+    if measures is not None:
+        measures["theta_T"] = theta
+    return f
+
+
+def _sub(a, b):
+    return (a[0] - b[0], a[1] - b[1])
+
+
+def add_axle(mbs, chassis_node, chassis_body, chassis_ref, corners, arb_stiffness, lever_length,
+             roads, gravity):
+    """Add one axle (two corners and the anti-roll bar) to an Exudyn system.
+
+    The full-vehicle builder calls this once per axle with its own chassis node; here the chassis
+    node is a ``NodeRigidBody2D`` in the roll plane.
+
+    Parameters
+    ----------
+    mbs : exudyn MainSystem
+    chassis_node, chassis_body : int
+        Node and body of the chassis; ``chassis_ref`` [m] is the node's reference position (the
+        CG at design).
+    corners : (CornerData, CornerData)
+        Left and right corners, with their static preloads.
+    arb_stiffness, lever_length : float
+        ``K_tb`` [N m/rad], ``L_T`` [m].
+    roads : (callable, callable)
+        Road input under each wheel (:func:`road_functions`).
+    gravity : float
+        ``g`` [m/s^2], on the spindles.
+
+    Returns
+    -------
+    Axle
+    """
+    import_exudyn()
+    from exudyn.itemInterface import (LoadMassProportional, MarkerBodyMass, MarkerBodyPosition,
+                                      NodeRigidBody2D, ObjectConnectorDistance, ObjectGenericODE2,
+                                      ObjectRigidBody2D)
+
+    nodes, bodies, constraints = [], [], []
+    for corner in corners:
+        c0 = corner.C0
+        node = mbs.AddNode(NodeRigidBody2D(referenceCoordinates=[c0[0], c0[1], 0.0]))
+        body = mbs.AddObject(ObjectRigidBody2D(physicsMass=corner.unsprung_mass,
+                                               physicsInertia=corner.spindle_inertia,
+                                               nodeNumber=node))
+        marker = mbs.AddMarker(MarkerBodyMass(bodyNumber=body))
+        mbs.AddLoad(LoadMassProportional(markerNumber=marker, loadVector=[0.0, -gravity, 0.0]))
+        # massless arms: the chassis pivot and the ball joint keep their design distance
+        for pivot, joint in ((corner.M0, corner.N0), (corner.O0, corner.P0)):
+            m0 = mbs.AddMarker(MarkerBodyPosition(bodyNumber=chassis_body,
+                                                  localPosition=[*_sub(pivot, chassis_ref), 0.0]))
+            m1 = mbs.AddMarker(MarkerBodyPosition(bodyNumber=body,
+                                                  localPosition=[*_sub(joint, c0), 0.0]))
+            constraints.append(mbs.AddObject(ObjectConnectorDistance(
+                markerNumbers=[m0, m1], distance=math.dist(pivot, joint))))
+        nodes.append(node)
+        bodies.append(body)
+    theta0 = ((corners[1].Ts0[1] - corners[1].Tc0[1]) - (corners[0].Ts0[1] - corners[0].Tc0[1]))
+
+    def force(mbs_, t, item, q, q_t):
+        return axle_forces(t, q, q_t, chassis_ref, corners, arb_stiffness, lever_length, theta0,
+                           roads)
+
+    element = mbs.AddObject(ObjectGenericODE2(nodeNumbers=[chassis_node, *nodes],
+                                              massMatrix=np.zeros((9, 9)),
+                                              forceUserFunction=force))
+    return Axle(tuple(corners), tuple(nodes), tuple(bodies), tuple(constraints), element,
+                lambda t, q, qd, measures=None: axle_forces(
+                    t, q, qd, chassis_ref, corners, arb_stiffness, lever_length, theta0, roads,
+                    measures))
+
+
+# --- the half-car ------------------------------------------------------------------------------
+
+def roll_centre(vehicle):
+    """Roll centre at design [m]: the vehicle's override, or the kinematic roll centre found here
+    by hand (MODEL.md 3.2: each contact patch's line through its spindle's instant centre, the
+    intersection of the arm lines O-P and M-N; the two lines meet at the roll centre)."""
+    if vehicle.sprung.roll_centre is not None:
+        return tuple(vehicle.sprung.roll_centre)
+    lines = []
+    for side in SIDES:
+        hp = vehicle.corner(side).hard_points
+        centre = _intersection(hp.lower_arm_pivot, hp.lower_ball_joint, hp.upper_arm_pivot,
+                               hp.upper_ball_joint)
+        patch = (hp.wheel_centre[0], hp.wheel_centre[1] - vehicle.corner(side).tire.radius)
+        lines.append((patch, centre))
+    return _intersection(lines[0][0], lines[0][1], lines[1][0], lines[1][1])
+
+
+def _intersection(a1, a2, b1, b2):
+    d1 = _sub(a2, a1)
+    d2 = _sub(b2, b1)
+    cross = d1[0] * d2[1] - d1[1] * d2[0]
+    if abs(cross) < 1e-12 * math.hypot(*d1) * math.hypot(*d2):
+        raise ValueError("the arm lines are parallel: no kinematic roll centre (give "
+                         "sprung.roll_centre)")
+    u = ((b1[0] - a1[0]) * d2[1] - (b1[1] - a1[1]) * d2[0]) / cross
+    return (a1[0] + u * d1[0], a1[1] + u * d1[1])
+
+
+@dataclass
+class HalfCar:
+    """An assembled Exudyn half-car (:func:`build_half_car`)."""
+
+    system_container: object
+    mbs: object
+    chassis_node: int
+    chassis_ref: tuple
+    roll_centre: tuple
+    axle: Axle
+    holds: tuple = ()
+
+
+def build_half_car(vehicle, corners, *, road=None, lateral=None, speed=0.0, hold_design=False):
+    """Build the roll-plane half-car of ``vehicle`` in Exudyn.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Sprung mass, anti-roll bar, gravity (the corners come as ``corners``).
+    corners : (CornerData, CornerData)
+        Left and right corners with their preloads (:func:`corner_data`, :func:`static_preloads`).
+    road, lateral : input objects, optional
+        As for :func:`rollplane.simulate` (a pulse or profile; a rounded step or profile).
+    speed : float
+        Forward speed [m/s].
+    hold_design : bool
+        Hold the design pose with coordinate constraints on the chassis height and angle and the
+        two wheel-centre heights (static reactions of :func:`static_preloads`).
+
+    Returns
+    -------
+    HalfCar
+    """
+    exu = import_exudyn()
+    from exudyn.itemInterface import (LoadForceVector, LoadMassProportional, MarkerBodyMass,
+                                      MarkerBodyPosition, MarkerBodyRigid, MarkerNodeCoordinate,
+                                      NodeRigidBody2D, ObjectConnectorCoordinate, ObjectGround,
+                                      ObjectJointPrismatic2D, ObjectRigidBody2D)
+
+    system_container = exu.SystemContainer()
+    mbs = system_container.AddSystem()
+    ground = mbs.AddObject(ObjectGround())
+    g = vehicle.gravity
+    sprung = vehicle.sprung
+    cg = tuple(sprung.cg)
+    rc0 = roll_centre(vehicle)
+    chassis_node = mbs.AddNode(NodeRigidBody2D(referenceCoordinates=[cg[0], cg[1], 0.0]))
+    chassis = mbs.AddObject(ObjectRigidBody2D(physicsMass=sprung.mass,
+                                              physicsInertia=sprung.roll_inertia,
+                                              nodeNumber=chassis_node))
+    mass_marker = mbs.AddMarker(MarkerBodyMass(bodyNumber=chassis))
+    mbs.AddLoad(LoadMassProportional(markerNumber=mass_marker, loadVector=[0.0, -g, 0.0]))
+    # guide: the roll-centre point slides on the vertical y = Rc0_y (rotation free); the
+    # prismatic joint's normal is given in the frame of its second marker, the ground's
+    rc_marker = mbs.AddMarker(MarkerBodyRigid(bodyNumber=chassis,
+                                              localPosition=[*_sub(rc0, cg), 0.0]))
+    ground_marker = mbs.AddMarker(MarkerBodyRigid(bodyNumber=ground,
+                                                  localPosition=[rc0[0], rc0[1], 0.0]))
+    mbs.AddObject(ObjectJointPrismatic2D(markerNumbers=[rc_marker, ground_marker],
+                                         axisMarker0=[0.0, 1.0, 0.0],
+                                         normalMarker1=[1.0, 0.0, 0.0],
+                                         constrainRotation=False))
+    a_y = lateral_function(lateral)
+    m_s = sprung.mass
+    cg_marker = mbs.AddMarker(MarkerBodyPosition(bodyNumber=chassis, localPosition=[0.0, 0.0, 0.0]))
+    mbs.AddLoad(LoadForceVector(markerNumber=cg_marker, loadVector=[0.0, 0.0, 0.0],
+                                loadVectorUserFunction=lambda mbs_, t, load: [m_s * a_y(t), 0.0,
+                                                                              0.0]))
+    axle = add_axle(mbs, chassis_node, chassis, cg, corners, vehicle.anti_roll_bar.stiffness,
+                    vehicle.anti_roll_bar.lever_length, road_functions(road, float(speed)), g)
+    holds = ()
+    if hold_design:
+        ground_node = mbs.AddNode(exu.itemInterface.NodePointGround())
+        ground_coordinate = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=ground_node,
+                                                               coordinate=0))
+        held = []
+        for node, coordinate in ((chassis_node, 1), (chassis_node, 2),
+                                 (axle.spindle_nodes[0], 1), (axle.spindle_nodes[1], 1)):
+            marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=node, coordinate=coordinate))
+            held.append(mbs.AddObject(ObjectConnectorCoordinate(
+                markerNumbers=[ground_coordinate, marker])))
+        holds = tuple(held)
+    mbs.Assemble()
+    return HalfCar(system_container, mbs, chassis_node, cg, rc0, axle, holds)
+
+
+def static_preloads(vehicle, corners):
+    """Spring preloads and static tire loads that make the design pose an equilibrium [N].
+
+    Computed with Exudyn, independently of rollplane's statics: the design pose is held by
+    coordinate constraints on the chassis height and angle and the two wheel-centre heights, the
+    tires are unloaded, and Exudyn's static solver returns the constraint reactions. They are
+    affine in the two spring preloads; the preloads that leave the chassis constraints unloaded
+    are the static ones, and the wheel constraints then carry the static tire loads.
+
+    Returns
+    -------
+    (CornerData, CornerData)
+        The corners with ``preload`` and ``tire_load`` set.
+
+    Raises
+    ------
+    ValueError
+        If a spring would have to pull or a tire carry a negative load (as rollplane does).
+    """
+    import dataclasses
+
+    base = [dataclasses.replace(c, preload=0.0, tire_load=0.0) for c in corners]
+    reactions = []
+    for unit in ((0.0, 0.0), (1000.0, 0.0), (0.0, 1000.0)):
+        trial = tuple(dataclasses.replace(c, preload=p) for c, p in zip(base, unit))
+        reactions.append(_held_reactions(vehicle, trial))
+    r0 = reactions[0]
+    a = np.column_stack([(reactions[1] - r0) / 1000.0, (reactions[2] - r0) / 1000.0])
+    preloads = np.linalg.solve(a[:2], -r0[:2])
+    loads = r0[2:] + a[2:] @ preloads
+    out = []
+    for corner, preload, load in zip(base, preloads, loads):
+        if not preload > 0:
+            raise ValueError(f"corners.{corner.side}: the spring would have to pull "
+                             f"({preload:.1f} N) to hold the static design position")
+        if not load > 0:
+            raise ValueError(f"corners.{corner.side}: the static tire load is not positive "
+                             f"({load:.1f} N): the vehicle would tip over")
+        out.append(dataclasses.replace(corner, preload=float(preload), tire_load=float(load)))
+    return tuple(out)
+
+
+def _held_reactions(vehicle, corners):
+    """Reactions of the four design-pose constraints [N, N m]: chassis height, chassis angle,
+    left and right wheel-centre heights; signed as the load the held body needs from outside
+    (for a wheel: the upward tire load that would replace the constraint)."""
+    exu = import_exudyn()
+    car = build_half_car(vehicle, corners, hold_design=True)
+    settings = exu.SimulationSettings()
+    settings.staticSolver.verboseMode = 0
+    settings.solutionSettings.writeSolutionToFile = False
+    settings.staticSolver.newton.relativeTolerance = 1e-13
+    settings.staticSolver.newton.absoluteTolerance = 1e-12
+    settings.displayStatistics = False
+    settings.displayComputationTime = False
+    if not car.mbs.SolveStatic(settings):
+        raise RuntimeError("Exudyn's static solver did not converge at the design pose")
+    values = [float(np.ravel(car.mbs.GetObjectOutput(h, exu.OutputVariableType.Force))[0])
+              for h in car.holds]
+    return np.array(values)
