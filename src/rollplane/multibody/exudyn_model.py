@@ -47,6 +47,48 @@ from ..inputs import (LateralProfile, RoadProfile, RoundedPulse, RoundedStep, pr
 SIDES = ("left", "right")
 
 
+def quiet_settings(settings, sensor_period=None):
+    """No solution file, no statistics or timing printed by Exudyn's solvers; sensors stored
+    every ``sensor_period`` [s] if given (the option names of Exudyn 1.13 and of 1.9)."""
+    solution = getattr(settings, "solution", None)
+    if solution is not None and hasattr(solution, "file") and hasattr(solution, "sensors"):
+        solution.file.write = False
+        if sensor_period is not None:
+            solution.sensors.writePeriod = sensor_period
+    else:
+        settings.solutionSettings.writeSolutionToFile = False
+        if sensor_period is not None:
+            settings.solutionSettings.sensorsWritePeriod = sensor_period
+    show = getattr(settings, "show", None)
+    if show is not None and hasattr(show, "statistics"):
+        show.statistics = False
+        show.computationTime = False
+    else:
+        settings.displayStatistics = False
+        settings.displayComputationTime = False
+    return settings
+
+
+def console_output(exu, on):
+    """Switch Exudyn's console printing on or off (it prints progress and a note on the memory
+    allocations of Python user functions)."""
+    config = getattr(exu, "config", None)
+    if config is not None and hasattr(config, "printToConsole"):
+        config.printToConsole = on
+    else:
+        exu.SetWriteToConsole(on)
+
+
+def rigid_body_2d(node, mass, inertia):
+    """An ``ObjectRigidBody2D`` on ``node`` with ``mass`` [kg] and ``inertia`` about its centre
+    of mass [kg m^2] (parameter names of Exudyn >= 1.12, or of 1.9)."""
+    from exudyn.itemInterface import ObjectRigidBody2D
+
+    if "mass" in ObjectRigidBody2D().__dict__:
+        return ObjectRigidBody2D(mass=mass, inertia=inertia, nodeNumber=node)
+    return ObjectRigidBody2D(physicsMass=mass, physicsInertia=inertia, nodeNumber=node)
+
+
 def import_exudyn():
     """Import Exudyn, or raise an ImportError that says how to install it."""
     try:
@@ -355,16 +397,13 @@ def add_axle(mbs, chassis_node, chassis_body, chassis_ref, corners, arb_stiffnes
     """
     import_exudyn()
     from exudyn.itemInterface import (LoadMassProportional, MarkerBodyMass, MarkerBodyPosition,
-                                      NodeRigidBody2D, ObjectConnectorDistance, ObjectGenericODE2,
-                                      ObjectRigidBody2D)
+                                      NodeRigidBody2D, ObjectConnectorDistance, ObjectGenericODE2)
 
     nodes, bodies, constraints = [], [], []
     for corner in corners:
         c0 = corner.C0
         node = mbs.AddNode(NodeRigidBody2D(referenceCoordinates=[c0[0], c0[1], 0.0]))
-        body = mbs.AddObject(ObjectRigidBody2D(physicsMass=corner.unsprung_mass,
-                                               physicsInertia=corner.spindle_inertia,
-                                               nodeNumber=node))
+        body = mbs.AddObject(rigid_body_2d(node, corner.unsprung_mass, corner.spindle_inertia))
         marker = mbs.AddMarker(MarkerBodyMass(bodyNumber=body))
         mbs.AddLoad(LoadMassProportional(markerNumber=marker, loadVector=[0.0, -gravity, 0.0]))
         # massless arms: the chassis pivot and the ball joint keep their design distance
@@ -459,7 +498,7 @@ def build_half_car(vehicle, corners, *, road=None, lateral=None, speed=0.0, hold
     from exudyn.itemInterface import (LoadForceVector, LoadMassProportional, MarkerBodyMass,
                                       MarkerBodyPosition, MarkerBodyRigid, MarkerNodeCoordinate,
                                       NodeRigidBody2D, ObjectConnectorCoordinate, ObjectGround,
-                                      ObjectJointPrismatic2D, ObjectRigidBody2D)
+                                      ObjectJointPrismatic2D)
 
     system_container = exu.SystemContainer()
     mbs = system_container.AddSystem()
@@ -469,9 +508,7 @@ def build_half_car(vehicle, corners, *, road=None, lateral=None, speed=0.0, hold
     cg = tuple(sprung.cg)
     rc0 = roll_centre(vehicle)
     chassis_node = mbs.AddNode(NodeRigidBody2D(referenceCoordinates=[cg[0], cg[1], 0.0]))
-    chassis = mbs.AddObject(ObjectRigidBody2D(physicsMass=sprung.mass,
-                                              physicsInertia=sprung.roll_inertia,
-                                              nodeNumber=chassis_node))
+    chassis = mbs.AddObject(rigid_body_2d(chassis_node, sprung.mass, sprung.roll_inertia))
     mass_marker = mbs.AddMarker(MarkerBodyMass(bodyNumber=chassis))
     mbs.AddLoad(LoadMassProportional(markerNumber=mass_marker, loadVector=[0.0, -g, 0.0]))
     # guide: the roll-centre point slides on the vertical y = Rc0_y (rotation free); the
@@ -558,11 +595,9 @@ def _held_reactions(vehicle, corners):
     car = build_half_car(vehicle, corners, hold_design=True)
     settings = exu.SimulationSettings()
     settings.staticSolver.verboseMode = 0
-    settings.solutionSettings.writeSolutionToFile = False
     settings.staticSolver.newton.relativeTolerance = 1e-13
     settings.staticSolver.newton.absoluteTolerance = 1e-12
-    settings.displayStatistics = False
-    settings.displayComputationTime = False
+    quiet_settings(settings)
     if not car.mbs.SolveStatic(settings):
         raise RuntimeError("Exudyn's static solver did not converge at the design pose")
     values = [float(np.ravel(car.mbs.GetObjectOutput(h, exu.OutputVariableType.Force))[0])

@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
-from .exudyn_model import (SIDES, _sub, build_half_car, corner_data, import_exudyn,
-                           lateral_function, static_preloads)
+from .exudyn_model import (SIDES, _sub, build_half_car, console_output, corner_data,
+                           import_exudyn, lateral_function, quiet_settings, static_preloads)
 
 NEWTON_TOLERANCE = 1e-10   # relative Newton tolerance of Exudyn's implicit solver [-]
 DEFAULT_STEP = 1e-4        # [s]; docs/validation.md: the step convergence study (second order;
@@ -80,13 +80,10 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
     integration.newton.relativeTolerance = NEWTON_TOLERANCE
     integration.newton.absoluteTolerance = 1e-10
     integration.generalizedAlpha.spectralRadius = 0.9
-    settings.solutionSettings.writeSolutionToFile = False
-    settings.solutionSettings.sensorsWritePeriod = period
-    settings.displayStatistics = False
-    settings.displayComputationTime = False
+    quiet_settings(settings, sensor_period=period)
     started = time.perf_counter()
     # Exudyn prints its progress and a note on the user functions' memory allocations
-    exu.SetWriteToConsole(False)
+    console_output(exu, False)
     try:
         ok = mbs.SolveDynamic(settings, solverType=exu.DynamicSolverType.GeneralizedAlpha)
         message = "ok" if ok else "Exudyn's solver did not complete"
@@ -94,7 +91,7 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
         text = str(exc).strip().splitlines()
         ok, message = False, f"Exudyn's solver stopped: {text[0] if text else type(exc).__name__}"
     finally:
-        exu.SetWriteToConsole(True)
+        console_output(exu, True)
     seconds = time.perf_counter() - started
     data = [[np.asarray(mbs.GetSensorStoredData(s)) for s in row] for row in sensors]
     n = min(block.shape[0] for row in data for block in row)

@@ -1,0 +1,131 @@
+"""The multibody cross-check (issue 13): the vehicle rebuilt in Exudyn, independently of
+rollplane's kinematics and equations, against the exact and paper presets; and the ``validate``
+study and command.
+
+Tier: independent reference (a multibody engine). The 1e-4 bound is relative to each measure's
+range over the run (docs/validation.md).
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+import rollplane
+from rollplane import vehicle as vehicle_mod
+from rollplane.cli import main
+
+# exudyn is in the test extra (CI installs it): a missing engine fails here, it is not skipped
+from rollplane.multibody import corner_data, roll_centre, simulate_multibody, static_preloads
+
+# the measures compared (MODEL.md 8): motions, angles, strut, bar and tire forces, acceleration
+MEASURES = ("z_s", "z_s_ddot", "roll_deg", "roll_rate_deg_s", "z_uL", "z_uR", "camber_L_deg",
+            "camber_R_deg", "y_uL", "y_uR", "s_L", "s_R", "dl_L", "dl_R", "f_damper_L",
+            "f_damper_R", "theta_T", "F_tL", "F_tR")
+TIGHT = {"rtol": 1e-10, "atol": 1e-13}
+
+
+def relative_differences(result, reference):
+    """max |result - reference| / range(reference) per measure."""
+    out = {}
+    for name in MEASURES:
+        span = float(np.ptp(reference[name]))
+        assert span > 0.0, name
+        out[name] = float(np.max(np.abs(result[name] - reference[name]))) / span
+    return out
+
+
+@pytest.fixture(scope="module")
+def vehicle():
+    return rollplane.load_vehicle()
+
+
+@pytest.mark.parametrize("options", [
+    {"input": "bump", "speed": 3.0},
+    {"input": "lateral"},
+], ids=["bump", "lateral"])
+def test_multibody_engine_agrees_with_the_exact_preset(vehicle, options):
+    multibody = simulate_multibody(vehicle, duration=3.0, **options).raise_for_status()
+    exact = rollplane.simulate(vehicle, preset="exact", duration=3.0, **TIGHT, **options)
+    paper = rollplane.simulate(vehicle, preset="paper", duration=3.0, **TIGHT, **options)
+    assert np.allclose(multibody.time, exact.time, rtol=0, atol=1e-12)
+    exact_diff = relative_differences(exact, multibody)
+    paper_diff = relative_differences(paper, multibody)
+    worst_exact = max(exact_diff.values())
+    worst_paper = max(paper_diff.values())
+    print(f"\n{options['input']}: exact {worst_exact:.2e} "
+          f"({max(exact_diff, key=exact_diff.get)}), paper {worst_paper:.2e} "
+          f"({max(paper_diff, key=paper_diff.get)})")
+    assert worst_exact < 1e-4, exact_diff
+    # the paper's linearization costs visibly more than the multibody engine's discretization
+    assert worst_paper > 1e-3
+    assert worst_paper > 100.0 * worst_exact
+
+
+def test_statics_are_found_independently(vehicle):
+    # MODEL.md 3.2 and 6 check values: roll-centre height, K_t delta_u = (m_s/2 + m_u) g
+    assert roll_centre(vehicle)[1] == pytest.approx(0.0532, abs=5e-5)
+    corners = static_preloads(vehicle, tuple(corner_data(vehicle, s) for s in ("left", "right")))
+    weight = (vehicle.sprung.mass / 2 + vehicle.right.unsprung_mass) * vehicle.gravity
+    for corner in corners:
+        assert corner.tire_load == pytest.approx(weight, rel=1e-10)
+        assert corner.static_deflection == pytest.approx(0.0236, abs=1e-4)
+
+
+def test_at_rest_the_multibody_vehicle_stays_at_rest(vehicle):
+    result = simulate_multibody(vehicle, input="none", duration=0.2).raise_for_status()
+    for name in ("z_s", "z_uL", "z_uR", "y_uL", "y_uR", "theta_T", "F_yL", "F_yR"):
+        assert np.max(np.abs(result[name])) < 1e-10, name
+    assert np.max(np.abs(result["roll_deg"])) < 1e-8
+    # the springs carry their static preload, the tires their share of the weight
+    preloads = result.metadata["spring_preload_N"]
+    for k, side in enumerate("LR"):
+        np.testing.assert_allclose(result[f"f_spring_{side}"], preloads[k], rtol=1e-9)
+    np.testing.assert_allclose(result["F_tL"] + result["F_tR"],
+                               (vehicle.sprung.mass + 2 * vehicle.right.unsprung_mass)
+                               * vehicle.gravity, rtol=1e-9)
+
+
+def asymmetric_vehicle(base):
+    """CG off the centreline, a stiffer and heavier left corner with moved hard points, its
+    own damper (a user vehicle unlike the default in every corner)."""
+    left = base.left
+    hp = dataclasses.replace(left.hard_points, strut_upper_mount=(-0.57, 0.71),
+                             upper_arm_pivot=(-0.43, 0.545))
+    left = dataclasses.replace(left, spring_rate=42000.0, unsprung_mass=45.0, hard_points=hp,
+                               damper="bilinear_0.2_2")
+    sprung = dataclasses.replace(base.sprung, cg=(0.03, 0.52))
+    return base.replace(left=left, sprung=sprung, name="asymmetric test vehicle")
+
+
+def test_asymmetric_user_vehicle_agrees(vehicle):
+    user = asymmetric_vehicle(vehicle)
+    options = {"input": "bump", "speed": 5.0, "wheel": "left", "duration": 0.8}
+    multibody = simulate_multibody(user, **options).raise_for_status()
+    exact = rollplane.simulate(user, **TIGHT, **options)
+    assert multibody.metadata["spring_preload_N"][0] != pytest.approx(
+        multibody.metadata["spring_preload_N"][1], rel=1e-3)
+    diff = relative_differences(exact, multibody)
+    assert max(diff.values()) < 1e-4, diff
+
+
+def test_lift_off_happens_at_the_same_samples_in_both_engines(vehicle):
+    # pothole at 10 m/s with the soft-compression damper: the right wheel leaves the ground
+    options = {"input": "pothole", "speed": 10.0, "damper": "bilinear_0.1_5", "duration": 0.6}
+    multibody = simulate_multibody(vehicle, **options).raise_for_status()
+    exact = rollplane.simulate(vehicle, **TIGHT, **options)
+    assert exact["contact_R"].min() == 0.0
+    np.testing.assert_array_equal(multibody["contact_R"], exact["contact_R"])
+    # event timing inside a fixed step bounds the agreement here (docs/validation.md)
+    assert max(relative_differences(exact, multibody).values()) < 1e-3
+
+
+def test_multibody_options_follow_simulate(vehicle):
+    with pytest.raises(ValueError, match="a_max"):
+        simulate_multibody(vehicle, input="bump", a_max=3.0, duration=0.1)
+    with pytest.raises(ValueError, match="step"):
+        simulate_multibody(vehicle, input="bump", duration=0.1, step=3e-4)
+    with pytest.raises(vehicle_mod.VehicleError, match="damper"):
+        simulate_multibody(vehicle, input="bump", damper="no-such-damper", duration=0.1)
