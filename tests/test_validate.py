@@ -129,3 +129,54 @@ def test_multibody_options_follow_simulate(vehicle):
         simulate_multibody(vehicle, input="bump", duration=0.1, step=3e-4)
     with pytest.raises(vehicle_mod.VehicleError, match="damper"):
         simulate_multibody(vehicle, input="bump", damper="no-such-damper", duration=0.1)
+
+
+# --- the validate study and command --------------------------------------------------------
+
+def test_validate_command_writes_the_study_for_a_user_vehicle(tmp_path, capsys):
+    text = vehicle_mod.default_vehicle_text().replace("cg = [0.000, 0.520]", "cg = [0.030, 0.520]")
+    assert "cg = [0.030, 0.520]" in text
+    path = tmp_path / "offset_cg.toml"
+    path.write_text(text)
+    out = tmp_path / "validation"
+    assert main(["validate", "--vehicle", str(path), "--cases", "bump_linear,lateral_asymmetric",
+                 "--duration", "0.4", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "bump_linear" in printed and "lateral_asymmetric" in printed
+    summary = json.loads((out / "validation.json").read_text())
+    assert summary["vehicle_source"] == str(path)
+    for key in ("exact_max_rel_diff", "paper_max_rel_diff", "tolerance", "cases"):
+        assert key in summary
+    assert [c["name"] for c in summary["cases"]] == ["bump_linear", "lateral_asymmetric"]
+    assert summary["cases"][1]["damper"] == "bilinear_0.1_5"
+    for case in summary["cases"]:
+        assert set(case["measures"]) == set(MEASURES)
+        assert case["exact_max_rel_diff"] < 1e-4 < case["paper_max_rel_diff"]
+    assert summary["exact_max_rel_diff"] == max(c["exact_max_rel_diff"] for c in summary["cases"])
+    html = (out / "report.html").read_text()
+    assert "Case lateral_asymmetric" in html and "data:image/png;base64" in html
+    for name in ("differences.png", "differences.csv", "bump_linear_overlay.svg",
+                 "lateral_asymmetric_differences.png"):
+        assert (out / name).is_file(), name
+
+
+@pytest.mark.parametrize("argv, field", [
+    (["--engine", "adams"], "--engine"),
+    (["--cases", "bump_linear,no_such_case"], "--cases"),
+    (["--duration", "-1"], "--duration"),
+    (["--vehicle", "/no/such/vehicle.toml"], "vehicle"),
+])
+def test_validate_bad_input_is_one_line_and_writes_nothing(tmp_path, capsys, argv, field):
+    out = tmp_path / "validation"
+    assert main(["validate", *argv, "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and field in err, err
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_validate_refuses_a_folder_it_did_not_write(tmp_path, capsys):
+    (tmp_path / "notes.txt").write_text("keep me")
+    assert main(["validate", "--cases", "bump_linear", "--out", str(tmp_path)]) == 1
+    assert "not empty" in capsys.readouterr().err
+    assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
