@@ -133,14 +133,17 @@ class CornerData:
 
     @property
     def A0(self):
+        """Strut lower mount at design, on the lower arm (MODEL.md 3.2) [m]."""
         return _on_arm(self.O0, self.P0, self.ratio_a)
 
     @property
     def Ts0(self):
+        """Anti-roll-bar link point at design, on the lower arm [m]."""
         return _on_arm(self.O0, self.P0, self.ratio_ts)
 
     @property
     def strut_design_length(self):
+        """Strut length ``|A0 - B0|`` at design [m]."""
         return math.dist(self.A0, self.B0)
 
     @property
@@ -334,7 +337,6 @@ def axle_forces(t, q, qd, chassis_ref, corners, arb_stiffness, lever_length, the
         contact = d_t > 0.0
         f_tire = 0.0
         f_lat = 0.0
-        patch = 0.0
         if contact:
             f_tire = max(0.0, corner.tire_stiffness * d_t
                          + corner.tire_damping * (z0_dot - z_u_dot))
@@ -462,7 +464,8 @@ def _intersection(a1, a2, b1, b2):
 
 @dataclass
 class HalfCar:
-    """An assembled Exudyn half-car (:func:`build_half_car`)."""
+    """An assembled Exudyn half-car (:func:`build_half_car`); it keeps its ``SystemContainer``
+    (which owns ``mbs``) alive. ``holds`` are the design-pose constraints, if any."""
 
     system_container: object
     mbs: object

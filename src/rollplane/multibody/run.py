@@ -72,8 +72,9 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
     mbs.Assemble()
     settings = exu.SimulationSettings()
     integration = settings.timeIntegration
-    integration.numberOfSteps = int(round(end_time / step))
-    integration.endTime = end_time
+    # at least one step (a run shorter than one output period keeps only its first sample)
+    integration.numberOfSteps = max(1, int(round(end_time / step)))
+    integration.endTime = max(end_time, step)
     integration.verboseMode = 0
     integration.adaptiveStep = False
     integration.newton.useModifiedNewton = True
@@ -94,7 +95,7 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
         console_output(exu, True)
     seconds = time.perf_counter() - started
     data = [[np.asarray(mbs.GetSensorStoredData(s)) for s in row] for row in sensors]
-    n = min(block.shape[0] for row in data for block in row)
+    n = min(min(block.shape[0] for row in data for block in row), n_samples)
     t = data[0][0][:n, 0]
     arrays = [np.hstack([block[:n, 1:4] for block in row]) for row in data]
     finite = np.all(np.isfinite(np.hstack(arrays)), axis=1)
@@ -107,7 +108,8 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
         ok = False
         message = f"Exudyn stopped at t = {t[-1] if n else 0.0:.6f} s"
     if not ok and "t =" not in message:
-        message = f"run failed at t = {t[n - 1] if n else 0.0:.6f} s: {message}"
+        message = (f"run failed after t = {t[n - 1] if n else 0.0:.6f} s (the last complete "
+                   f"sample): {message}")
     return {"t": t[:n], "q": arrays[0][:n], "qd": arrays[1][:n], "qdd": arrays[2][:n],
             "corners": corners, "car": car, "seconds": seconds, "status": "ok" if ok else "failed",
             "message": message, "road": road, "lateral": lateral}
