@@ -4,10 +4,10 @@
 ``simulate_multibody(vehicle, input=..., ...)`` takes the options of :func:`rollplane.simulate`
 and returns a :class:`~rollplane.results.SimulationResult` with the same columns.
 """
-from .exudyn_model import (Axle, CornerData, HalfCar, add_axle, axle_forces, build_half_car,
+from .exudyn_model import (Axle, AxleForce, CornerData, HalfCar, add_axle, build_half_car,
                            corner_data, import_exudyn, roll_centre, static_preloads)
 from .run import DEFAULT_STEP, output_series, run_half_car, simulate_multibody
 
-__all__ = ["Axle", "CornerData", "DEFAULT_STEP", "HalfCar", "add_axle", "axle_forces",
+__all__ = ["Axle", "AxleForce", "CornerData", "DEFAULT_STEP", "HalfCar", "add_axle",
            "build_half_car", "corner_data", "import_exudyn", "output_series", "roll_centre",
            "run_half_car", "simulate_multibody", "static_preloads"]

@@ -12,8 +12,9 @@ equations of motion. Exudyn assembles and integrates the constrained system itse
 - the chassis guided in heave and roll only: its roll-centre point ``Rc`` slides on the vertical
   line ``y = Rc0_y`` (``ObjectJointPrismatic2D`` against the ground, rotation free);
 - the force elements of an axle (struts, anti-roll bar, tires) as one generalized force on its
-  three bodies (``ObjectGenericODE2`` with a Python force user function) computed from the
-  Cartesian positions and velocities of the attachment points: a strut is a spring and a damper
+  three bodies (``ObjectGenericODE2`` whose force user function, :class:`AxleForce`, calls the
+  compiled :func:`rollplane.multibody.forces.axle_forces`) computed from the Cartesian positions
+  and velocities of the attachment points: a strut is a spring and a damper
   (``rollplane.damper.Damper.table()`` as its force law) between ``B`` on the chassis and ``A`` on
   the lower arm; because a massless arm carries a force at ``A = O + r (P - O)`` to its two ends
   by virtual work, ``(1 - r)`` of it acts at ``O`` on the chassis and ``r`` at ``P`` on the
@@ -35,12 +36,12 @@ Exudyn's plane is ``(x, y)``: ``x`` is rollplane's ``y`` (toward the right wheel
 """
 from __future__ import annotations
 
-import bisect
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from . import forces
 from ..inputs import (LateralProfile, RoadProfile, RoundedPulse, RoundedStep, profile_elevation,
                       rounded_pulse, rounded_step, series_value)
 
@@ -179,15 +180,6 @@ def corner_data(vehicle, side, damper=None, tire_damping=True):
         damper_v=tuple(float(v) for v in velocity), damper_f=tuple(float(f) for f in force))
 
 
-def table_force(v, table_v, table_f):
-    """Piecewise-linear force law through the damper table, end segments extended [N]."""
-    n = len(table_v)
-    i = bisect.bisect_left(table_v, v, 1, n - 1) - 1
-    v0 = table_v[i]
-    f0 = table_f[i]
-    return f0 + (table_f[i + 1] - f0) * (v - v0) / (table_v[i + 1] - v0)
-
-
 # --- inputs (the same input objects as rollplane.simulate: data plumbing, not physics) ---------
 
 def road_functions(road, speed):
@@ -233,138 +225,95 @@ def lateral_function(lateral):
     raise TypeError(f"lateral must be a RoundedStep or LateralProfile, got {type(lateral).__name__}")
 
 
-# --- planar rigid-body helpers -----------------------------------------------------------------
+# --- the force element of an axle (compiled core in rollplane.multibody.forces) ---------------
 
-def _point(state, ref, local):
-    """Global position and velocity of a body point: ``state = (x, y, th, vx, vy, w)`` are the
-    node's displacement coordinates and rates, ``ref`` its reference position, ``local`` the
-    point's offset from the node in the body frame (the design offset)."""
-    x, y, th, vx, vy, w = state
-    c = math.cos(th)
-    s = math.sin(th)
-    rx = c * local[0] - s * local[1]
-    ry = s * local[0] + c * local[1]
-    return ref[0] + x + rx, ref[1] + y + ry, vx - w * ry, vy + w * rx, rx, ry
+class AxleForce:
+    """The struts, anti-roll bar and tires of one axle as Exudyn's ``forceUserFunction``.
 
+    Parameters
+    ----------
+    corners : (CornerData, CornerData)
+        Left and right corners, with their static preloads.
+    chassis_ref : tuple
+        The chassis node's reference position (the CG at design) [m].
+    arb_stiffness, lever_length : float
+        ``K_tb`` [N m/rad], ``L_T`` [m].
+    roads : (callable, callable)
+        Road elevation and rate under each wheel, ``t -> (z_0 [m], z_0_dot [m/s])``.
+    """
 
-def _add_force(f, body, r, fx, fy):
-    """Add a force ``(fx, fy)`` acting at offset ``r`` from the node of ``body`` to ``f``."""
-    k = 3 * body
-    f[k] += fx
-    f[k + 1] += fy
-    f[k + 2] += r[0] * fy - r[1] * fx
+    # output column of each entry of a corner's measures row (forces.M_*), {} = L or R
+    MEASURE_NAMES = ("dl_{}", "dl_dot_{}", "f_spring_{}", "f_damper_{}", "F_t{}", "F_y{}",
+                     "contact_{}", "s_{}", "d_t{}")
+
+    def __init__(self, corners, chassis_ref, arb_stiffness, lever_length, roads):
+        n_table = max(len(c.damper_v) for c in corners)
+        self.rows = np.zeros((2, forces.N_CORNER))
+        self.tables_v = np.zeros((2, n_table))
+        self.tables_f = np.zeros((2, n_table))
+        for k, corner in enumerate(corners):
+            row = self.rows[k]
+            row[forces.K_OX:forces.K_OY + 1] = _sub(corner.O0, chassis_ref)
+            row[forces.K_BX:forces.K_BY + 1] = _sub(corner.B0, chassis_ref)
+            row[forces.K_TCX:forces.K_TCY + 1] = _sub(corner.Tc0, chassis_ref)
+            row[forces.K_PX:forces.K_PY + 1] = _sub(corner.P0, corner.C0)
+            row[forces.K_CX:forces.K_CY + 1] = _sub(corner.C0, chassis_ref)
+            row[forces.K_RATIO_A] = corner.ratio_a
+            row[forces.K_RATIO_TS] = corner.ratio_ts
+            row[forces.K_SPRING] = corner.spring_rate
+            row[forces.K_FREE_LENGTH] = corner.free_length
+            row[forces.K_TIRE_K] = corner.tire_stiffness
+            row[forces.K_TIRE_C] = corner.tire_damping
+            row[forces.K_TIRE_LATERAL] = corner.tire_lateral_stiffness
+            row[forces.K_RADIUS] = corner.radius
+            row[forces.K_DEFLECTION] = corner.static_deflection
+            row[forces.K_TABLE_N] = len(corner.damper_v)
+            self.tables_v[k, :len(corner.damper_v)] = corner.damper_v
+            self.tables_f[k, :len(corner.damper_f)] = corner.damper_f
+        theta0 = ((corners[1].Ts0[1] - corners[1].Tc0[1]) - (corners[0].Ts0[1] - corners[0].Tc0[1]))
+        self.arb = np.array([arb_stiffness, lever_length, theta0])
+        self.roads = roads
+        self.z0 = np.zeros(2)
+        self.z0_dot = np.zeros(2)
+        self.measures = np.zeros((2, forces.N_MEASURES))
+
+    def forces(self, t, q, qd):
+        """Generalized forces [N, N m] on the 9 node coordinates at time ``t`` [s] (a new array;
+        ``self.measures`` then holds the corners' measures)."""
+        for k in range(2):
+            self.z0[k], self.z0_dot[k] = self.roads[k](t)
+        out = np.empty(9)
+        forces.axle_forces(np.asarray(q, dtype=float), np.asarray(qd, dtype=float), self.rows,
+                           self.tables_v, self.tables_f, self.arb, self.z0, self.z0_dot, out,
+                           self.measures)
+        return out
+
+    def __call__(self, mbs, t, item, q, q_t):
+        return self.forces(t, q, q_t)
+
+    def evaluate(self, t, q, qd):
+        """The forces and a dict of the measures (``dl_L``, ``F_tR``, ``theta_T``, ``z_0L``, ...)
+        at one state."""
+        f = self.forces(t, q, qd)
+        measures = {"theta_T": float(self.measures[0, forces.M_THETA])}
+        for k, suffix in enumerate(("L", "R")):
+            for j, name in enumerate(self.MEASURE_NAMES):
+                measures[name.format(suffix)] = float(self.measures[k, j])
+            measures[f"z_0{suffix}"] = float(self.z0[k])
+        return f, measures
 
 
 @dataclass
 class Axle:
-    """One axle in an Exudyn system: its spindle nodes and the force element (see
-    :func:`add_axle`); ``corners`` are ``(left, right)`` :class:`CornerData`."""
+    """One axle in an Exudyn system (:func:`add_axle`): its spindle nodes and bodies, the four
+    arm constraints and the force element (object index and the :class:`AxleForce`)."""
 
     corners: tuple
     spindle_nodes: tuple
     spindle_bodies: tuple
     constraints: tuple
     force_object: int
-    force_function: object
-
-
-def axle_forces(t, q, qd, chassis_ref, corners, arb_stiffness, lever_length, theta0, roads,
-                measures=None):
-    """Generalized forces of one axle's struts, anti-roll bar and tires on its three bodies.
-
-    Parameters
-    ----------
-    t : float
-        Time [s].
-    q, qd : sequence of 9 floats
-        Displacement coordinates ``(x, y, angle)`` of the chassis, left and right spindle nodes
-        (relative to their reference positions) [m, rad] and their rates [m/s, rad/s].
-    chassis_ref : tuple
-        Chassis node reference position (its CG at design) [m].
-    corners : (CornerData, CornerData)
-        Left and right corners (with preloads).
-    arb_stiffness, lever_length : float
-        Anti-roll bar ``K_tb`` [N m/rad] and ``L_T`` [m].
-    theta0 : float
-        Design lever-height difference ``(Ts_R - Tc_R) - (Ts_L - Tc_L)`` [m].
-    roads : (callable, callable)
-        Road elevation and rate under each wheel, ``t -> (z_0, z_0_dot)`` [m, m/s].
-    measures : dict, optional
-        Filled with the force elements' measures (strut deflections, tire forces, ...).
-
-    Returns
-    -------
-    list of 9 floats
-        Generalized forces on the node coordinates [N, N m] (right-hand side).
-    """
-    f = [0.0] * 9
-    chassis = (q[0], q[1], q[2], qd[0], qd[1], qd[2])
-    heights = [0.0, 0.0]
-    arb_points = []
-    for k, corner in enumerate(corners):
-        b = 1 + k
-        spindle = (q[3 * b], q[3 * b + 1], q[3 * b + 2], qd[3 * b], qd[3 * b + 1], qd[3 * b + 2])
-        c0 = corner.C0
-        ox, oy, ovx, ovy, o_rx, o_ry = _point(chassis, chassis_ref, _sub(corner.O0, chassis_ref))
-        px, py, pvx, pvy, p_rx, p_ry = _point(spindle, c0, _sub(corner.P0, c0))
-        bx, by, bvx, bvy, b_rx, b_ry = _point(chassis, chassis_ref, _sub(corner.B0, chassis_ref))
-        # strut between B (chassis) and A on the lower arm
-        r = corner.ratio_a
-        ax, ay = ox + r * (px - ox), oy + r * (py - oy)
-        avx, avy = ovx + r * (pvx - ovx), ovy + r * (pvy - ovy)
-        dx, dy = bx - ax, by - ay
-        length = math.hypot(dx, dy)
-        ex, ey = dx / length, dy / length
-        dl = corner.free_length - length
-        dl_dot = -(ex * (bvx - avx) + ey * (bvy - avy))
-        f_spring = corner.spring_rate * dl
-        f_damper = table_force(dl_dot, corner.damper_v, corner.damper_f)
-        f_strut = f_spring + f_damper          # compression positive: pushes B and A apart
-        _add_force(f, 0, (b_rx, b_ry), f_strut * ex, f_strut * ey)
-        _add_force(f, 0, (o_rx, o_ry), -(1.0 - r) * f_strut * ex, -(1.0 - r) * f_strut * ey)
-        _add_force(f, b, (p_rx, p_ry), -r * f_strut * ex, -r * f_strut * ey)
-        # anti-roll-bar lever: link point Ts on the lower arm, mount Tc on the chassis
-        rt = corner.ratio_ts
-        tcx, tcy, _, _, tc_rx, tc_ry = _point(chassis, chassis_ref, _sub(corner.Tc0, chassis_ref))
-        heights[k] = (oy + rt * (py - oy)) - tcy
-        arb_points.append((rt, (o_rx, o_ry), (p_rx, p_ry), (tc_rx, tc_ry)))
-        # tire: vertical spring-damper on the wheel centre with lift-off, lateral spring on the
-        # contact patch while in contact
-        z_u = spindle[1]
-        z_u_dot = spindle[4]
-        z0, z0_dot = roads[k](t)
-        d_t = corner.static_deflection + z0 - z_u
-        contact = d_t > 0.0
-        f_tire = 0.0
-        f_lat = 0.0
-        if contact:
-            f_tire = max(0.0, corner.tire_stiffness * d_t
-                         + corner.tire_damping * (z0_dot - z_u_dot))
-            f[3 * b + 1] += f_tire
-        qx, _, _, _, q_rx, q_ry = _point(spindle, c0, (0.0, -corner.radius))
-        patch = qx - c0[0]
-        if contact:
-            f_lat = -corner.tire_lateral_stiffness * patch
-            _add_force(f, b, (q_rx, q_ry), f_lat, 0.0)
-        if measures is not None:
-            suffix = "L" if k == 0 else "R"
-            measures.update({
-                f"dl_{suffix}": dl, f"dl_dot_{suffix}": dl_dot, f"f_spring_{suffix}": f_spring,
-                f"f_damper_{suffix}": f_damper, f"F_t{suffix}": f_tire, f"F_y{suffix}": f_lat,
-                f"contact_{suffix}": 1.0 if contact else 0.0, f"s_{suffix}": patch,
-                f"d_t{suffix}": d_t, f"z_0{suffix}": z0})
-    # anti-roll bar: U = K_tb theta^2 / 2, theta = (h_R - h_L - theta0) / L_T (MODEL.md 4.4);
-    # the force -dU/d(height) acts up on the link point and down on the mount of each side
-    theta = (heights[1] - heights[0] - theta0) / lever_length
-    lever_force = arb_stiffness * theta / lever_length
-    for k, (rt, o_r, p_r, tc_r) in enumerate(arb_points):
-        fz = -lever_force if k == 1 else lever_force      # on Ts_k, upward positive
-        _add_force(f, 0, o_r, 0.0, (1.0 - rt) * fz)
-        _add_force(f, 1 + k, p_r, 0.0, rt * fz)
-        _add_force(f, 0, tc_r, 0.0, -fz)
-    if measures is not None:
-        measures["theta_T"] = theta
-    return f
+    force: AxleForce
 
 
 def _sub(a, b):
@@ -418,19 +367,11 @@ def add_axle(mbs, chassis_node, chassis_body, chassis_ref, corners, arb_stiffnes
                 markerNumbers=[m0, m1], distance=math.dist(pivot, joint))))
         nodes.append(node)
         bodies.append(body)
-    theta0 = ((corners[1].Ts0[1] - corners[1].Tc0[1]) - (corners[0].Ts0[1] - corners[0].Tc0[1]))
-
-    def force(mbs_, t, item, q, q_t):
-        return axle_forces(t, q, q_t, chassis_ref, corners, arb_stiffness, lever_length, theta0,
-                           roads)
-
+    force = AxleForce(corners, chassis_ref, arb_stiffness, lever_length, roads)
     element = mbs.AddObject(ObjectGenericODE2(nodeNumbers=[chassis_node, *nodes],
                                               massMatrix=np.zeros((9, 9)),
                                               forceUserFunction=force))
-    return Axle(tuple(corners), tuple(nodes), tuple(bodies), tuple(constraints), element,
-                lambda t, q, qd, measures=None: axle_forces(
-                    t, q, qd, chassis_ref, corners, arb_stiffness, lever_length, theta0, roads,
-                    measures))
+    return Axle(tuple(corners), tuple(nodes), tuple(bodies), tuple(constraints), element, force)
 
 
 # --- the half-car ------------------------------------------------------------------------------

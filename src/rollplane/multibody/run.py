@@ -119,7 +119,7 @@ def output_series(run):
     """Every signal of :data:`rollplane.model.OUTPUT_COLUMNS` from an Exudyn run.
 
     Computed from the node coordinates, velocities and accelerations (Exudyn's) and the force
-    elements of :func:`axle_forces` at each sample, with rollplane's names, units and signs
+    elements (:class:`~rollplane.multibody.exudyn_model.AxleForce`) at each sample, with rollplane's names, units and signs
     (MODEL.md 2; Exudyn's angles are minus rollplane's).
 
     Returns
@@ -165,8 +165,7 @@ def output_series(run):
              "f_damper_R", "theta_T", "F_tL", "F_tR", "contact_L", "contact_R", "z_0L", "z_0R",
              "s_L", "s_R", "F_yL", "F_yR", "d_tL", "d_tR")
     for i in range(t.size):
-        measures = {}
-        car.axle.force_function(float(t[i]), q[i], qd[i], measures)
+        _, measures = car.axle.force.evaluate(float(t[i]), q[i], qd[i])
         for name in names:
             series[i, COLUMN_INDEX[name]] = measures[name]
         series[i, COLUMN_INDEX["a_y"]] = a_y(float(t[i]))
