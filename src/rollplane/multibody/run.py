@@ -17,7 +17,7 @@ from .exudyn_model import (SIDES, _sub, build_half_car, console_output, corner_d
 
 NEWTON_TOLERANCE = 1e-10   # relative Newton tolerance of Exudyn's implicit solver [-]
 DEFAULT_STEP = 1e-4        # [s]; docs/validation.md: the step convergence study (second order;
-                           # 1e-4 s agrees with the exact preset to ~2e-6 of each measure's range)
+                           # 1e-4 s agrees with the exact preset to ~6e-6 of each measure's range)
 
 
 def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
