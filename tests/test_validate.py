@@ -64,6 +64,15 @@ def test_multibody_engine_agrees_with_the_exact_preset(vehicle, options):
     assert worst_paper > 100.0 * worst_exact
 
 
+def test_the_remaining_difference_is_the_multibody_step_second_order(vehicle):
+    # numerics: halving Exudyn's step quarters the difference to the exact preset (generalized-
+    # alpha is second order), so what is left is discretization, not a difference of the models
+    exact = rollplane.simulate(vehicle, input="bump", duration=0.6, **TIGHT)
+    worst = [max(relative_differences(exact, simulate_multibody(
+        vehicle, input="bump", duration=0.6, step=step)).values()) for step in (2e-4, 1e-4)]
+    assert 3.5 < worst[0] / worst[1] < 4.5, worst
+
+
 def test_statics_are_found_independently(vehicle):
     # MODEL.md 3.2 and 6 check values: roll-centre height, K_t delta_u = (m_s/2 + m_u) g
     assert roll_centre(vehicle)[1] == pytest.approx(0.0532, abs=5e-5)
