@@ -222,7 +222,8 @@ def lateral_function(lateral):
         dt = float(table[0, 1] - table[0, 0])
         values = np.ascontiguousarray(table[1])
         return lambda t: series_value(t, t0, dt, values)
-    raise TypeError(f"lateral must be a RoundedStep or LateralProfile, got {type(lateral).__name__}")
+    raise TypeError("lateral must be a RoundedStep or LateralProfile, "
+                    f"got {type(lateral).__name__}")
 
 
 # --- the force element of an axle (compiled core in rollplane.multibody.forces) ---------------

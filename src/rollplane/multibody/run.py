@@ -119,8 +119,8 @@ def output_series(run):
     """Every signal of :data:`rollplane.model.OUTPUT_COLUMNS` from an Exudyn run.
 
     Computed from the node coordinates, velocities and accelerations (Exudyn's) and the force
-    elements (:class:`~rollplane.multibody.exudyn_model.AxleForce`) at each sample, with rollplane's names, units and signs
-    (MODEL.md 2; Exudyn's angles are minus rollplane's).
+    elements (:class:`~rollplane.multibody.exudyn_model.AxleForce`) at each sample, with
+    rollplane's names, units and signs (MODEL.md 2; Exudyn's angles are minus rollplane's).
 
     Returns
     -------
@@ -219,7 +219,8 @@ def simulate_multibody(vehicle=None, *, input="bump", speed=3.0, amplitude=None,
     if vehicle is None:
         vehicle = load_vehicle()
     elif not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle (see load_vehicle), got {type(vehicle).__name__}")
+        raise TypeError("vehicle must be a Vehicle (see load_vehicle), "
+                        f"got {type(vehicle).__name__}")
     if input == "road":
         raise ValueError("input='road' is not available in the multibody engine (use bump, "
                          "pothole, lateral or none)")
