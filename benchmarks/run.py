@@ -16,7 +16,9 @@ sizes, under a minute). In one process and one run it measures:
 4. cold start: a fresh process running one simulation, with an empty compile cache
    (``ROLLPLANE_CACHE_DIR`` pointed at a temporary folder) and then with that cache warm;
 5. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
-   with ``--no-cyrk``, and in the quick run).
+   with ``--no-cyrk``, and in the quick run);
+6. the multibody cross-check (``benchmarks/bench_multibody.py``: one 3-s Exudyn run per case;
+   skipped without Exudyn or with ``--no-multibody``).
 
 It prints one line per figure, writes ``benchmarks/results.json`` and, when
 ``benchmarks/bench_synthesis.py`` has ``run(quick)``, merges that dict in. The machine may be
@@ -346,7 +348,7 @@ def _check_targets(results):
         _line(f"target {what}: {value:.4g} {op} {bound:g}: {'met' if ok else 'NOT MET'}")
 
 
-def run(quick=False, cyrk=True, synthesis=True):
+def run(quick=False, cyrk=True, synthesis=True, multibody=True):
     """Run every benchmark and return the figures (see the module docstring)."""
     sys.path.insert(0, str(HERE))
     cores = os.cpu_count() or 1
@@ -386,6 +388,12 @@ def run(quick=False, cyrk=True, synthesis=True):
         except Exception as exc:   # another engineer's benchmark: report, do not lose ours
             results["synthesis_error"] = f"{type(exc).__name__}: {exc}"
             _line(f"synthesis benchmark failed: {results['synthesis_error']}")
+    if multibody and importlib.util.find_spec("exudyn") is not None:
+        from bench_multibody import run as bench_multibody
+
+        results.update(bench_multibody(quick))
+        _line("multibody (Exudyn, docs/validation.md): "
+              + ", ".join(f"{k} {v:.3g}" for k, v in results.items() if k.startswith("multibody")))
     _check_targets(results)
     return results
 
@@ -397,9 +405,12 @@ def main(argv=None):
     parser.add_argument("--no-cyrk", action="store_true", help="skip the CyRK comparison")
     parser.add_argument("--no-synthesis", action="store_true",
                         help="skip benchmarks/bench_synthesis.py")
+    parser.add_argument("--no-multibody", action="store_true",
+                        help="skip benchmarks/bench_multibody.py (the Exudyn cross-check)")
     parser.add_argument("--out", default=str(RESULTS), help="results file (JSON)")
     args = parser.parse_args(argv)
-    results = run(quick=args.quick, cyrk=not args.no_cyrk, synthesis=not args.no_synthesis)
+    results = run(quick=args.quick, cyrk=not args.no_cyrk, synthesis=not args.no_synthesis,
+                  multibody=not args.no_multibody)
     from rollplane.results import write_json
 
     write_json(args.out, results)
