@@ -189,3 +189,62 @@ def test_validate_refuses_a_folder_it_did_not_write(tmp_path, capsys):
     assert main(["validate", "--cases", "bump_linear", "--out", str(tmp_path)]) == 1
     assert "not empty" in capsys.readouterr().err
     assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
+
+
+# --- the full vehicle's multibody builder (FULLCAR.md; its rollplane model is not merged yet) --
+
+def test_full_vehicle_of_two_copies_of_the_half_car_moves_like_it(vehicle):
+    # FULLCAR.md: the same axle front and rear, a = b, twice the sprung mass and roll inertia, the
+    # same pulse under both right wheels at once: by symmetry no pitch, each axle the half-car
+    from rollplane.inputs import rounded_pulse
+    from rollplane.multibody import full_car
+
+    body = full_car.Body(mass=2 * vehicle.sprung.mass, roll_inertia=2 * vehicle.sprung.roll_inertia,
+                         pitch_inertia=2700.0, cg=vehicle.sprung.cg, a=1.35, b=1.35)
+    pulse = lambda t: rounded_pulse(t, 0.05, 0.4, 3.0)   # noqa: E731
+    full = full_car.simulate_full_multibody(body, {"front": vehicle, "rear": vehicle},
+                                            roads={"FR": pulse, "RR": pulse}, duration=0.4)
+    assert full.attrs["status"] == "ok", full.attrs["message"]
+    half = simulate_multibody(vehicle, input="bump", duration=0.4).raise_for_status()
+    assert np.max(np.abs(full["theta_s"])) < 1e-10
+    for ours, theirs in (("z_s", "z_s"), ("roll_deg", "roll_deg"), ("z_uFR", "z_uR"),
+                         ("z_uRL", "z_uL"), ("camber_RR_deg", "camber_R_deg"), ("dl_FR", "dl_R"),
+                         ("F_tRL", "F_tL")):
+        span = np.ptp(half[theirs])
+        assert np.max(np.abs(full[ours].to_numpy() - half[theirs])) < 1e-7 * span, ours
+
+
+def test_full_vehicle_statics_and_pitch_follow_the_lever_rule(vehicle):
+    # FULLCAR.md 3 check value: F_t = (m_s g b / L) / 2 + m_u g per front wheel, a/L at the rear.
+    # With I_y = m_s a b the rear axle is the centre of percussion of a vertical load at the front
+    # axle: a bump under both front wheels leaves the rear axle at rest (to second order), moves the
+    # front like a half-car carrying m_s b / L, and pitches the nose up (theta_s < 0)
+    import dataclasses
+
+    from rollplane.inputs import rounded_pulse
+    from rollplane.multibody import full_car
+
+    m_s, a, b = 2 * vehicle.sprung.mass, 1.25, 1.45
+    wheelbase = a + b
+    body = full_car.Body(mass=m_s, roll_inertia=2 * vehicle.sprung.roll_inertia,
+                         pitch_inertia=m_s * a * b, cg=vehicle.sprung.cg, a=a, b=b)
+    pulse = lambda t: rounded_pulse(t, 0.05, 0.4, 3.0)   # noqa: E731
+    full = full_car.simulate_full_multibody(body, {"front": vehicle, "rear": vehicle},
+                                            roads={"FL": pulse, "FR": pulse}, duration=0.4)
+    assert full.attrs["status"] == "ok", full.attrs["message"]
+    g, m_u = vehicle.gravity, vehicle.right.unsprung_mass
+    loads = full.attrs["tire_load_N"]
+    assert loads["FL"] == pytest.approx(m_s * g * b / wheelbase / 2 + m_u * g, rel=1e-10)
+    assert loads["RR"] == pytest.approx(m_s * g * a / wheelbase / 2 + m_u * g, rel=1e-10)
+    front = vehicle.replace(sprung=dataclasses.replace(
+        vehicle.sprung, mass=m_s * b / wheelbase,
+        roll_inertia=2 * vehicle.sprung.roll_inertia * b / wheelbase))
+    half = simulate_multibody(front, input="bump", wheel="both", duration=0.4).raise_for_status()
+    theta = full["theta_s"].to_numpy()
+    front_heave = full["z_s"].to_numpy() - a * np.sin(theta)
+    rear_heave = full["z_s"].to_numpy() + b * np.sin(theta)
+    span = np.ptp(half["z_s"])
+    assert np.max(np.abs(front_heave - half["z_s"])) < 1e-3 * span
+    assert np.max(np.abs(rear_heave)) < 1e-3 * span
+    assert theta.min() < -np.radians(0.5) and theta.max() < 1e-9
+    assert np.max(np.abs(full["roll_deg"])) < 1e-9

@@ -2,7 +2,8 @@
 ``exact`` preset (docs/validation.md). Needs the optional extra ``rollplane[validate]``.
 
 ``simulate_multibody(vehicle, input=..., ...)`` takes the options of :func:`rollplane.simulate`
-and returns a :class:`~rollplane.results.SimulationResult` with the same columns.
+and returns a :class:`~rollplane.results.SimulationResult` with the same columns. The full vehicle
+(FULLCAR.md) is built from two axles in :mod:`rollplane.multibody.full_car`.
 """
 from .exudyn_model import (Axle, AxleForce, CornerData, HalfCar, add_axle, build_half_car,
                            corner_data, import_exudyn, roll_centre, static_preloads)
