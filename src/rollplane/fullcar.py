@@ -796,3 +796,19 @@ def derived_data(vehicle):
 # --- the model as the solver sees it ------------------------------------------------------------
 
 KERNEL = integrator.build("fullcar", evaluate, N_STATE, N_OUTPUTS)
+
+
+# --- body points (ride measures, FULLCAR.md 6) -------------------------------------------------
+
+def roll_axis_at(vehicle, x):
+    """The roll axis at the station ``x`` [m] (forward of the CG) at design, ``(y, z)`` [m].
+
+    The line through the axles' roll centres (FULLCAR.md 2): ``Rc_r0 + (x + b) / L (Rc_f0 -
+    Rc_r0)``; it is :func:`roll_axis` at ``x = 0`` and each axle's roll centre at its station. A
+    body point at ``x`` rotates about it in roll and heaves with it by ``z_s - x sin(theta_s)``
+    (:func:`rollplane.measures.chassis_point_motion`).
+    """
+    a, b = vehicle.sprung.a, vehicle.sprung.b
+    front, rear = vehicle.front.roll_centre, vehicle.rear.roll_centre
+    u = (float(x) + b) / (a + b)
+    return (rear[0] + u * (front[0] - rear[0]), rear[1] + u * (front[1] - rear[1]))

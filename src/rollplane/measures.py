@@ -27,6 +27,27 @@ package outside the compiled core where it is written (the core uses the same fo
 columns ``z_G_ddot``, ``y_G_ddot``). ``q``, ``q_dot`` and ``q_ddot`` come from the run's columns
 ``z_s, phi_s, z_s_dot, phi_s_dot, z_s_ddot, phi_s_ddot``.
 
+Body point of the full vehicle (FULLCAR.md 2, 6)
+------------------------------------------------
+A body point at station ``x`` (forward of the CG), design ``(y0, z0)`` in the rear view. The roll
+axis runs through the axles' roll centres, so at station ``x`` it lies at
+``Ra(x) = Rc_r0 + (x + b) / L (Rc_f0 - Rc_r0)`` (``Ra(0)`` is :func:`rollplane.fullcar.roll_axis`)
+and heaves by ``z_a(x) = z_s - x sin(theta_s)`` (paper preset ``z_s - x theta_s``), exactly as an
+axle's roll centre does; the point rotates about it: ``(y, z) = Ra(x) + (0, z_a) + R(phi_s)(P0 -
+Ra(x))``. That is the half-car's chassis point with ``z_s -> z_a(x)`` and ``Rc0 -> Ra(x)``, so the
+same formula and compiled path serve both, with
+
+    z_a_dot  = z_s_dot - x cos(theta_s) theta_s_dot,
+    z_a_ddot = z_s_ddot - x cos(theta_s) theta_s_ddot + x sin(theta_s) theta_s_dot^2
+
+(paper preset: ``z_s_dot - x theta_s_dot``, ``z_s_ddot - x theta_s_ddot``). For small angles the
+vertical acceleration of a centreline point is ``z_s_ddot - x theta_s_ddot``. The body has no
+longitudinal degree of freedom (FULLCAR.md 1): a point ``h0 = z0 - Ra_z(x)`` above the roll axis
+moves forward by ``h0 sin(theta_s)`` as the body pitches nose down about that axis, so
+``x_ddot = h0 (cos(theta_s) theta_s_ddot - sin(theta_s) theta_s_dot^2)`` (paper:
+``h0 theta_s_ddot``) relative to the vehicle, whose own acceleration is the input ``a_x`` (the
+d'Alembert load ``-m_s a_x`` of FULLCAR.md 5: braking ``a_x < 0``).
+
 Lateral specific force
 ----------------------
 What a seat accelerometer reads along the body's lateral axis (ROADS.md 4): the body's y axis is
@@ -41,18 +62,30 @@ acceleration input ``a_y`` (the d'Alembert load ``m_s a_y`` of MODEL.md 5), the 
 itself accelerates by ``-a_y`` along y, which is added to ``y_ddot``; on a straight road
 ``a_y = 0``.
 
+Longitudinal specific force (full vehicle)
+------------------------------------------
+Likewise along the body's x axis, which nose-down pitch turns to ``(cos theta_s, -sin theta_s)``
+in ``(x, z)``: ``f_x = (x_ddot + a_x) cos(theta_s) - (z_ddot + g) sin(theta_s)`` (linearised
+``f_x = a_x + h0 theta_s_ddot - g theta_s``): a braking car's seat reads ``a_x`` plus the tilt of
+gravity into the dived body.
+
 Measures
 --------
 * comfort (ROADS.md 4, :mod:`rollplane.comfort`): per axis the weighted RMS ``a_w``, MTVV (1 s),
   VDV and crest factor, for vertical (Wk on the seat's vertical acceleration), lateral (Wd on
-  ``f_y``) and roll (We on ``phi_s_ddot``); the vector total with the factors 1.4 (lateral; the
-  longitudinal axis is not in a roll-plane model and counts as 0) and 1.0 (vertical); the comfort
-  reaction for the vector total.
+  ``f_y``) and roll (We on ``phi_s_ddot``); the full vehicle adds longitudinal (Wd on ``f_x``)
+  and pitch (We on ``theta_s_ddot``; ISO 2631-1 reports the rotational axes separately); the
+  vector total with the factors 1.4 (horizontal axes; the longitudinal axis is not in a
+  roll-plane model and counts as 0 there) and 1.0 (vertical); the comfort reaction for the vector
+  total.
 * handling and structure (ROADS.md 5): dynamic tire load coefficient
   ``DLC_k = std(F_tk) / F_tk,static`` (static loads from :func:`rollplane.model.static_equilibrium`),
   lift-off fraction of time per wheel, strut travel (deflection ``dl_k`` relative to its static
   value ``l_free - l_0``, the preload compression; compression positive) RMS and extremes, optionally against a travel limit
   (bump-stop clearance [m]), RMS camber variation per wheel, RMS roll angle, RMS NLT.
+  Per-wheel keys end in the wheel's suffix: ``L``, ``R`` on the half-car, ``FL``, ``FR``, ``RL``,
+  ``RR`` on the full vehicle (FULLCAR.md 6), which also has ``pitch_rms_deg``,
+  ``nlt_rms_front``, ``nlt_rms_rear`` and ``llt_rms`` (instead of ``nlt_rms``).
 
 RMS values are root mean squares about zero (the static design position), not standard
 deviations: a mean offset (e.g. the jacking of an asymmetric damper) counts. ``DLC`` is a standard
@@ -74,6 +107,9 @@ __all__ = [
     "lead_in_mask",
     "chassis_point_motion",
     "seat_accelerations",
+    "seat_axes",
+    "longitudinal_specific_force",
+    "wheel_statics",
     "linear_seat_coefficients",
     "lateral_specific_force",
     "rms",
@@ -142,12 +178,47 @@ def _exact(result, exact):
     return preset == "exact"
 
 
-def _offset(seat_offset):
+def _is_full(vehicle):
+    return getattr(vehicle, "model", "half") == "full"
+
+
+def _offset(seat_offset, full=False):
+    names = ("dx", "dy", "dz") if full else ("dy", "dz")
+    if seat_offset is None:
+        return (0.0,) * len(names)
     try:
-        dy, dz = seat_offset
-    except (TypeError, ValueError):
-        raise ValueError(f"seat_offset must be a pair (dy, dz) [m], got {seat_offset!r}") from None
-    return _real("seat_offset[0] (dy)", dy), _real("seat_offset[1] (dz)", dz)
+        values = tuple(seat_offset)
+    except TypeError:
+        values = ()
+    if len(values) != len(names):
+        raise ValueError(f"seat_offset must be ({', '.join(names)}) [m], got {seat_offset!r}")
+    return tuple(_real(f"seat_offset[{i}] ({name})", v)
+                 for i, (name, v) in enumerate(zip(names, values)))
+
+
+def _statics(vehicle, statics):
+    from .models import model_of
+
+    return statics if statics is not None else model_of(vehicle).static_equilibrium(vehicle)
+
+
+def wheel_statics(vehicle, statics=None):
+    """Per wheel: ``(suffix, static tire load [N], static strut deflection [m], corner)``.
+
+    Suffixes ``L``, ``R`` (half-car) or ``FL``, ``FR``, ``RL``, ``RR`` (full vehicle, FULLCAR.md 6);
+    the deflection is :func:`static_strut_deflection`.
+    """
+    statics = _statics(vehicle, statics)
+    if _is_full(vehicle):
+        groups = [(axle.name[0].upper(), s, axle) for axle, s in zip(vehicle.axles, statics)]
+    else:
+        groups = [("", statics, vehicle)]
+    out = []
+    for prefix, s, gear in groups:
+        deflection = static_strut_deflection(s)
+        for k, (letter, side) in enumerate((("L", "left"), ("R", "right"))):
+            out.append((prefix + letter, float(s.tire_load[k]), deflection[k], gear.corner(side)))
+    return out
 
 
 # --------------------------------------------------------------------------------------------
@@ -203,43 +274,52 @@ def lead_in_mask(result, lead_in_s):
 # chassis-point kinematics (one place, see the module docstring)
 # --------------------------------------------------------------------------------------------
 
-def default_seat_point(vehicle, seat_offset=(0.0, 0.0)):
+def default_seat_point(vehicle, seat_offset=None):
     """Design position of the seat point: the centreline at G's height plus an offset [m].
 
     ROADS.md 4: "the seat is a chassis point (default: the centreline at G's height; a driver's
     seat offset is a parameter)".
 
+    The full vehicle's default seat is the same point at the CG station, ``(0, 0, G0_z)``.
+
     Parameters
     ----------
-    vehicle : Vehicle
+    vehicle : Vehicle or FullVehicle
         The vehicle (its sprung-mass CG height ``G0_z``).
     seat_offset : tuple of float
-        ``(dy, dz)`` [m] added to ``(0, G0_z)`` (y toward the right wheel, z up).
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle; x forward of the CG)
+        added to the default (y toward the right wheel, z up).
 
     Returns
     -------
     tuple of float
-        ``(y, z)`` [m] at the static design position.
+        ``(y, z)`` or ``(x, y, z)`` [m] at the static design position.
     """
+    if _is_full(vehicle):
+        dx, dy, dz = _offset(seat_offset, True)
+        return (dx, dy, float(vehicle.sprung.cg[1]) + dz)
     dy, dz = _offset(seat_offset)
     return (dy, float(vehicle.sprung.cg[1]) + dz)
 
 
 def chassis_point_motion(result, vehicle, point, exact=None):
-    """Ground-frame position, velocity and acceleration of a chassis point over a run.
+    """Ground-frame position, velocity and acceleration of a chassis (body) point over a run.
 
     MODEL.md 4.1 / Eq. 1 (or Eq. 3) for the position; its time derivatives as derived in the
     module docstring: ``X_ddot = Rc_ddot + dX/dphi phi_ddot - (X - Rc) phi_dot^2`` (exact) or
-    ``Rc_ddot + dX/dphi phi_ddot`` (small-angle chassis).
+    ``Rc_ddot + dX/dphi phi_ddot`` (small-angle chassis). On the full vehicle the point is a body
+    point at a station and the roll centre is the roll axis there, heaving with pitch (module
+    docstring, "Body point of the full vehicle").
 
     Parameters
     ----------
     result : SimulationResult
         A completed run.
-    vehicle : Vehicle
-        The vehicle of the run (its roll centre ``Rc0``).
+    vehicle : Vehicle or FullVehicle
+        The vehicle of the run (its roll centre ``Rc0``, or the axles' roll centres).
     point : tuple of float
-        The chassis point at design ``(y, z)`` [m].
+        The point at design: ``(y, z)`` [m] (half-car) or ``(x, y, z)`` [m] (full vehicle, x
+        forward of the CG).
     exact : bool, optional
         Exact rotation (True) or the small-angle form (False); default: from the run's preset
         (``paper`` -> small-angle).
@@ -248,31 +328,60 @@ def chassis_point_motion(result, vehicle, point, exact=None):
     -------
     dict of ndarray
         ``y, z`` [m], ``y_dot, z_dot`` [m/s], ``y_ddot, z_ddot`` [m/s^2], ``dy_dphi, dz_dphi``
-        [m/rad], one value per sample.
+        [m/rad], one value per sample; the full vehicle adds ``x`` (displacement from the
+        station [m]), ``x_dot`` [m/s] and ``x_ddot`` [m/s^2] relative to the vehicle.
     """
     _check_result(result)
-    x0y = _real("point[0]", point[0])
-    x0z = _real("point[1]", point[1])
+    full = _is_full(vehicle)
+    if full != ("theta_s" in result.columns):
+        raise ValueError("result and vehicle: the run is not of this vehicle's model")
+    if full:
+        from .fullcar import roll_axis_at
+
+        if len(point) != 3:
+            raise ValueError(f"point must be (x, y, z) [m] on a full vehicle, got {point!r}")
+        station = _real("point[0] (x)", point[0])
+        point = point[1:]
+        rcy, rcz = roll_axis_at(vehicle, station)
+    elif len(point) != 2:
+        raise ValueError(f"point must be (y, z) [m] on a half-car, got {point!r}")
+    else:
+        rcy, rcz = (float(c) for c in vehicle.roll_centre)
+    x0y = _real("point (y)", point[0])
+    x0z = _real("point (z)", point[1])
     exact = _exact(result, exact)
-    rcy, rcz = (float(c) for c in vehicle.roll_centre)
-    z_s = result["z_s"]
-    phi = result["phi_s"]
-    pos = chassis_point_path(x0y, x0z, rcy, rcz, np.ascontiguousarray(z_s, dtype=float),
-                             np.ascontiguousarray(phi, dtype=float), bool(exact))
+    heave, heave_dot, heave_ddot = result["z_s"], result["z_s_dot"], result["z_s_ddot"]
+    if full:
+        theta, theta_dot, theta_ddot = (result[n] for n in ("theta_s", "theta_s_dot",
+                                                             "theta_s_ddot"))
+        cos_t, sin_t = (np.cos(theta), np.sin(theta)) if exact else (1.0, theta)
+        conv = sin_t * theta_dot * theta_dot if exact else 0.0
+        heave = heave - station * sin_t
+        heave_dot = heave_dot - station * cos_t * theta_dot
+        heave_ddot = heave_ddot - station * (cos_t * theta_ddot - conv)
+    pos = chassis_point_path(x0y, x0z, rcy, rcz, np.ascontiguousarray(heave, dtype=float),
+                             np.ascontiguousarray(result["phi_s"], dtype=float), bool(exact))
     y, z, dy_dphi, dz_dphi = pos.T
     phi_dot = result["phi_s_dot"]
     phi_ddot = result["phi_s_ddot"]
     w2 = phi_dot * phi_dot if exact else np.zeros_like(phi_dot)
-    return {
+    out = {
         "y": y,
         "z": z,
         "y_dot": dy_dphi * phi_dot,
-        "z_dot": result["z_s_dot"] + dz_dphi * phi_dot,
+        "z_dot": heave_dot + dz_dphi * phi_dot,
         "y_ddot": dy_dphi * phi_ddot - (y - rcy) * w2,
-        "z_ddot": result["z_s_ddot"] + dz_dphi * phi_ddot - (z - rcz - z_s) * w2,
+        "z_ddot": heave_ddot + dz_dphi * phi_ddot - (z - rcz - heave) * w2,
         "dy_dphi": dy_dphi,
         "dz_dphi": dz_dphi,
     }
+    if full:
+        # pitch about the roll axis moves a point h0 above it forward by h0 sin(theta_s)
+        h0 = x0z - rcz
+        out["x"] = h0 * sin_t
+        out["x_dot"] = h0 * cos_t * theta_dot
+        out["x_ddot"] = h0 * (cos_t * theta_ddot - conv)
+    return out
 
 
 def lateral_specific_force(y_ddot, z_ddot, roll, gravity, a_y=0.0):
@@ -304,17 +413,54 @@ def lateral_specific_force(y_ddot, z_ddot, roll, gravity, a_y=0.0):
         np.asarray(z_ddot, dtype=float) + g) * np.sin(roll)
 
 
-def seat_accelerations(result, vehicle, seat_offset=(0.0, 0.0), exact=None):
-    """The three ride signals at the seat, before frequency weighting (ROADS.md 4).
+def longitudinal_specific_force(x_ddot, z_ddot, pitch, gravity, a_x=0.0):
+    """Longitudinal specific force along the body's x axis ``f_x`` [m/s^2] (full vehicle).
+
+    ``f_x = (x_ddot + a_x) cos(theta_s) - (z_ddot + g) sin(theta_s)`` (module docstring): the
+    point's acceleration relative to the vehicle plus the vehicle's own ``a_x``, minus gravity,
+    along the nose-down-pitched x axis.
+
+    Parameters
+    ----------
+    x_ddot, z_ddot : array_like
+        The point's longitudinal (relative to the vehicle) and vertical accelerations [m/s^2].
+    pitch : array_like
+        Pitch ``theta_s`` [rad], nose down positive.
+    gravity : float
+        ``g`` [m/s^2], > 0.
+    a_x : array_like or float
+        The run's longitudinal acceleration input [m/s^2] (the model's ``a_x`` column).
+    """
+    g = _real("gravity", gravity, 0.0, strict=True)
+    pitch = np.asarray(pitch, dtype=float)
+    return (np.asarray(x_ddot, dtype=float) + np.asarray(a_x, dtype=float)) * np.cos(pitch) - (
+        np.asarray(z_ddot, dtype=float) + g) * np.sin(pitch)
+
+
+#: The seat axes of each model: axis -> (ISO 2631-1 weighting, unit of the key names).
+SEAT_AXES = {"half": {"vertical": ("Wk", "m"), "lateral": ("Wd", "m"), "roll": ("We", "rad")},
+             "full": {"vertical": ("Wk", "m"), "lateral": ("Wd", "m"),
+                      "longitudinal": ("Wd", "m"), "roll": ("We", "rad"),
+                      "pitch": ("We", "rad")}}
+
+
+def seat_axes(vehicle):
+    """The seat axes of the vehicle's model: ``{axis: (weighting, unit)}`` (:data:`SEAT_AXES`)."""
+    return SEAT_AXES["full" if _is_full(vehicle) else "half"]
+
+
+def seat_accelerations(result, vehicle, seat_offset=None, exact=None):
+    """The ride signals at the seat, before frequency weighting (ROADS.md 4).
 
     Parameters
     ----------
     result : SimulationResult
         A completed run.
-    vehicle : Vehicle
+    vehicle : Vehicle or FullVehicle
         The vehicle of the run.
-    seat_offset : tuple of float
-        ``(dy, dz)`` [m] from the centreline at G's height (:func:`default_seat_point`).
+    seat_offset : tuple of float, optional
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) from the default seat
+        (:func:`default_seat_point`); default none.
     exact : bool, optional
         Chassis kinematics (default: from the run's preset).
 
@@ -322,19 +468,27 @@ def seat_accelerations(result, vehicle, seat_offset=(0.0, 0.0), exact=None):
     -------
     dict of ndarray
         ``vertical`` (the seat point's vertical acceleration [m/s^2]), ``lateral`` (the lateral
-        specific force ``f_y`` [m/s^2]), ``roll`` (roll acceleration ``phi_s_ddot`` [rad/s^2]).
+        specific force ``f_y`` [m/s^2]), ``roll`` (roll acceleration ``phi_s_ddot`` [rad/s^2]);
+        the full vehicle adds ``longitudinal`` (``f_x`` [m/s^2]) and ``pitch``
+        (``theta_s_ddot`` [rad/s^2]).
     """
     motion = chassis_point_motion(result, vehicle, default_seat_point(vehicle, seat_offset),
                                   exact)
-    return {
+    out = {
         "vertical": motion["z_ddot"],
         "lateral": lateral_specific_force(motion["y_ddot"], motion["z_ddot"], result["phi_s"],
                                           vehicle.gravity, result["a_y"]),
         "roll": result["phi_s_ddot"].copy(),
     }
+    if _is_full(vehicle):
+        out["longitudinal"] = longitudinal_specific_force(
+            motion["x_ddot"], motion["z_ddot"], result["theta_s"], vehicle.gravity,
+            result["a_x"])
+        out["pitch"] = result["theta_s_ddot"].copy()
+    return out
 
 
-def linear_seat_coefficients(vehicle, seat_offset=(0.0, 0.0), exact=True):
+def linear_seat_coefficients(vehicle, seat_offset=None, exact=True):
     """The seat signals linearised about the static position, as sums over model outputs.
 
     First-order forms of :func:`seat_accelerations` at ``q = 0`` (the static equilibrium,
@@ -361,6 +515,9 @@ def linear_seat_coefficients(vehicle, seat_offset=(0.0, 0.0), exact=True):
         coefficients in [m/rad] for ``phi_s_ddot`` (vertical, lateral), [m/s^2/rad] for
         ``phi_s`` and [-] otherwise.
     """
+    if _is_full(vehicle):
+        raise ValueError("linear_seat_coefficients: the frequency domain is not available for "
+                         "the full vehicle yet")
     x0y, x0z = default_seat_point(vehicle, seat_offset)
     rcy, rcz = (float(c) for c in vehicle.roll_centre)
     _, _, dy_dphi, dz_dphi = chassis_point(x0y, x0z, rcy, rcz, 0.0, 0.0, bool(exact))
@@ -470,19 +627,19 @@ def _none_if_nan(value):
     return None if value is None or not math.isfinite(value) else float(value)
 
 
-def comfort_axes(result, vehicle, lead_in_s, seat_offset=(0.0, 0.0), exact=None):
+def comfort_axes(result, vehicle, lead_in_s, seat_offset=None, exact=None):
     """ISO 2631-1 measures of a run at the seat (ROADS.md 4), after the lead-in.
 
     Parameters
     ----------
     result : SimulationResult
         A completed run (uniform output sampling, >= 1 s after the lead-in).
-    vehicle : Vehicle
+    vehicle : Vehicle or FullVehicle
         The vehicle of the run.
     lead_in_s : float
         Time discarded at the start [s].
-    seat_offset : tuple of float
-        ``(dy, dz)`` [m] from the centreline at G's height.
+    seat_offset : tuple of float, optional
+        From the default seat (:func:`default_seat_point`) [m].
     exact : bool, optional
         Chassis kinematics (default: from the run's preset).
 
@@ -493,22 +650,24 @@ def comfort_axes(result, vehicle, lead_in_s, seat_offset=(0.0, 0.0), exact=None)
         ``mtvv_vertical_m_s2`` ..., ``vdv_vertical_m_s1_75``, ``vdv_lateral_m_s1_75``,
         ``vdv_roll_rad_s1_75``, ``crest_factor_vertical`` ... (None for an identically zero
         signal), ``a_w_total_m_s2`` (vector total), ``comfort_reaction`` and
-        ``evaluated_duration_s``.
+        ``evaluated_duration_s``; the full vehicle adds the same for ``longitudinal`` [m/s^2]
+        and ``pitch`` [rad/s^2] (:data:`SEAT_AXES`) and counts ``longitudinal`` in the vector
+        total.
     """
     fs = sample_rate(result)
     lead_in_mask(result, lead_in_s)  # validates the remaining duration
     signals = seat_accelerations(result, vehicle, seat_offset, exact)
     out = {}
-    axes = (("vertical", "Wk", "m"), ("lateral", "Wd", "m"), ("roll", "We", "rad"))
     duration = None
-    for axis, weighting, unit in axes:
+    for axis, (weighting, unit) in seat_axes(vehicle).items():
         m = comfort.comfort_measures(weighting, signals[axis], fs, lead_in_s)
         out[f"a_w_{axis}_{unit}_s2"] = m["rms"]
         out[f"mtvv_{axis}_{unit}_s2"] = m["mtvv"]
         out[f"vdv_{axis}_{unit}_s1_75"] = m["vdv"]
         out[f"crest_factor_{axis}"] = _none_if_nan(m["crest_factor"])
         duration = m["duration_s"]
-    out["a_w_total_m_s2"] = comfort.vector_total(0.0, out["a_w_lateral_m_s2"],
+    out["a_w_total_m_s2"] = comfort.vector_total(out.get("a_w_longitudinal_m_s2", 0.0),
+                                                 out["a_w_lateral_m_s2"],
                                                  out["a_w_vertical_m_s2"],
                                                  kx=VECTOR_FACTORS["lateral"],
                                                  ky=VECTOR_FACTORS["lateral"],
@@ -525,30 +684,25 @@ def tire_measures(result, vehicle, lead_in_s, statics=None):
     ----------
     result : SimulationResult
         A completed run.
-    vehicle : Vehicle
-        The vehicle of the run (static tire loads from
-        :func:`rollplane.model.static_equilibrium`).
+    vehicle : Vehicle or FullVehicle
+        The vehicle of the run (static tire loads from its model's ``static_equilibrium``).
     lead_in_s : float
         Time discarded at the start [s].
-    statics : StaticEquilibrium, optional
+    statics : StaticEquilibrium or tuple of them, optional
         Precomputed statics of ``vehicle`` (saves time in sweeps).
 
     Returns
     -------
     dict
-        ``dlc_L``, ``dlc_R`` [-], ``liftoff_fraction_L``, ``liftoff_fraction_R`` [-],
-        ``static_tire_load_L_N``, ``static_tire_load_R_N``.
+        Per wheel ``c`` (:func:`wheel_statics`: ``L``, ``R`` or ``FL`` ... ``RR``): ``dlc_c`` [-],
+        ``liftoff_fraction_c`` [-], ``static_tire_load_c_N``.
     """
-    from .model import static_equilibrium
-
     mask = lead_in_mask(result, lead_in_s)
-    statics = statics or static_equilibrium(vehicle)
     out = {}
-    for k, side in enumerate("LR"):
-        static = statics.tire_load[k]
-        out[f"dlc_{side}"] = dynamic_load_coefficient(result[f"F_t{side}"][mask], static)
-        out[f"liftoff_fraction_{side}"] = liftoff_fraction(result[f"contact_{side}"][mask])
-        out[f"static_tire_load_{side}_N"] = float(static)
+    for c, static, _, _ in wheel_statics(vehicle, statics):
+        out[f"dlc_{c}"] = dynamic_load_coefficient(result[f"F_t{c}"][mask], static)
+        out[f"liftoff_fraction_{c}"] = liftoff_fraction(result[f"contact_{c}"][mask])
+        out[f"static_tire_load_{c}_N"] = static
     return out
 
 
@@ -574,7 +728,7 @@ def static_strut_deflection(statics):
 
 
 def travel_measures(result, vehicle, lead_in_s, travel_limit_m=None, statics=None):
-    """Strut travel per side and overall after the lead-in (ROADS.md 5).
+    """Strut travel per wheel and overall after the lead-in (ROADS.md 5).
 
     Travel is the strut deflection relative to its static value, ``dl - dl_static``
     (:func:`static_strut_deflection`), compression (bump) positive.
@@ -583,49 +737,47 @@ def travel_measures(result, vehicle, lead_in_s, travel_limit_m=None, statics=Non
     ----------
     result : SimulationResult
         A completed run.
-    vehicle : Vehicle
+    vehicle : Vehicle or FullVehicle
         The vehicle of the run (its static equilibrium).
     lead_in_s : float
         Time discarded at the start [s].
     travel_limit_m : float, optional
         Available travel from the static position (bump-stop clearance) [m], > 0. Default: the
-        vehicle's ``bump_stop_clearance`` (the smaller of the two corners') if it has one.
-    statics : StaticEquilibrium, optional
+        vehicle's ``bump_stop_clearance`` (the smallest of the corners') if it has one.
+    statics : StaticEquilibrium or tuple of them, optional
         Precomputed statics of ``vehicle``.
 
     Returns
     -------
     dict
-        Per side ``travel_rms_L_m``, ``travel_max_L_m``, ``travel_compression_max_L_m``,
-        ``travel_rebound_max_L_m`` (and ``_R_``); overall ``travel_rms_m`` (the larger side RMS)
-        and ``travel_max_m`` (the larger side maximum). With a limit also ``travel_limit_m``,
-        ``travel_max_over_limit`` and ``travel_exceedance_fraction_L/R``.
+        Per wheel ``c`` (``L``, ``R`` or ``FL`` ... ``RR``) ``travel_rms_c_m``, ``travel_max_c_m``,
+        ``travel_compression_max_c_m``, ``travel_rebound_max_c_m``; overall ``travel_rms_m``
+        (the largest wheel RMS) and ``travel_max_m`` (the largest wheel maximum). With a limit
+        also ``travel_limit_m``, ``travel_max_over_limit`` and ``travel_exceedance_fraction_c``.
     """
-    from .model import static_equilibrium
-
     mask = lead_in_mask(result, lead_in_s)
-    statics = statics or static_equilibrium(vehicle)
-    static = static_strut_deflection(statics)
+    wheels = wheel_statics(vehicle, statics)
     if travel_limit_m is None:
-        clearances = [c.bump_stop_clearance for c in (vehicle.left, vehicle.right)
-                      if c.bump_stop_clearance is not None]
+        clearances = [corner.bump_stop_clearance for _, _, _, corner in wheels
+                      if corner.bump_stop_clearance is not None]
         travel_limit_m = min(clearances) if clearances else None
     out = {}
     stats = {}
-    for k, side in enumerate("LR"):
-        s = travel_statistics(result[f"dl_{side}"][mask] - static[k], travel_limit_m)
-        stats[side] = s
-        out[f"travel_rms_{side}_m"] = s["rms_m"]
-        out[f"travel_max_{side}_m"] = s["max_m"]
-        out[f"travel_compression_max_{side}_m"] = s["compression_max_m"]
-        out[f"travel_rebound_max_{side}_m"] = s["rebound_max_m"]
-    out["travel_rms_m"] = max(stats["L"]["rms_m"], stats["R"]["rms_m"])
-    out["travel_max_m"] = max(stats["L"]["max_m"], stats["R"]["max_m"])
+    for c, _, static, _ in wheels:
+        st = travel_statistics(result[f"dl_{c}"][mask] - static, travel_limit_m)
+        stats[c] = st
+        out[f"travel_rms_{c}_m"] = st["rms_m"]
+        out[f"travel_max_{c}_m"] = st["max_m"]
+        out[f"travel_compression_max_{c}_m"] = st["compression_max_m"]
+        out[f"travel_rebound_max_{c}_m"] = st["rebound_max_m"]
+    out["travel_rms_m"] = max(st["rms_m"] for st in stats.values())
+    out["travel_max_m"] = max(st["max_m"] for st in stats.values())
     if travel_limit_m is not None:
-        out["travel_limit_m"] = stats["L"]["limit_m"]
-        out["travel_max_over_limit"] = out["travel_max_m"] / stats["L"]["limit_m"]
-        for side in "LR":
-            out[f"travel_exceedance_fraction_{side}"] = stats[side]["exceedance_fraction"]
+        limit = next(iter(stats.values()))["limit_m"]
+        out["travel_limit_m"] = limit
+        out["travel_max_over_limit"] = out["travel_max_m"] / limit
+        for c, st in stats.items():
+            out[f"travel_exceedance_fraction_{c}"] = st["exceedance_fraction"]
     return out
 
 
@@ -635,25 +787,33 @@ def angle_measures(result, lead_in_s):
     Parameters
     ----------
     result : SimulationResult
-        A completed run.
+        A completed run (of either model: the wheels and axles follow its columns).
     lead_in_s : float
         Time discarded at the start [s].
 
     Returns
     -------
     dict
-        ``camber_rms_L_deg``, ``camber_rms_R_deg``, ``roll_rms_deg`` [deg], ``nlt_rms`` [-].
+        ``camber_rms_c_deg`` per wheel ``c`` [deg], ``roll_rms_deg`` [deg] and ``nlt_rms`` [-]
+        (half-car); the full vehicle has ``pitch_rms_deg`` [deg], ``nlt_rms_front``,
+        ``nlt_rms_rear`` and ``llt_rms`` [-] instead of ``nlt_rms``.
     """
     mask = lead_in_mask(result, lead_in_s)
-    return {
-        "camber_rms_L_deg": rms(result["camber_L_deg"][mask]),
-        "camber_rms_R_deg": rms(result["camber_R_deg"][mask]),
-        "roll_rms_deg": rms(result["roll_deg"][mask]),
-        "nlt_rms": rms(result["nlt"][mask]),
-    }
+    full = "theta_s" in result.columns
+    wheels = ("FL", "FR", "RL", "RR") if full else ("L", "R")
+    out = {f"camber_rms_{c}_deg": rms(result[f"camber_{c}_deg"][mask]) for c in wheels}
+    out["roll_rms_deg"] = rms(result["roll_deg"][mask])
+    if full:
+        out["pitch_rms_deg"] = rms(result["pitch_deg"][mask])
+        for axle in ("front", "rear"):
+            out[f"nlt_rms_{axle}"] = rms(result[f"nlt_{axle}"][mask])
+        out["llt_rms"] = rms(result["llt"][mask])
+    else:
+        out["nlt_rms"] = rms(result["nlt"][mask])
+    return out
 
 
-def run_measures(result, vehicle, lead_in_s, *, seat_offset=(0.0, 0.0), travel_limit_m=None,
+def run_measures(result, vehicle, lead_in_s, *, seat_offset=None, travel_limit_m=None,
                  statics=None, exact=None):
     """All the measures of ROADS.md 4-5 of one run, after the lead-in.
 
@@ -665,11 +825,12 @@ def run_measures(result, vehicle, lead_in_s, *, seat_offset=(0.0, 0.0), travel_l
         The vehicle of the run.
     lead_in_s : float
         Time discarded at the start [s] (road lead-in length / speed).
-    seat_offset : tuple of float
-        ``(dy, dz)`` [m] of the seat from the centreline at G's height.
+    seat_offset : tuple of float, optional
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) of the seat from the
+        default seat, the centreline at G's height at the CG station.
     travel_limit_m : float, optional
         Available strut travel (bump-stop clearance) [m].
-    statics : StaticEquilibrium, optional
+    statics : StaticEquilibrium or tuple of them, optional
         Precomputed statics of ``vehicle``.
     exact : bool, optional
         Chassis kinematics of the seat point (default: from the run's preset).
@@ -680,9 +841,7 @@ def run_measures(result, vehicle, lead_in_s, *, seat_offset=(0.0, 0.0), travel_l
         The union of :func:`comfort_axes`, :func:`tire_measures`, :func:`travel_measures` and
         :func:`angle_measures`.
     """
-    from .model import static_equilibrium
-
-    statics = statics or static_equilibrium(vehicle)
+    statics = _statics(vehicle, statics)
     out = comfort_axes(result, vehicle, lead_in_s, seat_offset, exact)
     out.update(tire_measures(result, vehicle, lead_in_s, statics))
     out.update(travel_measures(result, vehicle, lead_in_s, travel_limit_m, statics))

@@ -42,6 +42,7 @@ __all__ = [
     "STUDY_DAMPERS",
     "METHODS",
     "SUMMARY_KEYS",
+    "FULL_SUMMARY_KEYS",
     "MAP_MEASURES",
     "RoadInput",
     "track_width",
@@ -87,6 +88,16 @@ SUMMARY_KEYS = (
     "liftoff_fraction_R", "travel_rms_m", "travel_max_m", "camber_rms_L_deg", "camber_rms_R_deg",
     "roll_rms_deg", "nlt_rms", "comfort_reaction",
 )
+#: The headline measures of a full vehicle (FULLCAR.md 6 names: per corner FL, FR, RL, RR).
+FULL_SUMMARY_KEYS = (
+    "a_w_vertical_m_s2", "a_w_lateral_m_s2", "a_w_longitudinal_m_s2", "a_w_roll_rad_s2",
+    "a_w_pitch_rad_s2", "a_w_total_m_s2", "vdv_vertical_m_s1_75", "crest_factor_vertical",
+) + tuple(f"{m}_{c}" for m in ("dlc", "liftoff_fraction") for c in ("FL", "FR", "RL", "RR")) + (
+    "travel_rms_m", "travel_max_m",
+) + tuple(f"camber_rms_{c}_deg" for c in ("FL", "FR", "RL", "RR")) + (
+    "roll_rms_deg", "pitch_rms_deg", "nlt_rms_front", "nlt_rms_rear", "llt_rms",
+    "comfort_reaction",
+)
 #: The numeric measures a ride map plots: key -> (label, unit).
 MAP_MEASURES = {
     "a_w_vertical_m_s2": ("weighted vertical acceleration a_w (Wk)", "m/s^2"),
@@ -101,6 +112,12 @@ MAP_MEASURES = {
     "camber_rms_R_deg": ("camber RMS, right wheel", "deg"),
     "roll_rms_deg": ("roll angle RMS", "deg"),
     "nlt_rms": ("normalized load transfer RMS", "-"),
+    # full vehicle (FULLCAR.md 6)
+    "a_w_pitch_rad_s2": ("weighted pitch acceleration a_w (We)", "rad/s^2"),
+    "dlc_FR": ("dynamic load coefficient, front-right wheel", "-"),
+    "dlc_RR": ("dynamic load coefficient, rear-right wheel", "-"),
+    "camber_rms_FR_deg": ("camber RMS, front-right wheel", "deg"),
+    "pitch_rms_deg": ("pitch angle RMS", "deg"),
 }
 
 # memory budget of one parallel batch of series [bytes]
@@ -121,20 +138,35 @@ def _positive(name, value):
 
 
 def _vehicle(vehicle):
-    from .vehicle import Vehicle, load_vehicle
+    from .vehicle import FullVehicle, Vehicle, load_vehicle
 
     if vehicle is None:
         return load_vehicle()
-    if not isinstance(vehicle, Vehicle):
+    if not isinstance(vehicle, (Vehicle, FullVehicle)):
         raise ValueError(f"vehicle must be a Vehicle (see rollplane.load_vehicle), "
                          f"got {type(vehicle).__name__}")
     return vehicle
 
 
-def _method(method):
+def _method(method, vehicle=None):
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if method != "time" and getattr(vehicle, "model", "half") == "full":
+        raise ValueError(f"method {method!r}: the frequency domain is not available for the full "
+                         "vehicle yet (use the time domain)")
     return method
+
+
+def _statics(vehicle):
+    from .models import model_of
+
+    return model_of(vehicle).static_equilibrium(vehicle)
+
+
+def _damper_name(vehicle):
+    from .models import model_of
+
+    return model_of(vehicle).damper_names(vehicle)
 
 
 # --------------------------------------------------------------------------------------------
@@ -201,8 +233,13 @@ class RoadInput:
 
 
 def track_width(vehicle):
-    """Wheel track of a vehicle, twice the mean half track [m] (the coherence model's ``b``)."""
-    return 2.0 * float(_vehicle(vehicle).half_track)
+    """Wheel track of a vehicle, twice the mean half track [m] (the coherence model's ``b``);
+    of a full vehicle, its front axle's (the rear wheels run on the front wheels' tracks,
+    FULLCAR.md 5)."""
+    vehicle = _vehicle(vehicle)
+    if vehicle.model == "full":
+        vehicle = vehicle.front
+    return 2.0 * float(vehicle.half_track)
 
 
 def road_spec(road_class=None, *, gd_n0=None, vehicle=None, length_m=DEFAULT_LENGTH_M,
@@ -443,7 +480,7 @@ def simulate_ride(vehicle, road, speed, *, damper=None, zeta_c=None, rho=None, p
                     rho=rho, **solver_options)
 
 
-def time_domain_measures(result, vehicle, road, speed, *, seat_offset=(0.0, 0.0),
+def time_domain_measures(result, vehicle, road, speed, *, seat_offset=None,
                          travel_limit_m=None, statics=None):
     """The measures of ROADS.md 4-5 of one ride run, after the road's lead-in.
 
@@ -458,7 +495,8 @@ def time_domain_measures(result, vehicle, road, speed, *, seat_offset=(0.0, 0.0)
     speed : float
         Its speed [m/s].
     seat_offset : tuple of float
-        ``(dy, dz)`` [m] of the seat from the centreline at G's height.
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) of the seat from
+        the default seat, the centreline at G's height at the CG station (default none).
     travel_limit_m : float, optional
         Available strut travel from static (bump-stop clearance) [m].
     statics : StaticEquilibrium, optional
@@ -480,7 +518,7 @@ def _welch_segment(count, fs):
     return int(max(64, 2 ** round(math.log2(max(64.0, target)))))
 
 
-def weighted_spectra(result, vehicle, lead_in_s, seat_offset=(0.0, 0.0)):
+def weighted_spectra(result, vehicle, lead_in_s, seat_offset=None):
     """Welch PSDs of the weighted seat signals of a run (after the lead-in).
 
     Parameters
@@ -492,13 +530,15 @@ def weighted_spectra(result, vehicle, lead_in_s, seat_offset=(0.0, 0.0)):
     lead_in_s : float
         Time discarded at the start [s].
     seat_offset : tuple of float
-        ``(dy, dz)`` [m] of the seat from the centreline at G's height.
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) of the seat from
+        the default seat, the centreline at G's height at the CG station (default none).
 
     Returns
     -------
     dict
         ``f`` [Hz] and, per axis ``vertical``, ``lateral`` [(m/s^2)^2/Hz] and ``roll``
-        [(rad/s^2)^2/Hz], the one-sided PSD of the frequency-weighted signal.
+        [(rad/s^2)^2/Hz] (full vehicle: also ``longitudinal``, ``pitch``), the one-sided PSD of
+        the frequency-weighted signal.
     """
     from scipy import signal
 
@@ -506,7 +546,7 @@ def weighted_spectra(result, vehicle, lead_in_s, seat_offset=(0.0, 0.0)):
     mask = measures.lead_in_mask(result, lead_in_s)
     seat = measures.seat_accelerations(result, vehicle, seat_offset)
     out = {}
-    for axis, weighting in (("vertical", "Wk"), ("lateral", "Wd"), ("roll", "We")):
+    for axis, (weighting, _) in measures.seat_axes(vehicle).items():
         a_w = comfort.weight_signal(weighting, seat[axis], fs)[mask]
         f, psd = signal.welch(a_w, fs=fs, nperseg=_welch_segment(a_w.size, fs))
         out["f"] = f
@@ -514,23 +554,25 @@ def weighted_spectra(result, vehicle, lead_in_s, seat_offset=(0.0, 0.0)):
     return out
 
 
-def ride_timeseries(result, vehicle, seat_offset=(0.0, 0.0), statics=None):
+def ride_timeseries(result, vehicle, seat_offset=None, statics=None):
     """The run's signals plus the seat's ride signals, as one table.
 
     Adds to :meth:`SimulationResult.to_pandas` the seat point's vertical acceleration
     ``seat_z_ddot`` [m/s^2], its lateral specific force ``seat_f_y`` [m/s^2], the weighted
     signals ``a_w_vertical`` (Wk), ``a_w_lateral`` (Wd) [m/s^2], ``a_w_roll`` (We) [rad/s^2], and
-    the strut travel from static ``travel_L``, ``travel_R`` [m].
+    the strut travel from static ``travel_L``, ``travel_R`` [m]. The full vehicle adds the
+    longitudinal specific force ``seat_f_x`` and ``a_w_longitudinal`` (Wd) [m/s^2], ``a_w_pitch``
+    (We) [rad/s^2], and its travel columns are ``travel_FL`` ... ``travel_RR``.
 
     Parameters
     ----------
     result : SimulationResult
         A completed run.
-    vehicle : Vehicle
+    vehicle : Vehicle or FullVehicle
         Its vehicle.
-    seat_offset : tuple of float
-        ``(dy, dz)`` [m] of the seat from the centreline at G's height.
-    statics : StaticEquilibrium, optional
+    seat_offset : tuple of float, optional
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) from the default seat.
+    statics : StaticEquilibrium or tuple of them, optional
         Precomputed statics.
 
     Returns
@@ -538,22 +580,16 @@ def ride_timeseries(result, vehicle, seat_offset=(0.0, 0.0), statics=None):
     pandas.DataFrame
         Units in ``frame.attrs['units']``.
     """
-    from .model import static_equilibrium
-
     fs = measures.sample_rate(result)
     seat = measures.seat_accelerations(result, vehicle, seat_offset)
-    statics = statics or static_equilibrium(vehicle)
-    static_dl = measures.static_strut_deflection(statics)
     frame = result.to_pandas()
-    extra = {
-        "seat_z_ddot": (seat["vertical"], "m/s^2"),
-        "seat_f_y": (seat["lateral"], "m/s^2"),
-        "a_w_vertical": (comfort.weight_signal("Wk", seat["vertical"], fs), "m/s^2"),
-        "a_w_lateral": (comfort.weight_signal("Wd", seat["lateral"], fs), "m/s^2"),
-        "a_w_roll": (comfort.weight_signal("We", seat["roll"], fs), "rad/s^2"),
-        "travel_L": (result["dl_L"] - static_dl[0], "m"),
-        "travel_R": (result["dl_R"] - static_dl[1], "m"),
-    }
+    extra = {"seat_z_ddot": (seat["vertical"], "m/s^2"), "seat_f_y": (seat["lateral"], "m/s^2")}
+    if "longitudinal" in seat:
+        extra["seat_f_x"] = (seat["longitudinal"], "m/s^2")
+    for axis, (weighting, unit) in measures.seat_axes(vehicle).items():
+        extra[f"a_w_{axis}"] = (comfort.weight_signal(weighting, seat[axis], fs), f"{unit}/s^2")
+    for c, _, static_dl, _ in measures.wheel_statics(vehicle, statics):
+        extra[f"travel_{c}"] = (result[f"dl_{c}"] - static_dl, "m")
     units = dict(frame.attrs["units"])
     for name, (values, unit) in extra.items():
         frame[name] = values
@@ -695,7 +731,7 @@ def _gaussian_exceedance(level, sigma):
     return 0.5 * math.erfc(level / (sigma * math.sqrt(2.0)))
 
 
-def frequency_domain_measures(vehicle, road, speed, *, preset="exact", seat_offset=(0.0, 0.0),
+def frequency_domain_measures(vehicle, road, speed, *, preset="exact", seat_offset=None,
                               travel_limit_m=None, statics=None,
                               points_per_decade=DEFAULT_POINTS_PER_DECADE):
     """The measures of ROADS.md 4-5 by the frequency-domain route (ROADS.md 6).
@@ -725,7 +761,8 @@ def frequency_domain_measures(vehicle, road, speed, *, preset="exact", seat_offs
     preset : {"exact", "paper"}
         Model preset of the linearisation.
     seat_offset : tuple of float
-        ``(dy, dz)`` [m] of the seat from the centreline at G's height.
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) of the seat from
+        the default seat, the centreline at G's height at the CG station (default none).
     travel_limit_m : float, optional
         Available strut travel from static [m].
     statics : StaticEquilibrium, optional
@@ -743,13 +780,14 @@ def frequency_domain_measures(vehicle, road, speed, *, preset="exact", seat_offs
                              points_per_decade=points_per_decade)["measures"]
 
 
-def _frequency_domain(vehicle, road, speed, *, preset="exact", seat_offset=(0.0, 0.0),
+def _frequency_domain(vehicle, road, speed, *, preset="exact", seat_offset=None,
                       travel_limit_m=None, statics=None,
                       points_per_decade=DEFAULT_POINTS_PER_DECADE):
     """:func:`frequency_domain_measures` with the spectra and the linear model's settings."""
     from . import linear
     from .model import static_equilibrium
 
+    _method("frequency", vehicle)
     if isinstance(road, roads_mod.RoadSpec):
         spec, lead_in_m, length_m = road, road.lead_in_m, road.length_m
     else:
@@ -869,7 +907,8 @@ class RideAnalysis:
         primary = "time" if "time" in self.measures else "frequency"
         out = {"method": "both" if len(self.measures) == 2 else primary,
                "primary_method": primary}
-        out.update({key: self.measures[primary].get(key) for key in SUMMARY_KEYS})
+        keys = FULL_SUMMARY_KEYS if self.settings.get("model") == "full" else SUMMARY_KEYS
+        out.update({key: self.measures[primary].get(key) for key in keys})
         out["settings"] = self.settings
         out["measures"] = self.measures
         if len(self.measures) == 2:
@@ -883,7 +922,7 @@ class RideAnalysis:
 
 
 def ride_analysis(vehicle=None, *, road, speed, damper=None, zeta_c=None, rho=None,
-                  preset="exact", method="time", seat_offset=(0.0, 0.0), travel_limit_m=None,
+                  preset="exact", method="time", seat_offset=None, travel_limit_m=None,
                   dx=DEFAULT_DX_M, **solver_options):
     """Ride measures of one vehicle/damper/road/speed by one or both methods (ROADS.md 4-6).
 
@@ -902,7 +941,8 @@ def ride_analysis(vehicle=None, *, road, speed, damper=None, zeta_c=None, rho=No
     method : {"time", "frequency", "both"}
         ROADS.md 6.
     seat_offset : tuple of float
-        ``(dy, dz)`` [m] of the seat from the centreline at G's height.
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) of the seat from
+        the default seat, the centreline at G's height at the CG station (default none).
     travel_limit_m : float, optional
         Available strut travel from static (bump-stop clearance) [m].
     dx : float
@@ -919,10 +959,10 @@ def ride_analysis(vehicle=None, *, road, speed, damper=None, zeta_c=None, rho=No
     SimulationError
         If the time-domain run fails (the message says when and why).
     """
-    from .model import static_equilibrium
     from .solve import resolve_damper
 
-    method = _method(method)
+    vehicle = _vehicle(vehicle)
+    method = _method(method, vehicle)
     if method == "frequency" and solver_options:
         raise ValueError(f"{', '.join(solver_options)}: solver options apply to the time domain "
                          "only (method='time' or 'both')")
@@ -933,9 +973,10 @@ def ride_analysis(vehicle=None, *, road, speed, damper=None, zeta_c=None, rho=No
         raise ValueError("method: the frequency domain needs a random road's spectrum (a class "
                          "or G_d(n0)); a measured profile runs in the time domain only")
     run_vehicle = resolve_damper(vehicle, damper, zeta_c, rho)
-    statics = static_equilibrium(run_vehicle)
+    statics = _statics(run_vehicle)
     settings = {
-        "vehicle": run_vehicle.name, "damper": run_vehicle.damper, "preset": preset,
+        "vehicle": run_vehicle.name, "model": run_vehicle.model,
+        "damper": _damper_name(run_vehicle), "preset": preset,
         "speed_m_s": speed, "road": road.describe(), "lead_in_s": road.lead_in_s(speed),
         "seat_point_m": list(measures.default_seat_point(run_vehicle, seat_offset)),
         "travel_limit_m": travel_limit_m,
@@ -972,15 +1013,13 @@ def ride_measures(vehicle=None, **options):
 # maps over speed and road class
 # --------------------------------------------------------------------------------------------
 
-def _batches(cases, durations, output_rate):
+def _batches(cases, durations, output_rate, n_outputs):
     """Split cases (sorted by duration) into batches whose series fit the memory budget."""
-    from .model import N_OUTPUTS
-
     order = np.argsort(durations)[::-1]
     batch, batch_max = [], 0.0
     for i in order:
         longest = max(batch_max, durations[i])
-        size = (len(batch) + 1) * (longest * output_rate + 1) * N_OUTPUTS * 8
+        size = (len(batch) + 1) * (longest * output_rate + 1) * n_outputs * 8
         if batch and size > _BATCH_BYTES:
             yield batch
             batch, longest = [], durations[i]
@@ -992,7 +1031,7 @@ def _batches(cases, durations, output_rate):
 
 def ride_map(vehicle=None, *, speeds, classes, dampers=STUDY_DAMPERS, method="time",
              length_m=DEFAULT_LENGTH_M, seed=DEFAULT_SEED, coherence="class",
-             track_width_m=None, preset="exact", seat_offset=(0.0, 0.0), travel_limit_m=None,
+             track_width_m=None, preset="exact", seat_offset=None, travel_limit_m=None,
              dx=DEFAULT_DX_M, output_rate=1000.0, progress=True, **solver_options):
     """Ride measures over speed and road class for several dampers (ROADS.md 4-6, STUDIES.md).
 
@@ -1018,7 +1057,8 @@ def ride_map(vehicle=None, *, speeds, classes, dampers=STUDY_DAMPERS, method="ti
     preset : {"exact", "paper"}
         Model preset.
     seat_offset : tuple of float
-        ``(dy, dz)`` [m] of the seat from the centreline at G's height.
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) of the seat from
+        the default seat, the centreline at G's height at the CG station (default none).
     travel_limit_m : float, optional
         Available strut travel from static (bump-stop clearance) [m].
     dx : float
@@ -1039,11 +1079,11 @@ def ride_map(vehicle=None, *, speeds, classes, dampers=STUDY_DAMPERS, method="ti
     """
     from tqdm.auto import tqdm
 
-    from .model import static_equilibrium
+    from .models import model_of
     from .solve import simulate_many
 
-    method = _method(method)
     vehicle = _vehicle(vehicle)
+    method = _method(method, vehicle)
     speeds = [_positive("speeds", s) for s in speeds]
     classes = [str(c).strip().upper() for c in classes]
     dampers = list(dampers)
@@ -1051,7 +1091,7 @@ def ride_map(vehicle=None, *, speeds, classes, dampers=STUDY_DAMPERS, method="ti
         raise ValueError("speeds, classes and dampers must each hold at least one value")
     for name in dampers:
         vehicle.with_damper(name)  # validates the name
-    statics = {name: static_equilibrium(vehicle.with_damper(name)) for name in dampers}
+    statics = {name: _statics(vehicle.with_damper(name)) for name in dampers}
     rows = []
     n_time = len(classes) * len(speeds) * len(dampers) if method != "frequency" else 0
     bar = tqdm(total=n_time, disable=not progress or n_time == 0, unit="run",
@@ -1067,7 +1107,8 @@ def ride_map(vehicle=None, *, speeds, classes, dampers=STUDY_DAMPERS, method="ti
                               duration=road.duration(v), damper=d, preset=preset)
                          for v, d in combos]
                 durations = np.array([c["duration"] for c in cases])
-                for batch in _batches(cases, durations, output_rate):
+                for batch in _batches(cases, durations, output_rate,
+                                      model_of(vehicle).N_OUTPUTS):
                     results = simulate_many([cases[i] for i in batch], vehicle, series=True,
                                             output_rate=output_rate, progress=False,
                                             **solver_options)

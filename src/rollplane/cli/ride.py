@@ -6,10 +6,11 @@ measure and the table DIR/ride_map.csv for the dampers of STUDIES.md.
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from . import (CommandError, add_damper_options, add_preset_option, add_vehicle_option,
-               parse_range)
+               parse_range, vehicle_from_args)
 from .road import add_road_realisation_options, parse_coherence, road_options
 
 
@@ -42,10 +43,10 @@ def add_parser(subparsers):
     parser.add_argument("--method", choices=("time", "frequency", "both"), default="time",
                         help="time (nonlinear simulation), frequency (linear model, ROADS.md 6) "
                              "or both (default time)")
-    parser.add_argument("--seat-offset", type=float, nargs=2, default=(0.0, 0.0),
-                        metavar=("DY", "DZ"),
-                        help="seat position from the centreline at the CG height [m] "
-                             "(default 0 0)")
+    parser.add_argument("--seat-offset", nargs="+", default=None, metavar="D",
+                        help="seat position from the default seat (the centreline at the CG "
+                             "height) [m]: DY DZ on the half-car, DX DY DZ on the full vehicle "
+                             "(DX forward of the CG; default 0)")
     parser.add_argument("--travel-limit", type=float, default=None, metavar="M",
                         help="available strut travel from static (bump-stop clearance) [m]")
     parser.add_argument("--speeds", default=None, metavar="A:B:STEP",
@@ -82,10 +83,34 @@ def parse_classes(text):
     return chosen
 
 
-def run(args):
-    from ..vehicle import load_vehicle
+def parse_seat_offset(values, vehicle):
+    """``--seat-offset`` -> a tuple of floats [m]: (DY, DZ) on a half-car, (DX, DY, DZ) on a
+    full vehicle; None when not given."""
+    if values is None:
+        return None
+    names = "DX DY DZ" if vehicle.model == "full" else "DY DZ"
+    if len(values) != len(names.split()):
+        raise CommandError(f"--seat-offset: expected {len(names.split())} numbers ({names}) [m] "
+                           f"for the {'full vehicle' if vehicle.model == 'full' else 'half-car'}, "
+                           f"got {len(values)}")
+    out = []
+    for text in values:
+        try:
+            value = float(text)
+        except ValueError:
+            raise CommandError(f"--seat-offset: expected numbers [m], got {text!r}") from None
+        if not math.isfinite(value):
+            raise CommandError(f"--seat-offset: must be finite, got {text!r}")
+        out.append(value)
+    return tuple(out)
 
-    vehicle = load_vehicle(args.vehicle)
+
+def run(args):
+    vehicle = vehicle_from_args(args)
+    args.seat_offset = parse_seat_offset(args.seat_offset, vehicle)
+    if vehicle.model == "full" and args.method != "time":
+        raise CommandError(f"--method {args.method}: the frequency domain is not available for "
+                           "the full vehicle yet (use --method time)")
     out = Path(args.out)
     if args.speeds is not None or args.classes is not None:
         return run_map(args, vehicle, out)
@@ -114,7 +139,7 @@ def run_single(args, vehicle, out):
     road = _road(args, vehicle)
     analysis = ride.ride_analysis(vehicle, road=road, speed=args.speed, damper=args.damper,
                                   zeta_c=args.zeta_c, rho=args.rho, preset=args.preset,
-                                  method=args.method, seat_offset=tuple(args.seat_offset),
+                                  method=args.method, seat_offset=args.seat_offset,
                                   travel_limit_m=args.travel_limit,
                                   **({"output_rate": args.output_rate}
                                      if args.method != "frequency" else {}))
@@ -123,7 +148,7 @@ def run_single(args, vehicle, out):
     out.mkdir(parents=True, exist_ok=True)
     title = f"{road.source} at {args.speed:g} m/s, {args.preset} preset"
     if analysis.result is not None:
-        frame = ride.ride_timeseries(analysis.result, vehicle, tuple(args.seat_offset))
+        frame = ride.ride_timeseries(analysis.result, vehicle, args.seat_offset)
         write_atomic(out / "timeseries.csv",
                      lambda handle: frame.to_csv(handle, index=False, float_format="%.10g"))
         plots.save_figure(road_plots.ride_timeseries_figure(frame, road.lead_in_s(args.speed),
@@ -134,9 +159,13 @@ def run_single(args, vehicle, out):
                       out / "ride_spectra")
     write_json(out / "ride.json", summary)
     parts = []
+    wheel = "FR" if vehicle.model == "full" else "R"
     for method, values in analysis.measures.items():
+        pitch = (f", pitch a_w {values['a_w_pitch_rad_s2']:.3f} rad/s^2"
+                 if "a_w_pitch_rad_s2" in values else "")
         parts.append(f"{method}: a_w vertical {values['a_w_vertical_m_s2']:.3f} m/s^2, lateral "
-                     f"{values['a_w_lateral_m_s2']:.3f} m/s^2, DLC R {values['dlc_R']:.3f}, "
+                     f"{values['a_w_lateral_m_s2']:.3f} m/s^2{pitch}, DLC {wheel} "
+                     f"{values[f'dlc_{wheel}']:.3f}, "
                      f"travel RMS {1e3 * values['travel_rms_m']:.1f} mm")
     print(f"{title}, damper {damper}: " + "; ".join(parts)
           + f"; {summary['comfort_reaction']}  -> {out}")
@@ -164,7 +193,7 @@ def run_map(args, vehicle, out):
                           method=args.method, length_m=args.length, seed=args.seed,
                           coherence=parse_coherence(args.coherence),
                           track_width_m=args.track_width, preset=args.preset,
-                          seat_offset=tuple(args.seat_offset), travel_limit_m=args.travel_limit,
+                          seat_offset=args.seat_offset, travel_limit_m=args.travel_limit,
                           output_rate=args.output_rate, progress=not args.no_progress)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "ride_map.csv",

@@ -175,6 +175,20 @@ def ride_timeseries_figure(frame, lead_in_s, damper, title):
         (("camber_L_deg", "camber_R_deg"), 1.0, "camber variation [deg]", ("left", "right")),
         (("a_w_roll",), 1.0, "We-weighted roll acc. [rad/s^2]", ("We weighted",)),
     )
+    if "z_0FL" in frame:   # the full vehicle (FULLCAR.md 6): four wheels, pitch
+        wheels = ("FL", "FR", "RL", "RR")
+        panels = (
+            (("z_0FL", "z_0FR"), 1e3, "road elevation [mm]", ("left", "right")),
+            panels[1], panels[2],
+            (("seat_f_x", "a_w_longitudinal"), 1.0, "seat longitudinal specific force [m/s^2]",
+             ("unweighted", "Wd weighted")),
+            (("roll_deg", "pitch_deg"), 1.0, "roll and pitch angles [deg]", ("roll", "pitch")),
+            (tuple(f"F_t{c}" for c in wheels), 1e-3, "tire vertical force [kN]", wheels),
+            (tuple(f"travel_{c}" for c in wheels), 1e3,
+             "strut travel from static [mm]\n(compression +)", wheels),
+            (("a_w_roll", "a_w_pitch"), 1.0, "We-weighted roll, pitch acc. [rad/s^2]",
+             ("roll", "pitch")),
+        )
     fig, axes = plt.subplots(4, 2, figsize=(13, 11), sharex=True, constrained_layout=True)
     t = frame["t"].to_numpy()
     colour = damper_colour(damper)
@@ -182,10 +196,12 @@ def ride_timeseries_figure(frame, lead_in_s, damper, title):
         for i, (name, label) in enumerate(zip(names, labels)):
             if len(names) == 1:
                 c = colour
-            elif name in ("z_0L", "F_tL", "travel_L", "camber_L_deg"):
+            elif name in ("z_0L", "F_tL", "travel_L", "camber_L_deg", "z_0FL"):
                 c = TRACK_COLOURS["L"]
-            elif name in ("z_0R", "F_tR", "travel_R", "camber_R_deg"):
+            elif name in ("z_0R", "F_tR", "travel_R", "camber_R_deg", "z_0FR"):
                 c = TRACK_COLOURS["R"]
+            elif len(names) > 2 or name == "pitch_deg" or name == "a_w_pitch":
+                c = f"C{i}"
             else:
                 c = "0.6" if i == 0 else colour
             # rasterized: a long run has ~1e5 points per line (the SVG stays small)
