@@ -24,7 +24,10 @@ def add_parser(subparsers):
                              "name=value (fixed), comma-separated; zeta_c, rho (bilinear), "
                              "compression_low, compression_knee, compression_high_ratio, "
                              "rebound_low, rebound_knee, rebound_high_ratio (multi-stage), or a "
-                             "vehicle-file path such as anti_roll_bar.stiffness; SI units "
+                             "vehicle-file path such as anti_roll_bar.stiffness; SI units; a "
+                             "full vehicle also takes them per axle (front.zeta_c, rear.rho, "
+                             "...; without an axle: both) and paths such as "
+                             "axles.rear.corners.right.spring_rate "
                              f"(default: {DEFAULT_VARIABLES})")
     parser.add_argument("--objectives", default=",".join(DEFAULT_OBJECTIVES), metavar="LIST",
                         help=f"two or more of {', '.join(OBJECTIVES)} "
@@ -49,7 +52,8 @@ def add_parser(subparsers):
                         help="continue with the results store already in DIR")
     parser.add_argument("--cases", default=None, metavar="FILE",
                         help="load cases (TOML; see docs/synthesis.md); default: bump and "
-                             "pothole at 3..15 m/s, 6 m/s^2 lateral step, ISO class C road")
+                             "pothole at 3..15 m/s, 6 m/s^2 lateral step, ISO class C road "
+                             "(full vehicle: and a -6 m/s^2 braking step)")
     parser.add_argument("--constraints", default=None, metavar="SPEC",
                         help="e.g. min_liftoff_speed=6,max_travel=0.08,max_damper_force=4000 "
                              "[m/s, m, N]")
@@ -79,7 +83,7 @@ def run(args):
                         travel_limit=args.travel_limit, pop_size=args.pop_size,
                         chunk_size=args.chunk_size, n_workers=args.workers,
                         numba_threads=args.numba_threads, progress=not args.quiet,
-                        figures=not args.no_figures)
+                        figures=not args.no_figures, model=args.model)
     summary = result.summary
     print(f"{summary['n_evaluated']} designs ({summary['n_new_evaluations']} evaluated now, "
           f"{summary['n_from_store']} from the store), {summary['n_pareto']} on the front, "

@@ -18,6 +18,9 @@ FRONT_COLOUR = "#ff7f0e"
 OTHER_COLOUR = "#c7c7c7"
 RESPONSE_SIGNALS = (("z_s_ddot", "sprung vertical acceleration"), ("roll_deg", "roll angle"),
                     ("camber_L_deg", "camber left"), ("camber_R_deg", "camber right"))
+FULL_RESPONSE_SIGNALS = (("z_s_ddot", "sprung vertical acceleration"), ("roll_deg", "roll angle"),
+                         ("pitch_deg", "pitch angle"), ("camber_FR_deg", "camber front right"),
+                         ("camber_RR_deg", "camber rear right"))
 
 
 def _paper_style(label, index):
@@ -169,8 +172,10 @@ def responses_figure(responses, title=None, legend_labels=None):
     """
     legend_labels = legend_labels or {}
     case_labels = list(next(iter(responses.values())).keys())
-    fig, axes = plt.subplots(len(case_labels), len(RESPONSE_SIGNALS),
-                             figsize=(4.0 * len(RESPONSE_SIGNALS), 2.9 * len(case_labels)),
+    first = next(iter(next(iter(responses.values())).values()))
+    signals = FULL_RESPONSE_SIGNALS if "pitch_deg" in first.columns else RESPONSE_SIGNALS
+    fig, axes = plt.subplots(len(case_labels), len(signals),
+                             figsize=(4.0 * len(signals), 2.9 * len(case_labels)),
                              squeeze=False, constrained_layout=True)
     for k, (label, runs) in enumerate(responses.items()):
         paper = label in PAPER_MARKERS
@@ -178,7 +183,7 @@ def responses_figure(responses, title=None, legend_labels=None):
                  else {"color": "black", "lw": 1.8, "ls": "-"})
         for r, case_label in enumerate(case_labels):
             result = runs[case_label]
-            for c, (signal, text) in enumerate(RESPONSE_SIGNALS):
+            for c, (signal, text) in enumerate(signals):
                 ax = axes[r, c]
                 ax.plot(result.time, result[signal], label=legend_labels.get(label, label),
                         **style)

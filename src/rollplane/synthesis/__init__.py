@@ -24,7 +24,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..vehicle import VehicleError, default_vehicle_text, vehicle_from_dict
+from ..vehicle import (VehicleError, any_vehicle_from_dict, default_full_vehicle_text,
+                       default_vehicle_text, file_model)
 from . import pareto as pareto_mod
 from .cases import CaseError, CaseSet, Constraints, default_cases, load_cases, parse_constraints
 from .evaluate import PAPER_DAMPERS, Problem, evaluate, open_executor
@@ -73,10 +74,14 @@ class SynthesisResult:
     problem: Problem
 
 
-def _vehicle_data(vehicle):
-    """``(parsed TOML dict, source)`` of the vehicle argument (validated)."""
+def _vehicle_data(vehicle, model=None):
+    """``(parsed TOML dict, source)`` of the vehicle argument (validated); ``model`` picks the
+    default vehicle (``half`` or ``full``) or, with a file, the model it must be."""
+    if model not in (None, "half", "full"):
+        raise SynthesisError(f"model must be 'half' or 'full', got {model!r}")
     if vehicle is None:
-        data, source = tomllib.loads(default_vehicle_text()), "default"
+        text = default_full_vehicle_text() if model == "full" else default_vehicle_text()
+        data, source = tomllib.loads(text), "default" if model != "full" else "default full"
     elif isinstance(vehicle, dict):
         data, source = vehicle, "dict"
     elif isinstance(vehicle, (str, Path)):
@@ -92,15 +97,18 @@ def _vehicle_data(vehicle):
                              f"(a synthesis rebuilds the vehicle from its file data), got "
                              f"{type(vehicle).__name__}")
     try:
-        vehicle_from_dict(data, source)
+        any_vehicle_from_dict(data, source)
     except VehicleError as exc:
         raise VehicleError(f"vehicle file {source}: {exc}") from None
+    if model is not None and file_model(data) != model:
+        raise VehicleError(f"model: the vehicle file {source} describes a {file_model(data)} "
+                           f"vehicle, expected {model}")
     return data, source
 
 
-def _case_set(cases, preset, travel_limit, constraints):
+def _case_set(cases, preset, travel_limit, constraints, model="half"):
     if cases is None:
-        case_set = default_cases()
+        case_set = default_cases(model=model)
     elif isinstance(cases, CaseSet):
         case_set = cases
     else:
@@ -246,7 +254,7 @@ def synthesize(out=None, *, vehicle=None, variables=DEFAULT_VARIABLES,
                objectives=DEFAULT_OBJECTIVES, method="grid", n=2000, seed=1, scheduler=None,
                resume=False, cases=None, constraints=None, preset=None, travel_limit=None,
                pop_size=DEFAULT_POP_SIZE, chunk_size=None, n_workers=None, numba_threads=None,
-               progress=True, callback=None, figures=True):
+               progress=True, callback=None, figures=True, model=None):
     """Find the Pareto set of damper (and vehicle) designs over two or more objectives.
 
     Parameters
@@ -256,7 +264,9 @@ def synthesize(out=None, *, vehicle=None, variables=DEFAULT_VARIABLES,
         ``store.sqlite``, ``figures/``, ``report.html``); None: nothing written, the store in
         memory.
     vehicle : str, Path or dict, optional
-        Vehicle file (or its parsed TOML); default the built-in vehicle.
+        Vehicle file (or its parsed TOML), a half-car or a full vehicle (FULLCAR.md; per-axle
+        damper variables, the braking case, ``pitch_peak``, ``ride_rms_wk_front``/``_rear``);
+        default the built-in vehicle of ``model``.
     variables : str or dict
         Design variables (:mod:`rollplane.synthesis.space`), e.g. ``"zeta_c=0.05:0.6,rho=1:8"``.
     objectives : str or sequence of str
@@ -294,6 +304,9 @@ def synthesize(out=None, *, vehicle=None, variables=DEFAULT_VARIABLES,
         ``callback(n_done, n_pending)`` after each stored chunk.
     figures : bool
         Write the figures and the HTML report (with ``out``).
+    model : {"half", "full"}, optional
+        Without ``vehicle``: the built-in half-car (default) or full vehicle; with it, the model
+        the file must describe.
 
     Returns
     -------
@@ -306,9 +319,10 @@ def synthesize(out=None, *, vehicle=None, variables=DEFAULT_VARIABLES,
         raise SynthesisError(f"n must be a positive integer, got {n!r}")
     n = int(n)
     objectives = parse_objectives(objectives)
-    vehicle_data, source = _vehicle_data(vehicle)
-    case_set = _case_set(cases, preset, travel_limit, constraints)
-    inputs = required_inputs(objectives, case_set.constraints, case_set)
+    vehicle_data, source = _vehicle_data(vehicle, model)
+    model = file_model(vehicle_data)
+    case_set = _case_set(cases, preset, travel_limit, constraints, model).check_model(model)
+    inputs = required_inputs(objectives, case_set.constraints, case_set, model)
     active = case_set.select(inputs)
     space = DesignSpace.from_spec(variables, vehicle_data)
     problem = Problem(vehicle_data, source, space, active,

@@ -15,6 +15,15 @@ Default cases (SYNTHESIS.md 2)
 
 The pulse and step sizes are those of MODEL.md 7 (the constants of :mod:`rollplane.solve`).
 
+On a full vehicle (FULLCAR.md 5) the same cases apply: a ``right`` (``left``) bump or pothole is
+met by the front right (left) wheel at ``t = 0`` and by the rear wheel of that track ``L / V``
+later (the feature lies on the road), ``both`` by both front wheels and then both rear wheels;
+the road's two tracks reach the rear wheels ``L / V`` after the front ones; the lateral step acts
+at G. The default set adds
+
+* ``braking``: a rounded step of longitudinal acceleration ``a_x = -6 m/s^2``, ``sigma``
+  10 1/s, 4 s (FULLCAR.md 5), the case of the ``pitch_peak`` objective.
+
 Case files (TOML)
 -----------------
 A user's case set, all values in SI units (m, m/s, s, m/s^2)::
@@ -34,6 +43,12 @@ A user's case set, all values in SI units (m, m/s, s, m/s^2)::
     [[case]]
     input = "lateral"
     a_max = 6.0                  # optional [m/s^2] (default 6)
+    sigma = 10.0                 # optional [1/s] (default 10)
+    duration = 4.0               # optional [s] (default 4)
+
+    [[case]]
+    input = "braking"            # full vehicle only
+    a_x = -6.0                   # optional [m/s^2] (default -6; > 0 accelerates)
     sigma = 10.0                 # optional [1/s] (default 10)
     duration = 4.0               # optional [s] (default 4)
 
@@ -65,16 +80,20 @@ from pathlib import Path
 from .. import solve
 
 PULSE_INPUTS = ("bump", "pothole")
-CASE_INPUTS = ("bump", "pothole", "lateral", "road")
+CASE_INPUTS = ("bump", "pothole", "lateral", "braking", "road")
+FULL_ONLY_INPUTS = ("braking",)
+PULSE_WHEELS = ("right", "left", "both")
 DEFAULT_PULSE_SPEEDS = (3.0, 6.0, 9.0, 12.0, 15.0)   # [m/s], SYNTHESIS.md 2
 DEFAULT_PULSE_DURATION = 3.0                         # [s], STUDIES.md ("each road run lasts 3 s")
 DEFAULT_LATERAL_DURATION = 4.0                       # [s], STUDIES.md ("each lateral run 4 s")
+DEFAULT_BRAKING_DURATION = 4.0                       # [s], as the lateral step's
 DEFAULT_ROAD = {"road_class": "C", "speed": 20.0, "length": 400.0, "seed": 1,
                 "coherence": "class", "lead_in": 10.0, "dx": 0.05}   # SYNTHESIS.md 2, ROADS.md
 PRESETS = ("exact", "paper")
 
 _PULSE_KEYS = ("input", "name", "speed", "speeds", "amplitude", "x_d", "wheel", "duration")
 _LATERAL_KEYS = ("input", "name", "a_max", "sigma", "duration")
+_BRAKING_KEYS = ("input", "name", "a_x", "sigma", "duration")
 _ROAD_KEYS = ("input", "name", "road_class", "gd_n0", "speed", "speeds", "length", "seed",
               "coherence", "lead_in", "dx", "duration")
 _TOP_KEYS = ("preset", "travel_limit", "case", "constraints")
@@ -104,7 +123,7 @@ class LoadCase:
     name : str
         Case name, used in tables (``bump_3``, ``lateral``, ...).
     input : str
-        ``bump``, ``pothole``, ``lateral`` or ``road``.
+        ``bump``, ``pothole``, ``lateral``, ``braking`` (full vehicle) or ``road``.
     duration : float
         Simulated time [s].
     speed : float or None
@@ -118,7 +137,9 @@ class LoadCase:
     a_max : float or None
         Lateral step ``A_max`` [m/s^2] (lateral).
     sigma : float or None
-        Lateral step rate ``sigma`` [1/s] (lateral).
+        Step rate ``sigma`` [1/s] (lateral, braking).
+    a_x : float or None
+        Longitudinal step ``A_x`` [m/s^2] (braking; negative decelerates).
     road : dict or None
         Random road (road): ``road_class`` or ``gd_n0`` [m^3], ``length`` [m], ``seed``,
         ``coherence``, ``lead_in`` [m], ``dx`` [m] (profile sampling).
@@ -134,6 +155,7 @@ class LoadCase:
     a_max: float | None = None
     sigma: float | None = None
     road: dict | None = field(default=None, hash=False)
+    a_x: float | None = None
 
     @property
     def is_pulse(self):
@@ -152,15 +174,22 @@ class LoadCase:
         data = asdict(self)
         return {k: v for k, v in data.items() if v is not None}
 
-    def simulate_kwargs(self):
-        """Keyword arguments of :func:`rollplane.simulate` for this case (without road/damper)."""
+    def simulate_kwargs(self, model="half"):
+        """Keyword arguments of :func:`rollplane.simulate` for this case (without road/damper).
+
+        ``model``: the vehicle's (``half`` or ``full``); on the full vehicle a ``both`` pulse is
+        the front axle's two wheels (the rear ones meet it ``L / V`` later).
+        """
         kwargs = {"input": self.input, "duration": self.duration}
         if self.speed is not None:
             kwargs["speed"] = self.speed
         if self.is_pulse:
-            kwargs.update(amplitude=self.amplitude, x_d=self.x_d, wheel=self.wheel)
+            wheel = "front" if model == "full" and self.wheel == "both" else self.wheel
+            kwargs.update(amplitude=self.amplitude, x_d=self.x_d, wheel=wheel)
         elif self.input == "lateral":
             kwargs.update(a_max=self.a_max, sigma=self.sigma)
+        elif self.input == "braking":
+            kwargs.update(a_x=self.a_x, sigma=self.sigma)
         return kwargs
 
 
@@ -213,6 +242,26 @@ def lateral_case(*, a_max=solve.DEFAULT_A_MAX, sigma=solve.DEFAULT_SIGMA,
         raise CaseError("lateral.a_max: must be non-zero [m/s^2]")
     return LoadCase(name=name, input="lateral", duration=_number(duration, "lateral.duration"),
                     a_max=a_max, sigma=_number(sigma, "lateral.sigma"))
+
+
+def braking_case(*, a_x=solve.DEFAULT_A_X, sigma=solve.DEFAULT_SIGMA,
+                 duration=DEFAULT_BRAKING_DURATION, name="braking"):
+    """A rounded-step longitudinal acceleration case, full vehicle only (FULLCAR.md 5).
+
+    Parameters
+    ----------
+    a_x : float
+        ``A_x`` [m/s^2], non-zero (braking: negative; default -6).
+    sigma : float
+        Rate parameter [1/s], > 0.
+    duration : float
+        Simulated time [s].
+    """
+    a_x = _number(a_x, "braking.a_x", positive=False)
+    if a_x == 0.0:
+        raise CaseError("braking.a_x: must be non-zero [m/s^2]")
+    return LoadCase(name=name, input="braking", duration=_number(duration, "braking.duration"),
+                    a_x=a_x, sigma=_number(sigma, "braking.sigma"))
 
 
 def road_case(*, speed=DEFAULT_ROAD["speed"], length=DEFAULT_ROAD["length"],
@@ -378,6 +427,15 @@ class CaseSet:
         if self.travel_limit is not None:
             object.__setattr__(self, "travel_limit", _number(self.travel_limit, "travel_limit"))
 
+    def check_model(self, model):
+        """Refuse cases the vehicle's model cannot run (``braking`` needs a full vehicle)."""
+        if model != "full":
+            bad = [c.name for c in self.cases if c.input in FULL_ONLY_INPUTS]
+            if bad:
+                raise CaseError(f"case {bad[0]}: input 'braking' needs a full vehicle "
+                                "(a vehicle file with model = \"full\", or --model full)")
+        return self
+
     def by_input(self, *inputs):
         """The cases whose input is one of ``inputs``."""
         return tuple(c for c in self.cases if c.input in inputs)
@@ -395,10 +453,13 @@ class CaseSet:
         return json.dumps(self.to_dict(), sort_keys=True)
 
 
-def default_cases(preset="exact"):
-    """The default case set of SYNTHESIS.md 2 (see the module docstring)."""
+def default_cases(preset="exact", model="half"):
+    """The default case set of SYNTHESIS.md 2 (see the module docstring); a full vehicle's adds
+    the braking step."""
     cases = [pulse_case(kind, speed) for kind in PULSE_INPUTS for speed in DEFAULT_PULSE_SPEEDS]
     cases.append(lateral_case())
+    if model == "full":
+        cases.append(braking_case())
     cases.append(road_case())
     return CaseSet(tuple(cases), preset=preset)
 
@@ -411,15 +472,15 @@ def _case_from_table(table, index):
     if kind not in CASE_INPUTS:
         raise CaseError(f"{where}.input: expected one of {', '.join(CASE_INPUTS)}, got {kind!r}")
     allowed = {"bump": _PULSE_KEYS, "pothole": _PULSE_KEYS, "lateral": _LATERAL_KEYS,
-               "road": _ROAD_KEYS}[kind]
+               "braking": _BRAKING_KEYS, "road": _ROAD_KEYS}[kind]
     unknown = sorted(set(table) - set(allowed))
     if unknown:
         raise CaseError(f"{where}: unknown key(s) {', '.join(unknown)} for input {kind!r} "
                         f"(allowed: {', '.join(allowed)})")
     options = {k: v for k, v in table.items() if k not in ("input", "speed", "speeds")}
-    if kind == "lateral":
+    if kind in ("lateral", "braking"):
         try:
-            return [lateral_case(**options)]
+            return [(lateral_case if kind == "lateral" else braking_case)(**options)]
         except TypeError as exc:
             raise CaseError(f"{where}: {exc}") from None
     if ("speed" in table) == ("speeds" in table):

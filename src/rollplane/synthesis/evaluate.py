@@ -11,6 +11,11 @@ Dask provides the parallelism with one single-threaded worker process per core; 
 one worker whose kernel uses every core, is selected with ``n_workers=1, numba_threads=2``.
 ``benchmarks/bench_synthesis.py`` measures both (docs/synthesis.md has the numbers).
 
+A full vehicle (FULLCAR.md) is evaluated the same way; its design's dampers are per axle
+(:meth:`DesignSpace.axle_dampers`), so each design is its own vehicle (one
+:func:`~rollplane.simulate_many` call per design and kind of run). Its store keys hash the model
+too, so a full-vehicle design never shares a key with a half-car one.
+
 Every result goes to the :class:`~rollplane.synthesis.store.ResultStore` as soon as its chunk
 completes; designs already stored are never sent again. Results do not depend on how designs are
 chunked, on which worker ran them or on a lost worker's tasks being run again: each run is
@@ -28,11 +33,17 @@ from functools import cached_property
 
 from .. import _jit
 from .. import solve
-from ..model import static_equilibrium
-from ..vehicle import VehicleError, vehicle_from_dict
+from ..models import model_of
+from ..vehicle import VehicleError
+from ..vehicle import any_vehicle_from_dict as vehicle_from_dict
 from .cases import CaseSet, road_spec_kwargs
 from .objectives import MEASURES_VERSION, case_measures
-from .space import DesignSpace, apply_vehicle_values
+from .space import DesignSpace, apply_vehicle_values, resolved_data
+
+
+def static_equilibrium(vehicle):
+    """The static equilibrium of either model (a full vehicle's: the axles' pair)."""
+    return model_of(vehicle).static_equilibrium(vehicle)
 
 # the three dampers compared throughout the paper (STUDIES.md): label -> (kind, zeta_c, rho);
 # the vehicle file's damper of the same name is used when it has one
@@ -92,8 +103,11 @@ class Problem:
             data = self.space.assignment(design)
         else:
             data = {"damper": damper_label}
-        design_hash = _sha(json.dumps({"vehicle": self.vehicle_hash, "design": data,
-                                       "family": self.space.damper_family}, sort_keys=True))
+        identity = {"vehicle": self.vehicle_hash, "design": data,
+                    "family": self.space.damper_family}
+        if self.space.model != "half":   # (half-car keys as before: their stores stay valid)
+            identity["model"] = self.space.model
+        design_hash = _sha(json.dumps(identity, sort_keys=True))
         return f"{design_hash}:{self.cases_hash}", design_hash, data
 
 
@@ -122,9 +136,10 @@ class _Context:
         return self.vehicles[key]
 
     def road(self, case, vehicle):
+        from ..ride import track_width
         from ..roads import RoadSpec, generate_road
 
-        track = 2.0 * vehicle.half_track
+        track = track_width(vehicle)
         key = (case.name, track)
         if key not in self.roads:
             spec = RoadSpec(**road_spec_kwargs(case.road, track))
@@ -141,11 +156,44 @@ def _context(problem):
 
 
 def paper_damper(vehicle, label):
-    """One of the three dampers of STUDIES.md on ``vehicle`` (its own of that name if any)."""
+    """One of the three dampers of STUDIES.md on ``vehicle`` (its own of that name if any); on a
+    full vehicle ``{"front": Damper, "rear": Damper}``, each axle's own or built on its
+    critical damping."""
+    if vehicle.model == "full":
+        return {axle.name: _paper_axle_damper(axle, label) for axle in vehicle.axles}
     if label in vehicle.dampers:
         return vehicle.dampers[label]
     kind, zeta_c, rho = PAPER_DAMPERS[label]
     return solve.resolve_damper(vehicle, kind, zeta_c, rho).corner_damper("right")
+
+
+def _paper_axle_damper(axle, label):
+    from .. import damper as damper_mod
+
+    if label in axle.dampers:
+        return axle.dampers[label]
+    kind, zeta_c, rho = PAPER_DAMPERS[label]
+    if kind == "bilinear":
+        return damper_mod.bilinear(zeta_c, rho, axle.critical_damping)
+    return damper_mod.linear(damper_mod.equivalent_linear_coefficient(zeta_c, rho,
+                                                                      axle.critical_damping),
+                             label=label)
+
+
+def _design_damper(space, vehicle, design, label):
+    """The design's damper (half-car), or the per-axle dict (full vehicle), or None."""
+    if label is not None:
+        return paper_damper(vehicle, label)
+    if vehicle.model == "full":
+        return space.axle_dampers(design, vehicle)
+    return space.damper(design, vehicle.critical_damping)
+
+
+def with_axle_dampers(vehicle, dampers):
+    """A full vehicle with ``{"front": Damper, "rear": Damper}`` on its axles."""
+    for name, damper in dampers.items():
+        vehicle = vehicle.with_damper(damper, axle=name)
+    return vehicle
 
 
 def _peaks_of_row(row):
@@ -197,16 +245,16 @@ def _evaluate_chunk(problem, items):
             record.update(status="failed", message=f"vehicle: {error}")
             continue
         try:
-            damper = (paper_damper(vehicle, label) if label is not None
-                      else space.damper(design, vehicle.critical_damping))
+            damper = _design_damper(space, vehicle, design, label)
+            group = json.dumps(values, sort_keys=True)
+            if isinstance(damper, dict):   # full vehicle: per-axle dampers, a vehicle each
+                vehicle, damper, group = with_axle_dampers(vehicle, damper), None, key
         except ValueError as exc:
             record.update(status="failed", message=f"damper: {exc}")
             continue
-        groups.setdefault(json.dumps(values, sort_keys=True), []).append(
-            (len(records) - 1, damper))
+        groups.setdefault(group, (vehicle, statics, []))[2].append((len(records) - 1, damper))
         record["measures"] = {}
-    for vehicle_key, members in groups.items():
-        vehicle, statics, _ = ctx.vehicles[vehicle_key]
+    for vehicle, statics, members in groups.values():
         _run_group(problem, ctx, vehicle, statics, members, records)
     seconds = (time.perf_counter() - start) / max(1, len(records))
     for record in records:
@@ -228,13 +276,16 @@ def _run_group(problem, ctx, vehicle, statics, members, records):
     lateral = case_set.by_input("lateral")
     if lateral:
         batches.append((lateral, True, SERIES_CHUNK, None))
+    braking = case_set.by_input("braking")
+    if braking:
+        batches.append((braking, problem.keep_pulse_samples, SERIES_CHUNK, None))
     for case in case_set.by_input("road"):
         batches.append(((case,), True, ROAD_CHUNK, ctx.road(case, vehicle)))
     for cases, series, chunk, road in batches:
         runs = []
         for index, damper in members:
             for case in cases:
-                kwargs = dict(case.simulate_kwargs(), preset=preset, damper=damper)
+                kwargs = dict(case.simulate_kwargs(vehicle.model), preset=preset, damper=damper)
                 if road is not None:
                     kwargs["road"] = road
                 runs.append((index, case, kwargs))
@@ -446,14 +497,16 @@ def evaluate(problem, items, store, executor, *, chunk_size=None, progress=True,
 def design_setup(problem, design, label=None):
     """``(vehicle, damper)`` of a design, or of a paper damper (``label``) on the base vehicle.
 
-    ``damper`` is None when the design keeps the vehicle's own damper.
+    ``damper`` is None when the design keeps the vehicle's own damper, and for a full vehicle,
+    whose returned vehicle carries the design's per-axle dampers.
     """
     values = {} if label is not None else problem.space.vehicle_values(design)
     vehicle = vehicle_from_dict(apply_vehicle_values(problem.vehicle_data, values),
                                 problem.vehicle_source)
-    if label is not None:
-        return vehicle, paper_damper(vehicle, label)
-    return vehicle, problem.space.damper(design, vehicle.critical_damping)
+    damper = _design_damper(problem.space, vehicle, design, label)
+    if isinstance(damper, dict):
+        return with_axle_dampers(vehicle, damper), None
+    return vehicle, damper
 
 
 def paper_coordinates(problem):
@@ -462,28 +515,36 @@ def paper_coordinates(problem):
     Bilinear space: ``zeta_c = C_c / C_crit`` and ``rho = C_r / C_c`` of the damper's low-speed
     slopes (the equivalent linear damper is ``rho = 1``); multi-stage space: its low-speed
     slopes; vehicle variables: the vehicle file's value when it is a plain number. Variables
-    without a meaningful value are left out.
+    without a meaningful value are left out. On a full vehicle an axle's variable is read from
+    that axle's damper and ``C_crit`` (a variable for both axles: from the front).
     """
     from .space import _lookup
 
+    from .space import _split_axle
+
     vehicle = vehicle_from_dict(problem.vehicle_data, problem.vehicle_source)
+    data = resolved_data(problem.vehicle_data)
     out = {}
     for label in PAPER_DAMPERS:
-        c_comp, c_reb = paper_damper(vehicle, label).origin_slopes()
+        dampers = paper_damper(vehicle, label)
         coords = {}
         for variable in problem.space.variables:
-            name = variable.name
-            if name == "zeta_c":
-                coords[name] = c_comp / vehicle.critical_damping
-            elif name == "rho":
-                coords[name] = c_reb / c_comp
-            elif name == "compression_low":
-                coords[name] = c_comp
-            elif name == "rebound_low":
-                coords[name] = c_reb
-            elif variable.family == "vehicle":
-                value = _lookup(problem.vehicle_data, name)
+            axle, name = _split_axle(variable.name)
+            if variable.family == "vehicle":
+                value = _lookup(data, variable.name)
                 if isinstance(value, (int, float)):
-                    coords[name] = float(value)
+                    coords[variable.name] = float(value)
+                continue
+            gear = vehicle.axle(axle or "front") if vehicle.model == "full" else vehicle
+            damper = dampers[gear.name] if isinstance(dampers, dict) else dampers
+            c_comp, c_reb = damper.origin_slopes()
+            if name == "zeta_c":
+                coords[variable.name] = c_comp / gear.critical_damping
+            elif name == "rho":
+                coords[variable.name] = c_reb / c_comp
+            elif name == "compression_low":
+                coords[variable.name] = c_comp
+            elif name == "rebound_low":
+                coords[variable.name] = c_reb
         out[label] = coords
     return out

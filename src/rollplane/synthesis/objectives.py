@@ -30,10 +30,22 @@ objective               unit     how it is computed
                                  over the road cases
 ``travel``              -        largest strut travel from the static position (|dl - dl_static|,
                                  either strut) over all cases, divided by the travel limit
+``pitch_peak``          deg      full vehicle: largest |peak pitch angle| over the braking
+                                 cases (brake dive, FULLCAR.md 5)
+``ride_rms_wk_front``   m/s^2    full vehicle: as ``ride_rms_wk`` at the front seat
+                                 (:data:`FRONT_SEAT`: the driver, 0.3 m behind the front axle)
+``ride_rms_wk_rear``    m/s^2    full vehicle: as ``ride_rms_wk`` at the rear seat
+                                 (:data:`REAR_SEAT`: 0.3 m ahead of the rear axle)
 ======================  =======  ==========================================================
 
+On the full vehicle every per-wheel measure runs over its four wheels (FL, FR, RL, RR) and the NLT
+over both axles (``nlt_front``, ``nlt_rear``); ``ride_rms_wk`` is taken at the default seat (the
+centreline at G's height at the CG station), the seats of ``ride_rms_wk_front``/``_rear`` are
+where the front and rear passengers sit (:data:`FRONT_SEAT`, :data:`REAR_SEAT`).
+
 ``ride_peak``, ``camber_peak`` and ``liftoff`` need bump/pothole cases; ``roll_peak`` and
-``roll_overshoot`` a lateral case; ``ride_rms_wk``, ``tire_load`` and ``jacking`` a road case.
+``roll_overshoot`` a lateral case; ``ride_rms_wk``, ``tire_load`` and ``jacking`` a road case;
+``pitch_peak`` a braking case.
 Only the cases some objective or constraint needs are run (the ``road`` cases are the slow ones);
 ``travel`` and the ``max_travel`` and ``max_damper_force`` constraints are taken over all cases
 of the set, so they run every case. ``travel`` needs the case set's travel limit.
@@ -52,10 +64,19 @@ import numpy as np
 
 from .cases import PULSE_INPUTS
 
+#: The full vehicle's seats of ``ride_rms_wk_front`` and ``ride_rms_wk_rear``: a seat is
+#: ``(axle, distance from that axle toward the CG [m], y [m], height above G's [m])``. The front
+#: seat is the driver's (a left-hand-drive car: y = -0.35 m, left of the centreline; hip point
+#: 0.3 m behind the front axle line), the rear one the passenger behind the driver, 0.3 m ahead
+#: of the rear axle; both at G's height (a saloon's hip points sit about 0.5 m above the road).
+FRONT_SEAT = ("front", 0.3, -0.35, 0.0)
+REAR_SEAT = ("rear", 0.3, -0.35, 0.0)
+
 NLT_LIFTOFF = 1.0 - 1e-9      # NLT at or above this: a wheel has lifted off (F_t = 0 gives 1)
 STEADY_WINDOW = 0.5           # [s], the "last 0.5 s" of STUDIES.md
 DEFAULT_OBJECTIVES = ("ride_peak", "roll_peak", "camber_peak", "tire_load")
 MEASURES_VERSION = 1          # bump when the per-case measures change (part of the store key)
+FULL_WHEELS = ("FL", "FR", "RL", "RR")
 
 
 class ObjectiveError(ValueError):
@@ -63,6 +84,14 @@ class ObjectiveError(ValueError):
 
 
 # --- per-case measures ---------------------------------------------------------------------
+
+def seat_offset(vehicle, seat):
+    """The :func:`rollplane.measures.default_seat_point` offset ``(dx, dy, dz)`` [m] of a full
+    vehicle's seat (:data:`FRONT_SEAT`, :data:`REAR_SEAT`)."""
+    axle, inboard, y, dz = seat
+    station = vehicle.sprung.a - inboard if axle == "front" else -vehicle.sprung.b + inboard
+    return (station, y, dz)
+
 
 def case_measures(case, peaks, result=None, vehicle=None, statics=None):
     """The measures of one run of one design (stored; the objectives are built from them).
@@ -75,9 +104,9 @@ def case_measures(case, peaks, result=None, vehicle=None, statics=None):
         kernel or :meth:`SimulationResult.peaks`.
     result : SimulationResult, optional
         The run's samples (needed for travel, the lateral steady roll and the road measures).
-    vehicle : Vehicle, optional
+    vehicle : Vehicle or FullVehicle, optional
         The run's vehicle (road measures).
-    statics : StaticEquilibrium, optional
+    statics : StaticEquilibrium (or a full vehicle's pair), optional
         Its static equilibrium (travel, DLC).
 
     Returns
@@ -85,33 +114,47 @@ def case_measures(case, peaks, result=None, vehicle=None, statics=None):
     dict
         ``ride`` [m/s^2], ``roll`` [deg], ``camber`` [deg], ``nlt`` [-], ``damper_force`` [N];
         with samples also ``travel`` [m]; lateral: ``roll_steady`` [deg]; road:
-        ``ride_rms_wk`` [m/s^2], ``dlc_L``, ``dlc_R`` [-], ``jacking_mm`` [mm].
+        ``ride_rms_wk`` [m/s^2], ``dlc_L``, ``dlc_R`` [-], ``jacking_mm`` [mm]. A full vehicle's
+        (peaks with ``pitch_deg``) adds ``pitch`` [deg], takes ``camber``, ``damper_force``
+        over its four wheels and ``nlt`` over both axles, and has ``dlc_FL`` ... ``dlc_RR`` and
+        ``ride_rms_wk_front``, ``ride_rms_wk_rear`` [m/s^2] on a road.
     """
+    full = "pitch_deg" in peaks
+    wheels = FULL_WHEELS if full else ("L", "R")
     out = {
         "ride": abs(peaks["z_s_ddot"]),
         "roll": abs(peaks["roll_deg"]),
-        "camber": max(abs(peaks["camber_L_deg"]), abs(peaks["camber_R_deg"])),
-        "nlt": float(peaks["nlt"]),
-        "damper_force": max(abs(peaks["f_damper_L"]), abs(peaks["f_damper_R"])),
+        "camber": max(abs(peaks[f"camber_{c}_deg"]) for c in wheels),
+        "nlt": (max(peaks["nlt_front"], peaks["nlt_rear"]) if full else float(peaks["nlt"])),
+        "damper_force": max(abs(peaks[f"f_damper_{c}"]) for c in wheels),
     }
+    if full:
+        out["pitch"] = abs(peaks["pitch_deg"])
     if result is None:
-        return out
+        return {k: float(v) for k, v in out.items()} if full else out
     from .. import measures   # imports SciPy's signal module: only where samples are measured
 
-    static = measures.static_strut_deflection(statics)
-    out["travel"] = max(measures.travel_statistics(result[f"dl_{side}"] - static[k])["max_m"]
-                        for k, side in enumerate("LR"))
+    out["travel"] = max(measures.travel_statistics(result[f"dl_{c}"] - static)["max_m"]
+                        for c, _, static, _ in measures.wheel_statics(vehicle, statics))
     if case.input == "lateral":
         out["roll_steady"] = abs(result.tail_mean("roll_deg", STEADY_WINDOW))
     elif case.input == "road":
         from .. import comfort
 
         lead_in = case.lead_in_s
-        vertical = measures.seat_accelerations(result, vehicle)["vertical"]
         fs = measures.sample_rate(result)
-        out["ride_rms_wk"] = comfort.comfort_measures("Wk", vertical, fs, lead_in)["rms"]
+
+        def wk(offset=None):
+            vertical = measures.seat_accelerations(result, vehicle, offset)["vertical"]
+            return comfort.comfort_measures("Wk", vertical, fs, lead_in)["rms"]
+
+        out["ride_rms_wk"] = wk()
+        if full:
+            out["ride_rms_wk_front"] = wk(seat_offset(vehicle, FRONT_SEAT))
+            out["ride_rms_wk_rear"] = wk(seat_offset(vehicle, REAR_SEAT))
         tires = measures.tire_measures(result, vehicle, lead_in, statics)
-        out["dlc_L"], out["dlc_R"] = tires["dlc_L"], tires["dlc_R"]
+        for c in wheels:
+            out[f"dlc_{c}"] = tires[f"dlc_{c}"]
         mask = measures.lead_in_mask(result, lead_in)
         out["jacking_mm"] = abs(float(np.mean(result["z_s"][mask]))) * 1e3
     return {k: float(v) for k, v in out.items()}
@@ -160,7 +203,8 @@ def _camber_peak(cs, m):
 
 
 def _tire_load(cs, m):
-    return max(max(m[c.name]["dlc_L"], m[c.name]["dlc_R"]) for c in cs.by_input("road"))
+    return max(max(v for k, v in m[c.name].items() if k.startswith("dlc_"))
+               for c in cs.by_input("road"))
 
 
 def _liftoff(cs, m):
@@ -169,6 +213,18 @@ def _liftoff(cs, m):
 
 def _jacking(cs, m):
     return _largest(cs, m, ("road",), "jacking_mm")
+
+
+def _pitch_peak(cs, m):
+    return _largest(cs, m, ("braking",), "pitch")
+
+
+def _ride_rms_wk_front(cs, m):
+    return _largest(cs, m, ("road",), "ride_rms_wk_front")
+
+
+def _ride_rms_wk_rear(cs, m):
+    return _largest(cs, m, ("road",), "ride_rms_wk_rear")
 
 
 def _travel(cs, m):
@@ -194,6 +250,8 @@ class Objective:
         ``function(case_set, {case name: measures})`` -> value in :attr:`unit`.
     needs_samples : bool
         Needs the samples of the bump/pothole runs, not only their peaks.
+    full_only : bool
+        Defined for the full vehicle only.
     """
 
     name: str
@@ -203,6 +261,7 @@ class Objective:
     inputs: tuple | None
     function: object
     needs_samples: bool = False
+    full_only: bool = False
 
     def value(self, case_set, case_measures_by_name):
         """The objective of one design from its per-case measures."""
@@ -239,6 +298,17 @@ OBJECTIVES = {o.name: o for o in (
     Objective("travel", "-", "travel / limit",
               "largest strut travel from the static position over all cases / travel limit",
               None, _travel, needs_samples=True),
+    Objective("pitch_peak", "deg", "peak pitch (brake dive)",
+              "largest |peak pitch| over the braking cases (full vehicle)", ("braking",),
+              _pitch_peak, full_only=True),
+    Objective("ride_rms_wk_front", "m/s^2", "Wk-weighted RMS, front seat",
+              "ISO 2631-1 Wk-weighted RMS vertical acceleration at the driver's seat (0.3 m "
+              "behind the front axle, 0.35 m left) after the lead-in, largest over the road "
+              "cases (full vehicle)", ("road",), _ride_rms_wk_front, full_only=True),
+    Objective("ride_rms_wk_rear", "m/s^2", "Wk-weighted RMS, rear seat",
+              "ISO 2631-1 Wk-weighted RMS vertical acceleration at the rear seat (0.3 m ahead "
+              "of the rear axle, 0.35 m left) after the lead-in, largest over the road cases "
+              "(full vehicle)", ("road",), _ride_rms_wk_rear, full_only=True),
 )}
 
 
@@ -275,8 +345,10 @@ def constraint_values(constraints, case_set, case_measures_by_name):
     return out
 
 
-def required_inputs(objective_names, constraints, case_set):
+def required_inputs(objective_names, constraints, case_set, model="half"):
     """The case inputs that must be run for these objectives and constraints.
+
+    ``model``: the vehicle's (``half`` or ``full``); full-vehicle objectives need ``full``.
 
     Raises
     ------
@@ -289,6 +361,9 @@ def required_inputs(objective_names, constraints, case_set):
     everything = False     # a measure over all cases (travel, damper force) runs every case
     for name in objective_names:
         objective = OBJECTIVES[name]
+        if objective.full_only and model != "full":
+            raise ObjectiveError(f"objective {name} needs a full vehicle (a vehicle file with "
+                                 "model = \"full\", or --model full)")
         if objective.inputs is None:
             everything = True
             continue

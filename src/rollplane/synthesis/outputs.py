@@ -30,7 +30,8 @@ def _write_csv(path, frame):
 
 
 def response_cases(case_set):
-    """The runs shown beside the knee: the slowest bump and pothole, and the lateral step.
+    """The runs shown beside the knee: the slowest bump and pothole, the lateral step (and a
+    full vehicle's braking step, when the case set has one).
 
     Taken from the case set when it has them, otherwise the defaults of SYNTHESIS.md 2 at 3 m/s.
     """
@@ -40,6 +41,7 @@ def response_cases(case_set):
         cases.append(min(of_kind, key=lambda c: c.speed) if of_kind else pulse_case(kind, 3.0))
     lateral = case_set.by_input("lateral")
     cases.append(lateral[0] if lateral else lateral_case())
+    cases.extend(case_set.by_input("braking")[:1])   # full vehicle: the brake dive
     return cases
 
 
@@ -60,7 +62,7 @@ def knee_responses(problem, knee_design):
         out[label] = {}
         for case in cases:
             result = solve.simulate(vehicle, preset=problem.case_set.preset, damper=damper,
-                                    **case.simulate_kwargs(), **problem.solver)
+                                    **case.simulate_kwargs(vehicle.model), **problem.solver)
             result.raise_for_status()
             speed = f" {case.speed:g} m/s" if case.speed is not None else ""
             out[label][f"{case.input}{speed}"] = result
@@ -71,8 +73,11 @@ def _responses_table(responses):
     frames = []
     for label, runs in responses.items():
         for case_label, result in runs.items():
-            frame = result.to_pandas()[["t", "z_s_ddot", "roll_deg", "camber_L_deg",
-                                        "camber_R_deg", "nlt"]]
+            full = "pitch_deg" in result.columns
+            frame = result.to_pandas()[
+                ["t", "z_s_ddot", "roll_deg", "pitch_deg", "camber_FL_deg", "camber_FR_deg",
+                 "camber_RL_deg", "camber_RR_deg", "nlt_front", "nlt_rear"] if full else
+                ["t", "z_s_ddot", "roll_deg", "camber_L_deg", "camber_R_deg", "nlt"]]
             frame.insert(0, "case", case_label)
             frame.insert(0, "design", label)
             frames.append(frame)

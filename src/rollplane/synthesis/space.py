@@ -19,6 +19,20 @@ A variable is given as ``name=lower:upper`` (searched), ``name=lower:upper:level
 ``levels`` grid points, grid method only) or ``name=value`` (held fixed). A damper family's
 variables must all be present (free or fixed): a synthesis never falls back on a hidden value.
 Without damper variables the vehicle's own damper is used.
+
+Full vehicle (FULLCAR.md, a vehicle file with ``model = "full"``)
+-----------------------------------------------------------------
+* damper variables per axle: ``front.zeta_c``, ``front.rho``, ``rear.zeta_c``, ``rear.rho`` (and
+  ``front.compression_low`` ... for the multi-stage family); the damper of an axle is built on
+  that axle's critical damping ``C_crit``. A name without an axle (``zeta_c``, ``rho``) means
+  both axles; an axle's own variable wins over it. Every axle needs every parameter of the
+  family, from one or the other.
+* vehicle paths of the full file, e.g. ``axles.rear.corners.right.spring_rate``,
+  ``axles.front.anti_roll_bar.stiffness``, ``sprung.pitch_inertia``. A corner path sets both
+  corners of that axle (as on the half-car). The axles' ``same_as`` is resolved first (each axle
+  gets its own complete table), so a front path changes the front axle only, even where the
+  rear says ``same_as = "front"``; a rear path exists even where the rear inherits the value.
+* per-axle damper variables on a half-car are refused (the message names the variable).
 """
 from __future__ import annotations
 
@@ -40,6 +54,7 @@ MULTISTAGE = {
     "rebound_high_ratio": ("-", "high-speed / low-speed rebound slope"),
 }
 DEFAULT_VARIABLES = "zeta_c=0.05:0.6,rho=1:8"   # SYNTHESIS.md 1
+AXLES = ("front", "rear")
 
 
 class DesignSpaceError(ValueError):
@@ -73,7 +88,16 @@ class Variable:
     family: str
 
 
+def _split_axle(name):
+    """``("front", "zeta_c")`` for ``front.zeta_c``; ``(None, name)`` for anything else."""
+    axle, sep, rest = name.partition(".")
+    if sep and axle in AXLES and (rest in BILINEAR or rest in MULTISTAGE):
+        return axle, rest
+    return None, name
+
+
 def _family(name):
+    name = _split_axle(name)[1]
     if name in BILINEAR:
         return "bilinear"
     if name in MULTISTAGE:
@@ -104,12 +128,36 @@ def _lookup(data, path):
 
 
 def _paths_to_set(data, path):
-    """The paths a TOML-path variable writes: both corners for a corner field."""
+    """The paths a TOML-path variable writes: both corners (of its axle) for a corner field."""
     parts = path.split(".")
     if len(parts) > 2 and parts[0] == "corners" and parts[1] in ("left", "right"):
         sides = [s for s in ("right", "left") if s in data.get("corners", {})]
         return [".".join(["corners", side] + parts[2:]) for side in sides]
+    if (len(parts) > 4 and parts[0] == "axles" and parts[1] in AXLES and parts[2] == "corners"
+            and parts[3] in ("left", "right")):
+        corners = data.get("axles", {}).get(parts[1], {}).get("corners", {})
+        sides = [s for s in ("right", "left") if s in corners]
+        return [".".join(parts[:3] + [side] + parts[4:]) for side in sides]
     return [path]
+
+
+def resolved_data(data):
+    """The vehicle file data with a full vehicle's ``same_as`` resolved (each axle's own complete
+    table); a half-car's data unchanged. Both describe the same vehicle."""
+    from ..vehicle import VehicleError, file_model
+    from ..vehicle.fullcar import _axle_tables
+
+    if file_model(data) != "full" or not isinstance(data.get("axles"), dict):
+        return data
+    out = copy.deepcopy(data)
+    try:
+        # one copy per axle: a same_as table shares sub-tables with its base (deepcopy of the
+        # pair would keep that sharing, and a front value would reach the rear)
+        out["axles"] = {name: copy.deepcopy(table)
+                        for name, table in _axle_tables(data["axles"]).items()}
+    except VehicleError:
+        return data    # invalid axles: the vehicle's own validation reports it
+    return out
 
 
 def apply_vehicle_values(data, values):
@@ -122,7 +170,7 @@ def apply_vehicle_values(data, values):
     values : dict
         ``{toml_path: value}``.
     """
-    out = copy.deepcopy(data)
+    out = copy.deepcopy(resolved_data(data) if values else data)
     for path, value in values.items():
         for target in _paths_to_set(out, path):
             parts = target.split(".")
@@ -220,11 +268,14 @@ class DesignSpace:
         Variables held at a value.
     damper_family : str or None
         ``bilinear``, ``multistage`` or None (the vehicle's own damper).
+    model : str
+        The vehicle's model, ``half`` or ``full`` (per-axle damper variables: full only).
     """
 
     variables: tuple
     fixed: tuple
     damper_family: str | None
+    model: str = "half"
 
     @classmethod
     def from_spec(cls, spec, vehicle_data):
@@ -236,7 +287,17 @@ class DesignSpace:
         vehicle_data : dict
             The parsed vehicle file (to check the TOML paths).
         """
+        from ..vehicle import file_model
+
         parsed = parse_variables(spec)
+        model = file_model(vehicle_data)
+        if model != "full":
+            per_axle = [name for name in parsed if _split_axle(name)[0] is not None]
+            if per_axle:
+                raise DesignSpaceError(
+                    f"--vars: variable {per_axle[0]!r}: per-axle damper variables need a full "
+                    "vehicle (a vehicle file with model = \"full\", or --model full)")
+        vehicle_data = resolved_data(vehicle_data)
         families = {_family(name) for name in parsed}
         if {"bilinear", "multistage"} <= families:
             raise DesignSpaceError("variables: bilinear (zeta_c, rho) and multi-stage damper "
@@ -244,7 +305,11 @@ class DesignSpace:
         damper_family = next((f for f in ("bilinear", "multistage") if f in families), None)
         if damper_family is not None:
             required = BILINEAR if damper_family == "bilinear" else MULTISTAGE
-            missing = [name for name in required if name not in parsed]
+            if model == "full":
+                missing = [f"{axle}.{name}" for axle in AXLES for name in required
+                           if name not in parsed and f"{axle}.{name}" not in parsed]
+            else:
+                missing = [name for name in required if name not in parsed]
             if missing:
                 raise DesignSpaceError(
                     f"variables: the {damper_family} damper needs {', '.join(missing)} too "
@@ -259,10 +324,15 @@ class DesignSpace:
                 if any(v < 0 for v in checks):
                     raise DesignSpaceError(f"variable {name!r}: vehicle fields are non-negative")
             else:
-                unit, description = (BILINEAR if family == "bilinear" else MULTISTAGE)[name]
+                axle, base = _split_axle(name)
+                unit, description = (BILINEAR if family == "bilinear" else MULTISTAGE)[base]
+                if axle is not None:
+                    description = f"{axle} axle: {description}"
+                elif model == "full":
+                    description = f"both axles: {description}"
                 checks = [value] if isinstance(value, float) else list(value[:2])
                 for v in checks:
-                    _check_damper_value(name, v)
+                    _check_damper_value(base, v)
             if isinstance(value, float):
                 fixed.append((name, value))
             else:
@@ -270,7 +340,7 @@ class DesignSpace:
                 variables.append(Variable(name, lower, upper, levels, unit, description, family))
         if not variables:
             raise DesignSpaceError("variables: at least one must be searched (name=lower:upper)")
-        return cls(tuple(variables), tuple(fixed), damper_family)
+        return cls(tuple(variables), tuple(fixed), damper_family, model)
 
     @property
     def names(self):
@@ -295,7 +365,7 @@ class DesignSpace:
         return out
 
     def vehicle_values(self, design):
-        """``{toml_path: value}`` of a design."""
+        """``{toml_path: value}`` of a design (vehicle-path variables only)."""
         return {k: v for k, v in self.assignment(design).items() if _family(k) == "vehicle"}
 
     def damper(self, design, critical_damping):
@@ -307,16 +377,41 @@ class DesignSpace:
         critical_damping : float
             ``C_crit`` of the vehicle [N s/m] (reference of ``zeta_c``).
         """
+        return self._make_damper(self.assignment(design), critical_damping)
+
+    def axle_values(self, design, axle):
+        """The damper parameters of one axle of a full vehicle: ``axle.name``, else ``name``."""
         values = self.assignment(design)
+        out = {}
+        for key, value in values.items():
+            owner, base = _split_axle(key)
+            if owner is None and _family(key) != "vehicle":
+                out.setdefault(base, value)
+        for key, value in values.items():
+            owner, base = _split_axle(key)
+            if owner == axle:
+                out[base] = value
+        return out
+
+    def axle_dampers(self, design, vehicle):
+        """The design's dampers of a full vehicle, ``{"front": Damper, "rear": Damper}``, each
+        built on its axle's critical damping; None for the vehicle's own dampers."""
+        if self.damper_family is None:
+            return None
+        return {axle.name: self._make_damper(self.axle_values(design, axle.name),
+                                             axle.critical_damping, f"design {axle.name}")
+                for axle in vehicle.axles}
+
+    def _make_damper(self, values, critical_damping, label="design"):
         if self.damper_family == "bilinear":
             return damper_mod.bilinear(values["zeta_c"], values["rho"], critical_damping,
-                                       label="design")
+                                       label=label)
         if self.damper_family == "multistage":
             return damper_mod.multistage(
                 values["compression_low"], values["compression_knee"],
                 values["compression_low"] * values["compression_high_ratio"],
                 values["rebound_low"], values["rebound_knee"],
-                values["rebound_low"] * values["rebound_high_ratio"], label="design")
+                values["rebound_low"] * values["rebound_high_ratio"], label=label)
         return None
 
     def to_dict(self):
@@ -324,7 +419,8 @@ class DesignSpace:
         return {"variables": [{"name": v.name, "lower": v.lower, "upper": v.upper,
                                "levels": v.levels, "unit": v.unit, "family": v.family,
                                "description": v.description} for v in self.variables],
-                "fixed": dict(self.fixed), "damper_family": self.damper_family}
+                "fixed": dict(self.fixed), "damper_family": self.damper_family,
+                **({"model": self.model} if self.model != "half" else {})}
 
     def design_json(self, design):
         """Canonical JSON of a design's full assignment (part of its store key)."""
