@@ -57,7 +57,8 @@ def test_seat_vertical_acceleration_matches_the_hand_formula(full, bump_run):
     result = bump_run["paper"]
     seat = measures.seat_accelerations(result, full, (x, y, dz))
     hand = _hand(result, x, y, h)
-    assert np.max(np.abs(result["theta_s_ddot"])) > 0.5 and np.max(np.abs(result["phi_s_ddot"])) > 0.5
+    assert np.max(np.abs(result["theta_s_ddot"])) > 0.5
+    assert np.max(np.abs(result["phi_s_ddot"])) > 0.5
     np.testing.assert_allclose(seat["vertical"], hand["vertical"], rtol=0, atol=1e-9)
     # exact preset: the hand formula holds to the small-angle error
     result = bump_run["exact"]
@@ -82,10 +83,10 @@ def test_default_seat_is_the_cg_columns_of_the_core(full, bump_run):
 def test_pitch_free_response_accelerations_are_the_derivatives_of_the_position(full):
     # released pitched (and a little rolled) from rest: differentiate the sampled seat position
     x0 = np.zeros(fullcar.N_STATE)
-    x0[1], x0[2] = 0.02, 0.005
+    x0[1], x0[2] = 0.04, 0.01
     result = rollplane.simulate(full, input="none", duration=1.0, initial_state=x0,
-                                output_rate=4000.0, rtol=1e-10, atol=1e-12)
-    assert np.max(np.abs(result["theta_s"])) == pytest.approx(0.02, rel=1e-6)
+                                output_rate=8000.0, rtol=1e-10, atol=1e-12)
+    assert np.max(np.abs(result["theta_s"])) == pytest.approx(0.04, rel=1e-6)
     motion = measures.chassis_point_motion(result, full, (-1.15, 0.4, 0.8))
     dt = result.time[1] - result.time[0]
     for axis in ("x", "y", "z"):
@@ -93,10 +94,12 @@ def test_pitch_free_response_accelerations_are_the_derivatives_of_the_position(f
         inner = slice(5, -5)
         scale = np.max(np.abs(motion[f"{axis}_ddot"]))
         assert scale > 0.01
-        assert np.max(np.abs(fd[inner] - motion[f"{axis}_ddot"][inner])) < 2e-3 * scale, axis
+        # finite differences: ~2e-5 of the scale; the convective terms (e.g. the heave's
+        # x sin(theta) theta_dot^2) are ~4e-4 of it, so a wrong one shows
+        assert np.max(np.abs(fd[inner] - motion[f"{axis}_ddot"][inner])) < 1.5e-4 * scale, axis
     # and the position itself: the roll axis at the station heaves by z_s - x sin(theta)
     ray, raz = fullcar.roll_axis_at(full, -1.15)
-    heave = result["z_s"] + 1.15 * np.sin(result["theta_s"])
+    heave = result["z_s"] + 1.15 * np.sin(result["theta_s"])   # z_s - x sin(theta), x = -1.15
     phi = result["phi_s"]
     z_hand = raz + heave - np.sin(phi) * (0.4 - ray) + np.cos(phi) * (0.8 - raz)
     np.testing.assert_allclose(motion["z"], z_hand, rtol=0, atol=1e-12)
