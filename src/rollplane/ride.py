@@ -17,6 +17,12 @@ The road enters the model as a table in *distance* (:class:`rollplane.inputs.Roa
 sampled every ``dx`` with the analytic slopes): the same table serves every speed, so a sweep over
 speed and damper is one batch per road (:func:`ride_map`).
 
+The full vehicle (FULLCAR.md 5-6) runs in the time domain: its front wheels on the road's two
+tracks, the rear wheels on the same tracks ``L / V`` later; the seat is a body point at any
+station, and the measures gain the longitudinal and pitch axes and run over four wheels
+(:mod:`rollplane.measures`). Its frequency domain needs the full vehicle's linear model, which is
+not available yet: ``method`` other than ``"time"`` is refused.
+
 Conventions are those of :mod:`rollplane.roads` (one-sided PSD ``G_d(n)`` in spatial frequency
 ``n`` [cycles/m]; temporal one-sided PSD ``S(f) = G_d(f/V)/V`` [m^2/Hz]) and of MODEL.md (SI, y
 right, z up, roll right side down, strut deflection positive in compression).
@@ -452,7 +458,7 @@ def simulate_ride(vehicle, road, speed, *, damper=None, zeta_c=None, rho=None, p
 
     Parameters
     ----------
-    vehicle : Vehicle or None
+    vehicle : Vehicle or FullVehicle or None
         The vehicle (default: the built-in one).
     road : RoadInput, RoadSpec, RandomRoad, DataFrame or path
         The road (see :func:`as_road_input`).
@@ -488,7 +494,7 @@ def time_domain_measures(result, vehicle, road, speed, *, seat_offset=None,
     ----------
     result : SimulationResult
         A completed run over ``road`` at ``speed``.
-    vehicle : Vehicle
+    vehicle : Vehicle or FullVehicle
         Its vehicle.
     road : RoadInput
         Its road (the lead-in length).
@@ -525,7 +531,7 @@ def weighted_spectra(result, vehicle, lead_in_s, seat_offset=None):
     ----------
     result : SimulationResult
         A completed run.
-    vehicle : Vehicle
+    vehicle : Vehicle or FullVehicle
         Its vehicle.
     lead_in_s : float
         Time discarded at the start [s].
@@ -928,8 +934,10 @@ def ride_analysis(vehicle=None, *, road, speed, damper=None, zeta_c=None, rho=No
 
     Parameters
     ----------
-    vehicle : Vehicle, optional
-        Default: the built-in vehicle.
+    vehicle : Vehicle or FullVehicle, optional
+        Default: the built-in vehicle. A full vehicle (FULLCAR.md 5-6): time domain only, the
+        rear wheels on the front tracks ``L / V`` later, the measures with the full vehicle's
+        names (:mod:`rollplane.measures`).
     road : RoadInput, RoadSpec, RandomRoad, DataFrame or path
         A random road (both methods) or a measured profile (time domain only).
     speed : float
@@ -1042,7 +1050,7 @@ def ride_map(vehicle=None, *, speeds, classes, dampers=STUDY_DAMPERS, method="ti
 
     Parameters
     ----------
-    vehicle : Vehicle, optional
+    vehicle : Vehicle or FullVehicle, optional
         Default: the built-in vehicle.
     speeds : sequence of float
         Forward speeds [m/s], > 0.

@@ -24,7 +24,9 @@ def add_parser(subparsers):
                     "frequency-domain model (ROADS.md 6). One run writes DIR/ride.json, "
                     "DIR/timeseries.csv, DIR/ride_spectra.png and DIR/ride_timeseries.png; with "
                     "--speeds/--classes a map over speed and class for the three dampers of "
-                    "STUDIES.md writes DIR/ride_map.csv and DIR/ride_map_<measure>.png.")
+                    "STUDIES.md writes DIR/ride_map.csv and DIR/ride_map_<measure>.png. A full "
+                    "vehicle (--model full or a model = \"full\" file; time domain only) adds "
+                    "the longitudinal and pitch axes and measures each corner.")
     add_vehicle_option(parser)
     add_damper_options(parser)
     add_preset_option(parser)
