@@ -488,10 +488,7 @@ def roll_axis(vehicle):
     """The roll axis at the CG station at design, ``(y, z)`` [m]: the line through the two axles'
     roll centres, ``(b Rc_f0 + a Rc_r0) / L`` (FULLCAR.md 2; its ``y`` is zero for symmetric
     axles, as FULLCAR.md writes it)."""
-    a, b = vehicle.sprung.a, vehicle.sprung.b
-    front, rear = vehicle.front.roll_centre, vehicle.rear.roll_centre
-    wheelbase = a + b
-    return ((b * front[0] + a * rear[0]) / wheelbase, (b * front[1] + a * rear[1]) / wheelbase)
+    return roll_axis_at(vehicle, 0.0)
 
 
 def axle_loads(vehicle):
