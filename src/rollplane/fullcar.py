@@ -225,31 +225,21 @@ def _dynamics(t, x, p, road, accel, row):
             row[COL_NLT_FRONT + a] = abs(F_tR - F_tL) / total if total > 0.0 else 1.0
 
     # sprung mass: CG rotating about the roll axis at the CG station (FULLCAR.md 2)
-    m_s = p[P_M_S]
-    ray = p[P_RA0Y]
-    raz = p[P_RA0Z]
-    Gy, Gz, Gy_p, Gz_p = kin._chassis_point(p[P_G0Y], p[P_G0Z], ray, raz, z_s, phi_s, cos_phi_s,
-                                            sin_phi_s, exact)
-    c_tt += p[P_I_Y]
-    if exact:
-        c_zz += m_s
-        c_pz += m_s * Gz_p
-        c_pp += m_s * (Gy_p * Gy_p + Gz_p * Gz_p) + p[P_I_X]
-        w2 = phi_s_dot * phi_s_dot
-        accGy = -(Gy - ray) * w2
-        accGz = -(Gz - raz - z_s) * w2
-        h_z += m_s * accGz
-        h_p += m_s * (Gy_p * accGy + Gz_p * accGz)
-    else:
-        dz = p[P_G0Z] - raz
-        c_zz += m_s
-        c_pp += p[P_I_X] + m_s * dz * dz
     a_y = half.acceleration_at(t, p, P_AY, accel, 1)
     a_x = half.acceleration_at(t, p, P_AX, accel, 2)
-    f_z -= m_s * g
-    f_p += -m_s * g * Gz_p + m_s * a_y * Gy_p
+    (s_zz, s_pz, s_pp, Q_z, Q_p, hs_z, hs_p, Gy, Gz, Gy_p, Gz_p) = half.sprung_body(
+        p[P_M_S], p[P_I_X], p[P_G0Y], p[P_G0Z], p[P_RA0Y], p[P_RA0Z], z_s, phi_s, phi_s_dot, g,
+        a_y, exact, cos_phi_s, sin_phi_s)
+    c_zz += s_zz
+    c_pz += s_pz
+    c_pp += s_pp
+    c_tt += p[P_I_Y]
+    h_z += hs_z
+    h_p += hs_p
+    f_z += Q_z
+    f_p += Q_p
     # the inertial load -m_s a_x at G pitches the body about the ground (FULLCAR.md 5)
-    f_t -= m_s * a_x * Gz
+    f_t -= p[P_M_S] * a_x * Gz
 
     if fill and status == STATUS_OK:
         row[COL_T] = t

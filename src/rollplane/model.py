@@ -410,6 +410,49 @@ def equations_of_motion(t, x, p, road, lateral, mass, force, conv, row):
     return status
 
 
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def sprung_body(m_s, i_x, g0y, g0z, rcy, rcz, z_s, phi_s, phi_s_dot, g, a_y, exact, cos_phi_s,
+                sin_phi_s):
+    """The sprung mass's share of ``M``, ``Q`` and ``h`` in heave and roll about a roll centre
+    (MODEL.md 5, Eq. 1 / Eq. 3; the full vehicle's roll axis at the CG station, FULLCAR.md 2-3).
+
+    Parameters
+    ----------
+    m_s, i_x : float        sprung mass [kg], roll inertia about the CG [kg m^2]
+    g0y, g0z : float        CG at design [m]
+    rcy, rcz : float        the centre of roll at design [m]
+    z_s, phi_s : float      its heave [m] and the roll [rad]
+    phi_s_dot : float       roll rate [rad/s]
+    g, a_y : float          gravity and lateral acceleration [m/s^2] (the load ``m_s a_y`` at G)
+    exact : bool            exact kinematic energy and convective terms (else the paper preset)
+    cos_phi_s, sin_phi_s : float
+
+    Returns
+    -------
+    tuple
+        ``(M_zz, M_pz, M_pp, Q_z, Q_p, h_z, h_p, G_y, G_z, dG_y/dphi_s, dG_z/dphi_s)`` [SI].
+    """
+    Gy, Gz, Gy_p, Gz_p = kin._chassis_point(g0y, g0z, rcy, rcz, z_s, phi_s, cos_phi_s, sin_phi_s,
+                                            exact)
+    if exact:
+        m_pz = m_s * Gz_p
+        m_pp = m_s * (Gy_p * Gy_p + Gz_p * Gz_p) + i_x
+        w2 = phi_s_dot * phi_s_dot
+        accGy = -(Gy - rcy) * w2
+        accGz = -(Gz - rcz - z_s) * w2
+        h_z = m_s * accGz
+        h_p = m_s * (Gy_p * accGy + Gz_p * accGz)
+    else:
+        dz = g0z - rcz
+        m_pz = 0.0
+        m_pp = i_x + m_s * dz * dz
+        h_z = 0.0
+        h_p = 0.0
+    return (m_s, m_pz, m_pp, -m_s * g, -m_s * g * Gz_p + m_s * a_y * Gy_p, h_z, h_p, Gy, Gz, Gy_p,
+            Gz_p)
+
+
 # the half-car's columns of the per-wheel measures (left wheel; the right one follows)
 AXLE_COLUMNS = (COL_Z_UL, COL_Z_UL_DOT, COL_CAMBER_L_DEG, COL_Y_UL, COL_S_L, COL_DL_L,
                 COL_DL_DOT_L, COL_F_SPRING_L, COL_F_DAMPER_L, COL_F_TL, COL_CONTACT_L, COL_Z_0L,
@@ -444,27 +487,17 @@ def _dynamics(t, x, p, road, lateral, row):
                                         sin_phi_s)
 
     # sprung mass: CG position from Eq. 1 / Eq. 3
-    m_s = p[P_M_S]
-    rcy = p[P_RC0Y]
-    rcz = p[P_RC0Z]
-    Gy, Gz, Gy_p, Gz_p = kin._chassis_point(p[P_G0Y], p[P_G0Z], rcy, rcz, z_s, phi_s, cos_phi_s,
-                                            sin_phi_s, exact)
-    if exact:
-        m00 += m_s
-        m10 += m_s * Gz_p
-        m11 += m_s * (Gy_p * Gy_p + Gz_p * Gz_p) + p[P_I_X]
-        w2 = phi_s_dot * phi_s_dot
-        accGy = -(Gy - rcy) * w2
-        accGz = -(Gz - rcz - z_s) * w2
-        h0 += m_s * accGz
-        h1 += m_s * (Gy_p * accGy + Gz_p * accGz)
-    else:
-        dz = p[P_G0Z] - rcz
-        m00 += m_s
-        m11 += p[P_I_X] + m_s * dz * dz
     a_y = lateral_input(t, p, lateral)
-    f0 -= m_s * g
-    f1 += -m_s * g * Gz_p + m_s * a_y * Gy_p
+    (s_zz, s_pz, s_pp, Q_z, Q_p, h_z, h_p, Gy, Gz, Gy_p, Gz_p) = sprung_body(
+        p[P_M_S], p[P_I_X], p[P_G0Y], p[P_G0Z], p[P_RC0Y], p[P_RC0Z], z_s, phi_s, phi_s_dot, g,
+        a_y, exact, cos_phi_s, sin_phi_s)
+    m00 += s_zz
+    m10 += s_pz
+    m11 += s_pp
+    h0 += h_z
+    h1 += h_p
+    f0 += Q_z
+    f1 += Q_p
 
     if fill and status == STATUS_OK:
         row[COL_T] = t
