@@ -1,12 +1,14 @@
 """``rollplane modes`` (natural frequencies, damping ratios, mode shapes) and ``rollplane frf``
-(frequency responses from the road, Bode plots): thin layers over :mod:`rollplane.linear`."""
+(frequency responses from the road, Bode plots): thin layers over :mod:`rollplane.linear`, for the
+half-car and the full vehicle (``--model full`` or a full-vehicle ``--vehicle`` file)."""
 from __future__ import annotations
 
 import json
 import math
 from pathlib import Path
 
-from . import CommandError, add_damper_options, add_preset_option, add_vehicle_option
+from . import (CommandError, add_damper_options, add_preset_option, add_vehicle_option,
+               vehicle_from_args)
 
 
 def _add_linearization_options(parser):
@@ -16,6 +18,9 @@ def _add_linearization_options(parser):
     parser.add_argument("--a-y", type=float, default=0.0, metavar="A",
                         help="steady lateral acceleration of the operating point [m/s^2] "
                              "(default 0: static equilibrium)")
+    parser.add_argument("--a-x", type=float, default=0.0, metavar="A",
+                        help="steady longitudinal acceleration of the operating point [m/s^2] "
+                             "(full vehicle only; braking < 0; default 0)")
     parser.add_argument("--velocity-amplitude", type=float, default=None, metavar="V",
                         help="linearize the damper by its describing function at this strut "
                              "velocity amplitude [m/s] (default: energy-equivalent linear damper)")
@@ -29,24 +34,34 @@ def add_parser(subparsers):
         description="Linearize the model about its operating point (static equilibrium, or "
                     "steady cornering with --a-y) and print its modes: natural frequency, "
                     "damping ratio, damped frequency and mode shape. An asymmetric damper is "
-                    "replaced by its energy-equivalent linear damper (MODEL.md 3.3).")
+                    "replaced by its energy-equivalent linear damper (MODEL.md 3.3). A full "
+                    "vehicle has seven modes (heave, pitch, roll, four wheel hops) and the node "
+                    "of the bounce-pitch pair (x station where the body does not move "
+                    "vertically, forward from the CG; FULLCAR.md 7.5).")
     _add_linearization_options(parser)
     parser.add_argument("--json", action="store_true",
                         help='print JSON: {"modes": [{"name", "f_n_Hz", "zeta", "f_damped_Hz", '
-                             '"shape", ...}], ...}')
+                             '"shape", "node_x_m", ...}], ...}')
     parser.set_defaults(handler=run_modes)
 
     parser = subparsers.add_parser(
         "frf", help="frequency responses from the road (Bode plots, CSV)",
         description="Frequency responses of the linearized model from the road displacement "
                     "under each wheel, in phase (heave), anti phase (roll: left up, right down), "
-                    "left only and right only. Writes DIR/frf.csv (f_Hz, then "
+                    "left only and right only; a full vehicle's rear wheels meet the front "
+                    "wheels' road a wheelbase later (L/V at --speed), and front only / rear only "
+                    "excite one axle. Writes DIR/frf.csv (f_Hz, then "
                     "<output>_<excitation>_mag [unit/m] and _phase_deg), DIR/frf.png/.svg, "
                     "DIR/modes.json and DIR/linear_model.json (A, B, C, D).")
     _add_linearization_options(parser)
-    parser.add_argument("--output", default="z_s_ddot,roll_deg,camber_L_deg,nlt", metavar="LIST",
-                        help="comma-separated outputs (model column names; nlt is the signed "
-                             "load transfer) (default: z_s_ddot,roll_deg,camber_L_deg,nlt)")
+    parser.add_argument("--output", default=None, metavar="LIST",
+                        help="comma-separated outputs (model column names; nlt, nlt_front, "
+                             "nlt_rear are the signed load transfers) (default: half-car "
+                             "z_s_ddot,roll_deg,camber_L_deg,nlt; full vehicle "
+                             "z_s_ddot,pitch_deg,roll_deg,camber_FL_deg,nlt_front)")
+    parser.add_argument("--speed", type=float, default=None, metavar="V",
+                        help="full vehicle: forward speed [m/s] of the wheelbase delay L/V of "
+                             "the rear wheels' road (default 20)")
     parser.add_argument("--fmin", type=float, default=0.1, metavar="HZ",
                         help="lowest frequency [Hz] (default 0.1)")
     parser.add_argument("--fmax", type=float, default=30.0, metavar="HZ",
@@ -58,37 +73,48 @@ def add_parser(subparsers):
 
 
 def _linear_model(args, outputs=None):
-    from ..linear import DEFAULT_OUTPUTS, linearize
-    from ..vehicle import load_vehicle
+    from ..linear import linearize
 
-    vehicle = load_vehicle(args.vehicle)
+    vehicle = vehicle_from_args(args)
+    if vehicle.model != "full" and args.a_x:
+        raise CommandError("--a-x: applies only to a full vehicle (--model full)")
     return linearize(vehicle, preset=args.preset, damper=args.damper, zeta_c=args.zeta_c,
-                     rho=args.rho, a_y=args.a_y, outputs=outputs or DEFAULT_OUTPUTS,
+                     rho=args.rho, a_y=args.a_y, outputs=outputs,
                      tire_damping=not args.no_tire_damping,
-                     velocity_amplitude=args.velocity_amplitude)
+                     velocity_amplitude=args.velocity_amplitude,
+                     **({"a_x": args.a_x} if vehicle.model == "full" else {}))
 
 
 def _modes_document(linear_model, found):
-    return {
-        "vehicle": linear_model.vehicle_name, "preset": linear_model.preset,
+    inputs = linear_model.operating_point.inputs
+    document = {
+        "vehicle": linear_model.vehicle_name, "model": linear_model.model,
+        "preset": linear_model.preset,
         "dampers": linear_model.dampers, "tire_damping": linear_model.tire_damping,
-        "a_y_m_s2": linear_model.operating_point.inputs["a_y"],
-        "modes": [mode.to_dict() for mode in found],
+        "a_y_m_s2": inputs["a_y"],
     }
+    if "a_x" in inputs:
+        document["a_x_m_s2"] = inputs["a_x"]
+    document["modes"] = [mode.to_dict() for mode in found]
+    return document
 
 
 def _describe_dampers(linear_model):
-    parts = []
-    for side, info in linear_model.dampers.items():
+    parts = {}
+    for place, info in linear_model.dampers.items():
         coefficient = f"{info['linear_coefficient_N_s_m']:.1f} N s/m"
         if info["method"] == "linear":
-            parts.append(f"{info['damper']} ({coefficient})")
+            parts[place] = f"{info['damper']} ({coefficient})"
         elif info["method"] == "undamped":
-            parts.append(f"{info['damper']} removed (undamped)")
+            parts[place] = f"{info['damper']} removed (undamped)"
         else:
-            parts.append(f"{info['damper']} as {info['method']} linear {coefficient}")
-    left, right = parts
-    return left if left == right else f"left {left}; right {right}"
+            parts[place] = f"{info['damper']} as {info['method']} linear {coefficient}"
+    texts = list(parts.values())
+    if all(text == texts[0] for text in texts):
+        return texts[0]
+    if linear_model.model == "full" and parts["FL"] == parts["FR"] and parts["RL"] == parts["RR"]:
+        return f"front {parts['FL']}; rear {parts['RL']}"
+    return "; ".join(f"{place} {text}" for place, text in parts.items())
 
 
 def _shape_text(value):
@@ -106,20 +132,35 @@ def _shape_text(value):
 
 def print_modes_table(linear_model, found):
     """Print the modes as a table (one line per mode)."""
+    from ..linear import _coordinate_unit
+
+    inputs = linear_model.operating_point.inputs
+    accelerations = ", ".join(f"{name} = {inputs[name]:g}" for name in ("a_y", "a_x")
+                              if name in inputs)
     print(f"modes of {linear_model.vehicle_name}")
     print(f"  {linear_model.preset} preset, damper {_describe_dampers(linear_model)}, tire damping "
-          f"{'on' if linear_model.tire_damping else 'off'}, a_y = "
-          f"{linear_model.operating_point.inputs['a_y']:g} m/s^2")
-    header = (f"  {'mode':<16s}{'f_n [Hz]':>10s}{'zeta [-]':>10s}{'f_d [Hz]':>10s}   "
-              f"{'z_s [m]':>12s}{'phi_s [rad]':>12s}{'z_uL [m]':>12s}{'z_uR [m]':>12s}")
+          f"{'on' if linear_model.tire_damping else 'off'}, {accelerations} m/s^2")
+    full = linear_model.model == "full"
+    width = 22 if full else 16
+    column = 14 if full else 12
+    coordinates = linear_model.coordinate_names
+    header = (f"  {'mode':<{width}s}{'f_n [Hz]':>10s}{'zeta [-]':>10s}{'f_d [Hz]':>10s}"
+              + (f"{'node x [m]':>12s}" if full else "") + "   "
+              + "".join(f"{name + ' [' + _coordinate_unit(name) + ']':>{column}s}"
+                        for name in coordinates))
     print(header)
     for mode in found:
-        shape = "".join(f"{_shape_text(mode.shape[name]):>12s}"
-                        for name in ("z_s", "phi_s", "z_uL", "z_uR"))
-        print(f"  {mode.name:<16s}{mode.natural_frequency:10.4f}{mode.damping_ratio:10.4f}"
-              f"{mode.damped_frequency:10.4f}   {shape}")
+        shape = "".join(f"{_shape_text(mode.shape[name]):>{column}s}" for name in coordinates)
+        node = ""
+        if full:
+            node = f"{'-' if mode.node_x_m is None else format(mode.node_x_m, '+.3f'):>12s}"
+        print(f"  {mode.name:<{width}s}{mode.natural_frequency:10.4f}{mode.damping_ratio:10.4f}"
+              f"{mode.damped_frequency:10.4f}{node}   {shape}")
     print("  mode shapes: per unit of the dominant coordinate (m or rad); a value @phase [deg] "
           "where not in or out of phase")
+    if full:
+        print("  node x: station of the bounce-pitch mode's centre of oscillation, forward from "
+              "the CG (front axle at +a, rear at -b; FULLCAR.md 7.5)")
 
 
 def run_modes(args):
@@ -141,9 +182,11 @@ def run_frf(args):
     from ..plots.linear import bode_figure
     from ..results import write_json
 
-    outputs = [name.strip() for name in args.output.split(",") if name.strip()]
-    if not outputs:
-        raise CommandError("--output: give at least one output name")
+    outputs = None
+    if args.output is not None:
+        outputs = [name.strip() for name in args.output.split(",") if name.strip()]
+        if not outputs:
+            raise CommandError("--output: give at least one output name")
     try:
         frequencies = frequency_grid(args.fmin, args.fmax, args.points)
     except ValueError as exc:
@@ -154,21 +197,36 @@ def run_frf(args):
         if str(exc).startswith("outputs:"):
             raise CommandError(f"--output: {str(exc)[len('outputs: '):]}") from None
         raise
+    if linear_model.model != "full" and args.speed is not None:
+        raise CommandError("--speed: applies only to a full vehicle (the wheelbase delay of the "
+                           "rear wheels' road)")
+    speed = None
+    if linear_model.model == "full":
+        speed = 20.0 if args.speed is None else args.speed
+        if not (math.isfinite(speed) and speed > 0):
+            raise CommandError(f"--speed: must be a forward speed > 0 [m/s], got {args.speed:g}")
     found = modes(linear_model)
-    response = frequency_response(linear_model, frequencies)
+    response = frequency_response(linear_model, frequencies, speed=speed)
     out = Path(args.out)
+    document = _modes_document(linear_model, found)
+    if speed is not None:
+        document["speed_m_s"] = speed
     response.to_csv(out / "frf.csv")
-    write_json(out / "modes.json", _modes_document(linear_model, found))
+    write_json(out / "modes.json", document)
     write_json(out / "linear_model.json", linear_model.to_dict())
-    plots.save_figure(bode_figure(response, modes=found, title=_frf_title(linear_model)),
+    plots.save_figure(bode_figure(response, modes=found, title=_frf_title(linear_model, speed)),
                       out / "frf")
     print_modes_table(linear_model, found)
-    print(f"frequency responses of {', '.join(outputs)} at {frequencies.size} frequencies "
-          f"({args.fmin:g}-{args.fmax:g} Hz) -> {out}/frf.csv, frf.png")
+    delay = (f", rear wheels {linear_model.delay(speed) * 1e3:.0f} ms behind the front at "
+             f"{speed:g} m/s" if speed is not None else "")
+    print(f"frequency responses of {', '.join(linear_model.output_names)} at {frequencies.size} "
+          f"frequencies ({args.fmin:g}-{args.fmax:g} Hz{delay}) -> {out}/frf.csv, frf.png")
 
 
-def _frf_title(linear_model):
-    a_y = linear_model.operating_point.inputs["a_y"]
+def _frf_title(linear_model, speed=None):
+    inputs = linear_model.operating_point.inputs
+    steady = "".join(f", {name} = {inputs[name]:g} m/s$^2$" for name in ("a_y", "a_x")
+                     if inputs.get(name))
     return (f"Frequency response from the road, {linear_model.preset} preset, damper "
-            f"{_describe_dampers(linear_model)}"
-            + (f", a_y = {a_y:g} m/s$^2$" if a_y else ""))
+            f"{_describe_dampers(linear_model)}" + steady
+            + (f", {speed:g} m/s (wheelbase delay)" if speed is not None else ""))

@@ -11,6 +11,9 @@ EXCITATION_STYLES = {
     # drawn wide and light under the left one: on a symmetric vehicle their magnitudes coincide
     "right": {"color": "#ff7f0e", "linestyle": "-", "label": "right wheel only", "lw": 3.0,
               "alpha": 0.55, "zorder": 2},
+    # full vehicle: one axle only (no wheelbase delay)
+    "front": {"color": "#9467bd", "linestyle": ":", "label": "front axle only", "lw": 1.8},
+    "rear": {"color": "#8c564b", "linestyle": ":", "label": "rear axle only", "lw": 1.8},
 }
 _FALLBACK = {"color": "#7f7f7f", "linestyle": "-."}
 
@@ -76,8 +79,10 @@ def bode_figure(response, modes=None, title=None):
     fig.legend(handles, labels, loc="outside lower center", ncol=len(labels), frameon=False)
     title = title or "Frequency response from the road (per metre of road amplitude)"
     if modes:
-        title += "\nmodes (dotted lines): " + ", ".join(
-            f"{mode.name} {mode.natural_frequency:.2f} Hz (zeta {mode.damping_ratio:.2f})"
-            for mode in modes)
+        texts = [f"{mode.name} {mode.natural_frequency:.2f} Hz (zeta {mode.damping_ratio:.2f})"
+                 for mode in modes]
+        # four modes per line (a full vehicle has seven)
+        lines = [", ".join(texts[i:i + 4]) for i in range(0, len(texts), 4)]
+        title += "\nmodes (dotted lines): " + ",\n".join(lines)
     fig.suptitle(title, fontsize=11)
     return fig
