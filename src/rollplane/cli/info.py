@@ -4,14 +4,17 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from . import CommandError, add_vehicle_option
+from . import CommandError, add_vehicle_option, vehicle_from_args
 
 
 def add_parser(subparsers):
     parser = subparsers.add_parser(
         "info", help="print the vehicle's derived data (roll centre, statics, ...)",
         description="Print the derived data of a vehicle: roll centre, arm lengths, motion ratio, "
-                    "spring free length and preload, static tire deflection.")
+                    "spring free length and preload, static tire deflection. A full vehicle "
+                    "(--model full or a full-vehicle file): the body, per axle the static "
+                    "load, ride rate per wheel and ride frequency (FULLCAR.md 7.5), and per "
+                    "corner the spring preload and static tire load (FULLCAR.md 3).")
     add_vehicle_option(parser)
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.set_defaults(handler=run_info)
@@ -41,9 +44,8 @@ def add_parser(subparsers):
 
 def run_info(args):
     from ..results import _jsonable
-    from ..vehicle import load_vehicle
 
-    vehicle = load_vehicle(args.vehicle)
+    vehicle = vehicle_from_args(args)
     data = _full_data(vehicle) if vehicle.model == "full" else _half_data(vehicle)
     if args.json:
         print(json.dumps(_jsonable(data), indent=2, allow_nan=False))
@@ -61,7 +63,23 @@ def run_info(args):
         for name, axle in data["axles"].items():
             print(f"  {name} axle (x = {axle['x_m']:+.3f} m, static share of the sprung mass "
                   f"{axle['sprung_mass_share_kg']:.2f} kg)")
-            _print_axle(axle, indent="    ")
+            ride = axle["ride"]
+            _print_axle(axle, indent="    ", extra_rows=[
+                ("static axle load", axle["static_load_N"], "N"),
+                ("ride rate per wheel", ride["ride_rate_N_m"], "N/m"),
+                ("tire rate per wheel", ride["tire_rate_N_m"], "N/m"),
+                ("ride rate with tire in series", ride["equivalent_rate_N_m"], "N/m"),
+                ("ride frequency", ride["ride_frequency_Hz"], "Hz")])
+        print(f"  {'corner':<8s}{'preload [N]':>14s}{'free length [mm]':>18s}"
+              f"{'tire load [N]':>15s}{'tire deflection [mm]':>22s}")
+        for code, corner in data["corners"].items():
+            print(f"  {code:<8s}{corner['spring_preload_N']:14.2f}"
+                  f"{corner['spring_free_length_m'] * 1e3:18.3f}"
+                  f"{corner['static_tire_load_N']:15.2f}"
+                  f"{corner['static_tire_deflection_m'] * 1e3:22.4f}")
+        print("  ride rate: half the axle's static heave stiffness between body and wheel "
+              "centres, both wheels together (linearized model, FULLCAR.md 7.5); ride frequency "
+              "sqrt(K_eq / (sprung mass per wheel)) / 2 pi")
         return
     _print_axle(data, extra_rows=[("total mass", data["total_mass_kg"], "kg")])
 
@@ -72,24 +90,53 @@ def _half_data(vehicle):
 
 
 def _full_data(vehicle):
-    """The full vehicle's data: the body's, and per axle the derived data of the half-car carrying
-    the axle's lever-rule share of the sprung mass (its statics, FULLCAR.md 3)."""
-    from ..model import derived_data
-    from ..vehicle import AXLE_NAMES, axle_half_car
+    """The full vehicle's data from its own model (FULLCAR.md 3, 7.5): the body's; per corner the
+    static equilibrium (:func:`rollplane.fullcar.derived_data`); per axle its geometry, the right
+    corner's statics (``left``: the left corner's, as the half-car's ``info``), the static load
+    and the ride rate and frequency (:func:`rollplane.linear.ride_rates`)."""
+    from .. import fullcar
+    from ..linear import ride_rates
 
+    derived = fullcar.derived_data(vehicle)
+    rides = ride_rates(vehicle)
     sprung = vehicle.sprung
+    weight_shares = fullcar.axle_loads(vehicle)
     axles = {}
-    for name in AXLE_NAMES:
-        half = axle_half_car(vehicle, name)
-        axle = {key: value for key, value in derived_data(half).items()
-                if key not in ("name", "source", "total_mass_kg", "cg_height_m")}
-        axles[name] = {"x_m": vehicle.axle(name).x, "sprung_mass_share_kg": half.sprung.mass,
-                       **axle}
+    for (name, axle_data), axle, share in zip(derived["axles"].items(),
+                                               (vehicle.front, vehicle.rear), weight_shares):
+        prefix = name[0].upper()
+        right = derived["corners"][prefix + "R"]
+        left = derived["corners"][prefix + "L"]
+        hard_points = axle.right.hard_points
+        axles[name] = {
+            "x_m": axle_data["x_m"],
+            "sprung_mass_share_kg": share / vehicle.gravity,
+            "roll_centre_height_m": axle_data["roll_centre_height_m"],
+            "roll_centre_y_m": axle_data["roll_centre_y_m"],
+            "l_MN_m": hard_points.upper_arm_length,
+            "l_OP_m": hard_points.lower_arm_length,
+            **{key: right[key] for key in ("motion_ratio", "strut_length_design_m",
+                                           "spring_free_length_m", "spring_preload_N",
+                                           "static_tire_deflection_m", "static_tire_load_N")},
+            "left": {key: left[key] for key in ("motion_ratio", "spring_free_length_m",
+                                                "spring_preload_N", "static_tire_deflection_m",
+                                                "static_tire_load_N")},
+            "static_load_N": axle_data["static_load_N"],
+            "track_m": axle_data["track_m"],
+            "critical_damping_N_s_m": axle_data["critical_damping_N_s_m"],
+            "anti_roll_bar_N_m_rad": axle_data["anti_roll_bar_N_m_rad"],
+            "damper": axle.damper,
+            "dampers": {label: {"kind": d.kind, **d.parameters,
+                                "equivalent_linear_N_s_m": d.equivalent_linear()}
+                        for label, d in axle.dampers.items()},
+            "ride": rides[name].to_dict(),
+        }
     return {"name": vehicle.name, "source": vehicle.source, "model": "full",
             "sprung_mass_kg": sprung.mass, "roll_inertia_kg_m2": sprung.roll_inertia,
             "pitch_inertia_kg_m2": sprung.pitch_inertia, "a_m": sprung.a, "b_m": sprung.b,
             "wheelbase_m": sprung.wheelbase, "cg_height_m": sprung.cg[1],
-            "total_mass_kg": vehicle.total_mass, "axles": axles}
+            "roll_axis_height_at_cg_m": derived["roll_axis_height_at_cg_m"],
+            "total_mass_kg": vehicle.total_mass, "axles": axles, "corners": derived["corners"]}
 
 
 def _print_rows(rows, indent="  "):
