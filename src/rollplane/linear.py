@@ -1094,13 +1094,13 @@ class Mode:
             "eigenvalue": {"real": self.eigenvalue.real, "imag": self.eigenvalue.imag},
             "shape": {name: {"amplitude": abs(v),
                              "phase_deg": math.degrees(math.atan2(v.imag, v.real)),
-                             "unit": _coordinate_unit(name)} for name, v in self.shape.items()},
+                             "unit": coordinate_unit(name)} for name, v in self.shape.items()},
             "energy_share": dict(self.energy_share),
             "node_x_m": self.node_x_m,
         }
 
 
-def _coordinate_unit(name):
+def coordinate_unit(name):
     """Unit of a coordinate (rad for the angles, m for the displacements)."""
     return _UNITS.get(name) or ("rad" if name in ("theta_s", "phi_s") else "m")
 

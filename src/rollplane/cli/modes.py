@@ -132,7 +132,7 @@ def _shape_text(value):
 
 def print_modes_table(linear_model, found):
     """Print the modes as a table (one line per mode)."""
-    from ..linear import _coordinate_unit
+    from ..linear import coordinate_unit
 
     inputs = linear_model.operating_point.inputs
     accelerations = ", ".join(f"{name} = {inputs[name]:g}" for name in ("a_y", "a_x")
@@ -146,7 +146,7 @@ def print_modes_table(linear_model, found):
     coordinates = linear_model.coordinate_names
     header = (f"  {'mode':<{width}s}{'f_n [Hz]':>10s}{'zeta [-]':>10s}{'f_d [Hz]':>10s}"
               + (f"{'node x [m]':>12s}" if full else "") + "   "
-              + "".join(f"{name + ' [' + _coordinate_unit(name) + ']':>{column}s}"
+              + "".join(f"{name + ' [' + coordinate_unit(name) + ']':>{column}s}"
                         for name in coordinates))
     print(header)
     for mode in found:
