@@ -20,6 +20,7 @@ from rollplane import fullcar, linear
 from rollplane import kinematics as kin
 from rollplane import model as half_model
 from rollplane.cli import main
+from rollplane.inputs import RoadProfile
 from rollplane.vehicle import AntiRollBar, full_from_half, load_vehicle
 
 # FULLCAR.md 4 and MODEL.md 3.1 (typed from the spec, not read from the vehicle data)
@@ -284,6 +285,33 @@ def test_wheelbase_delay(road_model):
         road_model.transfer(frequencies, "left", speed=0.0)
     with pytest.raises(ValueError, match="wheelbase later"):
         road_model.road_input_matrices("inphase")
+
+
+@pytest.mark.parametrize("frequency", [1.2, 3.0])
+def test_delayed_road_response_matches_sinusoidal_nonlinear_simulation(full, frequency):
+    # a 1 mm sine on the left track: the nonlinear model runs the rear-left wheel on it L / V
+    # later by its own road tables (FULLCAR.md 5); fit the steady state of the run
+    speed, amplitude, duration = 10.0, 1e-3, 6.0
+    wavelength = speed / frequency
+    x = np.arange(0.0, speed * duration + 1.0, wavelength / 200.0)
+    k = 2.0 * math.pi / wavelength
+    profile = RoadProfile(x=x, z_left=amplitude * np.sin(k * x), z_right=np.zeros_like(x),
+                          slope_left=amplitude * k * np.cos(k * x), slope_right=np.zeros_like(x))
+    run = rollplane.simulate(full, input="road", road=profile, speed=speed, duration=duration,
+                             rtol=1e-9, atol=1e-12, output_rate=500.0)
+    assert run.ok
+    lm = linear.linearize(full, outputs=["z_s_ddot", "pitch_deg", "roll_deg"])
+    response = linear.frequency_response(lm, [frequency], excitations=["left"], speed=speed)
+    tail = run.time >= duration - 2.0
+    t = run.time[tail]
+    omega = 2.0 * math.pi * frequency
+    basis = np.column_stack((np.sin(omega * t), np.cos(omega * t), np.ones_like(t)))
+    for name in ("z_s_ddot", "pitch_deg", "roll_deg"):
+        (a_sin, a_cos, _), *_ = np.linalg.lstsq(basis, run[name][tail], rcond=None)
+        measured = complex(a_sin, a_cos) / amplitude     # input is amplitude * sin(w t)
+        predicted = response.response(name, "left")[0]
+        assert abs(measured) == pytest.approx(abs(predicted), rel=0.01), name
+        assert abs(math.degrees(np.angle(measured / predicted))) < 1.0, name
 
 
 def test_left_and_right_road_mirror(road_model):
