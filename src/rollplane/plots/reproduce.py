@@ -22,7 +22,21 @@ SIGNAL_TEXT = {
     "camber_R_deg": "camber, right wheel",
     "nlt": "normalized load transfer",
     "a_y": "lateral acceleration",
+    # the full vehicle's (FULLCAR.md 6; figures of rollplane.plots.reproduce_full)
+    "pitch_deg": "pitch angle",
+    "pitch_rate_deg_s": "pitch rate",
+    "a_x": "longitudinal acceleration",
+    "nlt_front": "normalized load transfer, front axle",
+    "nlt_rear": "normalized load transfer, rear axle",
+    "dive_front_mm": "dive, front axle",
+    "dive_rear_mm": "dive, rear axle",
+    **{f"camber_{c}_deg": f"camber, {w} wheel" for c, w in (
+        ("FL", "front-left"), ("FR", "front-right"), ("RL", "rear-left"), ("RR", "rear-right"))},
+    **{f"F_t{c}": f"tire force, {w} wheel" for c, w in (
+        ("FL", "front-left"), ("FR", "front-right"), ("RL", "rear-left"), ("RR", "rear-right"))},
 }
+# units of the study's derived columns (the model's columns have theirs in results.UNITS)
+DERIVED_UNITS = {"dive_front_mm": "mm", "dive_rear_mm": "mm"}
 SHORT_TEXT = {"z_s_ddot": "vertical acceleration", "roll_deg": "roll",
               "roll_rate_deg_s": "roll rate", "camber_L_deg": "camber left",
               "camber_R_deg": "camber right", "nlt": "NLT"}
@@ -30,6 +44,12 @@ PRESET_STYLES = {"paper": "-", "exact": "--"}
 PANEL_LETTERS = "abcdefgh"
 SIGNED_PEAK_NOTE = ("\npeak = the sample of largest magnitude, with its sign; a line breaks "
                     "where the largest excursion changes direction")
+
+
+def _axis_label(signal, text):
+    if signal in DERIVED_UNITS:
+        return f"{text} [{DERIVED_UNITS[signal]}]"
+    return axis_label(signal, text)
 
 
 def _colour(dampers, name):
@@ -97,7 +117,7 @@ def _peak_label(signal):
 def time_histories_figure(table, signals, dampers, inputs, title):
     """Time histories ``table[signals]`` against ``t``: rows = inputs, columns = signals."""
     return _rows_figure(table, "t", list(signals), dampers, list(inputs), dict(inputs), title,
-                        "time [s]", [axis_label(s, SIGNAL_TEXT[s]) for s in signals])
+                        "time [s]", [_axis_label(s, SIGNAL_TEXT[s]) for s in signals])
 
 
 def sweep_figure(table, signals, dampers, inputs, title):
@@ -140,46 +160,68 @@ def figure_7(table, dampers, inputs, liftoff):
 
     ``liftoff[input][damper]`` is the lift-off speed [m/s] or None.
     """
-    keys = list(inputs)
-    fig, axes = plt.subplots(1, len(keys), figsize=(5.8 * len(keys), 4.6), squeeze=False,
-                             constrained_layout=True, sharey=True)
-    for j, key in enumerate(keys):
-        ax = axes[0, j]
-        rows = table[table["input"] == key]
-        ax.axhline(1.0, color="0.3", lw=1.0, ls=":", zorder=1)
-        ax.text(rows["speed_m_s"].min(), 1.0, "NLT = 1: a wheel lifts off", va="bottom",
-                fontsize=8.5, color="0.3")
-        notes = []
-        # lift-off markers from large to small, so that equal speeds stay visible
-        sizes = np.linspace(14, 7, max(len(dampers), 2))
-        for k, (name, label) in enumerate(dampers.items()):
-            data = rows[rows["damper"] == name]
-            colour = _colour(dampers, name)
-            ax.plot(data["speed_m_s"], data["peak_nlt"], color=colour, lw=1.5, marker="o",
-                    markersize=3, label=label)
-            speed = liftoff[key][name]
-            if speed is not None:
-                ax.plot([speed], [1.0], marker="v", markersize=sizes[k], color=colour,
-                        markeredgecolor="k", zorder=5 + k)
-                notes.append(f"{label}: {speed:g} m/s")
-            else:
-                notes.append(f"{label}: none")
-        ax.text(0.97, 0.04, "lift-off speed\n" + "\n".join(notes), transform=ax.transAxes,
-                va="bottom", ha="right", fontsize=8.5,
-                bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.8"})
-        ax.set_ylim(0.0, 1.12)
-        _style(ax, "forward speed V [m/s]", _peak_label("nlt") if j == 0 else "",
-               f"({PANEL_LETTERS[j]}) {inputs[key]}")
-    fig.suptitle("Fig. 7 \u2014 peak normalized load transfer |F_tR \u2212 F_tL| / (F_tR + F_tL) "
-                 "versus speed", fontsize=12.5)
+    panels = [[(key, "peak_nlt", liftoff[key], inputs[key]) for key in inputs]]
+    return nlt_figure(table, dampers, panels,
+                      "Fig. 7 \u2014 peak normalized load transfer |F_tR \u2212 F_tL| / "
+                      "(F_tR + F_tL) versus speed")
+
+
+def nlt_figure(table, dampers, panels, title):
+    """Peak NLT against speed with the lift-off speeds marked, a grid of panels.
+
+    ``panels`` is a list of rows, each a list of ``(input, column, liftoff, title)``: the rows of
+    ``table`` with that ``input``, the peak-NLT ``column``, ``liftoff[damper]`` the lift-off
+    speed [m/s] or None, and the panel title.
+    """
+    n_rows, n_cols = len(panels), len(panels[0])
+    fig, axes = plt.subplots(n_rows, n_cols, figsize=(5.8 * n_cols, 4.6 * n_rows),
+                             squeeze=False, constrained_layout=True, sharey=True)
+    for i, row in enumerate(panels):
+        for j, (key, column, liftoff, panel_title) in enumerate(row):
+            ax = axes[i, j]
+            rows = table[table["input"] == key]
+            ax.axhline(1.0, color="0.3", lw=1.0, ls=":", zorder=1)
+            ax.text(rows["speed_m_s"].min(), 1.0, "NLT = 1: a wheel lifts off", va="bottom",
+                    fontsize=8.5, color="0.3")
+            notes = []
+            # lift-off markers from large to small, so that equal speeds stay visible
+            sizes = np.linspace(14, 7, max(len(dampers), 2))
+            for k, (name, label) in enumerate(dampers.items()):
+                data = rows[rows["damper"] == name]
+                colour = _colour(dampers, name)
+                ax.plot(data["speed_m_s"], data[column], color=colour, lw=1.5, marker="o",
+                        markersize=3, label=label)
+                speed = liftoff[name]
+                if speed is not None:
+                    ax.plot([speed], [1.0], marker="v", markersize=sizes[k], color=colour,
+                            markeredgecolor="k", zorder=5 + k)
+                    notes.append(f"{label}: {speed:g} m/s")
+                else:
+                    notes.append(f"{label}: none")
+            ax.text(0.97, 0.04, "lift-off speed\n" + "\n".join(notes), transform=ax.transAxes,
+                    va="bottom", ha="right", fontsize=8.5,
+                    bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.8"})
+            ax.set_ylim(0.0, 1.12)
+            _style(ax, "forward speed V [m/s]" if i == n_rows - 1 else "",
+                   _peak_label(column[5:]) if j == 0 else "",
+                   f"({PANEL_LETTERS[i * n_cols + j]}) {panel_title}")
+    fig.suptitle(title, fontsize=12.5)
     marker = plt.Line2D([], [], ls="", marker="v", markersize=9, color="0.5",
                         markeredgecolor="k")
     _legend(fig, axes, extra=((marker, "lift-off speed (lowest speed with NLT = 1)"),))
     return fig
 
 
-def _lateral_figure(table, signals, dampers, title, panel_titles):
-    """One panel per signal against time; the input a_y (grey, right axis) in the first."""
+def _lateral_figure(table, signals, dampers, title, panel_titles, input_column="a_y",
+                    input_text="lateral acceleration"):
+    """One panel per signal against time; the input (grey, right axis) in the first."""
+    return input_step_figure(table, signals, dampers, title, panel_titles, input_column,
+                             input_text)
+
+
+def input_step_figure(table, signals, dampers, title, panel_titles, input_column, input_text):
+    """Time histories of a step-input run: one panel per signal, one line per damper, the input
+    ``table[input_column]`` (grey dashed, right axis) in the first panel."""
     fig, axes = plt.subplots(1, len(signals), figsize=(5.8 * len(signals), 4.4), squeeze=False,
                              constrained_layout=True, sharex=True)
     for j, signal in enumerate(signals):
@@ -187,18 +229,23 @@ def _lateral_figure(table, signals, dampers, title, panel_titles):
         for name, label in dampers.items():
             data = table[table["damper"] == name]
             ax.plot(data["t"], data[signal], color=_colour(dampers, name), lw=1.5, label=label)
-        _style(ax, "time [s]", axis_label(signal, SIGNAL_TEXT[signal]),
+        _style(ax, "time [s]", _axis_label(signal, SIGNAL_TEXT[signal]),
                f"({PANEL_LETTERS[j]}) {panel_titles[j]}")
     extra = ()
-    if "a_y" in table:
+    if input_column in table:
         first = table[table["damper"] == next(iter(dampers))]
+        values = first[input_column]
         twin = axes[0, 0].twinx()
-        (line,) = twin.plot(first["t"], first["a_y"], color="0.55", lw=1.1, ls="--")
-        twin.set_ylabel(axis_label("a_y", "lateral acceleration (input)"), color="0.4")
+        (line,) = twin.plot(first["t"], values, color="0.55", lw=1.1, ls="--")
+        twin.set_ylabel(axis_label(input_column, f"{input_text} (input)"), color="0.4")
         twin.tick_params(axis="y", colors="0.4")
-        low, high = min(0.0, float(first["a_y"].min())), max(0.0, float(first["a_y"].max()))
-        twin.set_ylim(low - 0.05 * (high - low), high + 0.6 * (high - low))
-        extra = ((line, "lateral acceleration a_y (input, right axis)"),)
+        low, high = min(0.0, float(values.min())), max(0.0, float(values.max()))
+        # the input's curve above (or, for a negative step, below) the responses
+        if high > -low:
+            twin.set_ylim(low - 0.05 * (high - low), high + 0.6 * (high - low))
+        else:
+            twin.set_ylim(low - 0.6 * (high - low), high + 0.05 * (high - low))
+        extra = ((line, f"{input_text} {input_column} (input, right axis)"),)
     fig.suptitle(title, fontsize=12.5)
     _legend(fig, axes, extra=extra)
     return fig

@@ -65,6 +65,31 @@ MARKER_FILE = ".rollplane-reproduce"   # marks a folder this module may replace
 
 
 @dataclass(frozen=True)
+class SummaryLayout:
+    """The signals a model's study summarizes (the keys of ``summary.json``, docs/studies.md).
+
+    Attributes
+    ----------
+    peak_measures : tuple of str
+        Output columns whose signed peaks go into ``peaks_3ms`` and ``sweep``.
+    lateral_signals : tuple of str
+        Output columns whose peaks go into ``lateral`` as ``peak_<signal>`` (after
+        ``peak_roll_deg`` and ``steady_roll_deg``).
+    liftoff_columns : str or mapping
+        The NLT measure of the lift-off speed: one column (a number per input and damper), or
+        ``key -> column`` (e.g. per axle: a mapping per input and damper).
+    """
+
+    peak_measures: tuple
+    lateral_signals: tuple
+    liftoff_columns: object
+
+
+HALF_CAR_LAYOUT = SummaryLayout(PEAK_MEASURES, ("roll_rate_deg_s", "camber_L_deg",
+                                                "camber_R_deg"), "nlt")
+
+
+@dataclass(frozen=True)
 class PresetResults:
     """The runs of one model preset.
 
@@ -202,31 +227,10 @@ def reproduce(vehicle=None, *, preset="paper", speeds=DEFAULT_SPEEDS, dampers=DE
     step = {"a_max": a_max, "sigma": sigma}
     solver = {"output_rate": output_rate, "rtol": rtol, "atol": atol, "max_step": max_step}
 
-    sweep_cases = [dict(preset=p, input=inp, damper=d, speed=v, duration=road_duration, **pulse)
-                   for p in presets for inp in ROAD_INPUTS for d in damper_names for v in speeds]
-    history_cases = (
-        [dict(preset=p, input=inp, damper=d, speed=history_speed, duration=road_duration,
-              **pulse) for p in presets for inp in ROAD_INPUTS for d in damper_names]
-        + [dict(preset=p, input="lateral", damper=d, speed=history_speed,
-                duration=lateral_duration, **step) for p in presets for d in damper_names])
-    # the sweep in batches over all cores, a progress bar advancing per batch
-    sweep = simulate_many(sweep_cases, vehicle, series=False, progress=progress,
-                          chunk_size=max(8, math.ceil(len(sweep_cases) / 25)), **solver)
-    _raise_for_failures(sweep)
-    histories = simulate_many(history_cases, vehicle, series=True, progress=progress, **solver)
-    for case, result in zip(history_cases, histories):
-        if not result.ok:
-            raise SimulationError(f"{case['preset']} preset, {case['input']} at "
-                                  f"{case['speed']:g} m/s, damper {case['damper']}: "
-                                  f"{result.message}")
-
-    results = {}
-    for p in presets:
-        rows = sweep[sweep["preset"] == p].sort_values(["input", "damper", "speed_m_s"])
-        own = {(c["input"], c["damper"]): r for c, r in zip(history_cases, histories)
-               if c["preset"] == p}
-        results[p] = PresetResults(p, rows.reset_index(drop=True), MappingProxyType(own),
-                                   _preset_summary(p, rows, own, speeds, damper_names))
+    results = run_study(vehicle, presets, damper_names, speeds, history_speed=history_speed,
+                        road_duration=road_duration, lateral_duration=lateral_duration,
+                        pulse=pulse, step=step, solver=solver, progress=progress,
+                        layout=HALF_CAR_LAYOUT)
     labels = _damper_labels(vehicle, damper_names)
     lateral_meta = results[main].histories[("lateral", damper_names[0])].metadata["lateral"]
     road_meta = {inp: results[main].histories[(inp, damper_names[0])].metadata["road"]
@@ -245,6 +249,66 @@ def reproduce(vehicle=None, *, preset="paper", speeds=DEFAULT_SPEEDS, dampers=DE
     if out is not None:
         write_reproduction(reproduction, out, progress=progress)
     return reproduction
+
+
+def run_study(vehicle, presets, damper_names, speeds, *, history_speed, road_duration,
+              lateral_duration, pulse, step, solver, progress, layout, extra_histories=()):
+    """The runs of the paper's study on any model: the road sweep and the time histories.
+
+    Parameters
+    ----------
+    vehicle : Vehicle or FullVehicle
+    presets, damper_names, speeds : sequences
+        Presets, damper names and sweep speeds [m/s] (checked by the caller).
+    history_speed, road_duration, lateral_duration : float
+        [m/s], [s], [s] (STUDIES.md).
+    pulse, step : dict
+        Extra keyword arguments of the road cases (amplitude, x_d, wheel) and of the lateral
+        cases (a_max, sigma), as of :func:`rollplane.simulate`.
+    solver : dict
+        ``output_rate``, ``rtol``, ``atol``, ``max_step``.
+    progress : bool
+    layout : SummaryLayout
+        The measures of the preset summaries.
+    extra_histories : sequence of (str, dict)
+        More time-history runs per preset and damper: ``(input name, case options)``, e.g.
+        ``("braking", {"input": "braking", "a_x": -6.0, "duration": 4.0})``.
+
+    Returns
+    -------
+    dict
+        preset -> :class:`PresetResults` (histories keyed ``(input, damper)``).
+    """
+    sweep_cases = [dict(preset=p, input=inp, damper=d, speed=v, duration=road_duration, **pulse)
+                   for p in presets for inp in ROAD_INPUTS for d in damper_names for v in speeds]
+    history_cases = (
+        [dict(preset=p, input=inp, damper=d, speed=history_speed, duration=road_duration,
+              **pulse) for p in presets for inp in ROAD_INPUTS for d in damper_names]
+        + [dict(preset=p, input="lateral", damper=d, speed=history_speed,
+                duration=lateral_duration, **step) for p in presets for d in damper_names]
+        + [dict(preset=p, damper=d, speed=history_speed, **options)
+           for _, options in extra_histories for p in presets for d in damper_names])
+    keys = ([(inp, d) for p in presets for inp in ROAD_INPUTS for d in damper_names]
+            + [("lateral", d) for p in presets for d in damper_names]
+            + [(name, d) for name, _ in extra_histories for p in presets for d in damper_names])
+    # the sweep in batches over all cores, a progress bar advancing per batch
+    sweep = simulate_many(sweep_cases, vehicle, series=False, progress=progress,
+                          chunk_size=max(8, math.ceil(len(sweep_cases) / 25)), **solver)
+    _raise_for_failures(sweep)
+    histories = simulate_many(history_cases, vehicle, series=True, progress=progress, **solver)
+    for case, result in zip(history_cases, histories):
+        if not result.ok:
+            raise SimulationError(f"{case['preset']} preset, {case['input']} at "
+                                  f"{case['speed']:g} m/s, damper {case['damper']}: "
+                                  f"{result.message}")
+
+    results = {}
+    for p in presets:
+        rows = sweep[sweep["preset"] == p].sort_values(["input", "damper", "speed_m_s"])
+        own = {key: r for key, c, r in zip(keys, history_cases, histories) if c["preset"] == p}
+        results[p] = PresetResults(p, rows.reset_index(drop=True), MappingProxyType(own),
+                                   _preset_summary(p, rows, own, speeds, damper_names, layout))
+    return results
 
 
 def _positive(name, value):
@@ -267,23 +331,26 @@ def _check_speeds(speeds):
     return tuple(values)
 
 
-def _check_dampers(dampers, vehicle):
+def _check_dampers(dampers, vehicle, available=None):
+    """The damper names, each one of ``available`` (default: the vehicle's dampers)."""
+    available = vehicle.dampers if available is None else available
     names = (dampers,) if isinstance(dampers, str) else tuple(dampers)
     if not names:
         raise ValueError("dampers must name at least one damper of the vehicle")
     if len(set(names)) != len(names):
         raise ValueError(f"dampers must not repeat, got {list(names)}")
     for name in names:
-        if name not in vehicle.dampers:
+        if name not in available:
             raise ValueError(f"dampers: the vehicle has no damper {name!r} "
-                             f"(it has: {', '.join(vehicle.dampers)})")
+                             f"(it has: {', '.join(available)})")
     return names
 
 
-def _damper_labels(vehicle, names):
+def _damper_labels(vehicle, names, dampers=None):
     from ..plots import damper_label
 
-    return {name: damper_label(name, vehicle.dampers[name]) for name in names}
+    dampers = vehicle.dampers if dampers is None else dampers
+    return {name: damper_label(name, dampers[name]) for name in names}
 
 
 def _raise_for_failures(frame):
@@ -316,7 +383,13 @@ def liftoff_speed(speeds, peak_nlt):
     return float(min(lifted)) if lifted else None
 
 
-def _preset_summary(preset, sweep, histories, speeds, dampers):
+def _liftoff(speeds, sweep_of_damper, columns):
+    if isinstance(columns, str):
+        return liftoff_speed(speeds, sweep_of_damper[columns])
+    return {key: liftoff_speed(speeds, sweep_of_damper[column]) for key, column in columns.items()}
+
+
+def _preset_summary(preset, sweep, histories, speeds, dampers, layout=HALF_CAR_LAYOUT):
     """The ``summary.json`` keys of one preset (see docs/studies.md)."""
     peaks_3ms, liftoff, sweeps, jacking, lateral = {}, {}, {}, {}, {}
     for inp in ROAD_INPUTS:
@@ -324,22 +397,20 @@ def _preset_summary(preset, sweep, histories, speeds, dampers):
         for d in dampers:
             result = histories[(inp, d)]
             peaks = result.peaks()
-            peaks_3ms[inp][d] = {m: peaks[m] for m in PEAK_MEASURES}
+            peaks_3ms[inp][d] = {m: peaks[m] for m in layout.peak_measures}
             jacking[inp][d] = 1e3 * result.tail_mean("z_s", STEADY_WINDOW)
             rows = sweep[(sweep["input"] == inp) & (sweep["damper"] == d)]
             rows = rows.set_index("speed_m_s").loc[list(speeds)]
-            sweeps[inp][d] = {m: rows[f"peak_{m}"].tolist() for m in PEAK_MEASURES}
+            sweeps[inp][d] = {m: rows[f"peak_{m}"].tolist() for m in layout.peak_measures}
             sweeps[inp][d]["jacking_mm"] = (1e3 * rows["jacking_m"]).tolist()
-            liftoff[inp][d] = liftoff_speed(speeds, sweeps[inp][d]["nlt"])
+            liftoff[inp][d] = _liftoff(speeds, sweeps[inp][d], layout.liftoff_columns)
     jacking["lateral"] = {}
     for d in dampers:
         result = histories[("lateral", d)]
         peaks = result.peaks()
         lateral[d] = {"peak_roll_deg": peaks["roll_deg"],
                       "steady_roll_deg": result.tail_mean("roll_deg", STEADY_WINDOW),
-                      "peak_roll_rate_deg_s": peaks["roll_rate_deg_s"],
-                      "peak_camber_L_deg": peaks["camber_L_deg"],
-                      "peak_camber_R_deg": peaks["camber_R_deg"]}
+                      **{f"peak_{signal}": peaks[signal] for signal in layout.lateral_signals}}
         jacking["lateral"][d] = 1e3 * result.tail_mean("z_s", STEADY_WINDOW)
     return {"preset": preset, "speeds": list(speeds), "peaks_3ms": peaks_3ms,
             "liftoff_speed": liftoff, "lateral": lateral, "jacking_mm": jacking,
@@ -377,10 +448,15 @@ def _summary(vehicle, main, results, labels, settings):
 
 
 def _damper_row(vehicle, name, label):
-    damper = vehicle.dampers[name]
+    return damper_row(vehicle.dampers[name], vehicle.critical_damping, label)
+
+
+def damper_row(damper, critical_damping, label):
+    """A damper's ``summary.json`` entry: label, kind, zeta_c, rho, C_c, C_r [N s/m], equivalent
+    linear coefficient [N s/m] (MODEL.md 3.3); ``critical_damping`` [N s/m] is C_crit."""
     c_comp, c_reb = damper.origin_slopes()
     return {"label": label, "kind": damper.kind,
-            "zeta_c": damper.parameters.get("zeta_c", c_comp / vehicle.critical_damping),
+            "zeta_c": damper.parameters.get("zeta_c", c_comp / critical_damping),
             "rho": c_reb / c_comp if c_comp > 0 else None,
             "C_c_N_s_m": c_comp, "C_r_N_s_m": c_reb,
             "equivalent_linear_N_s_m": damper.equivalent_linear()}
@@ -554,13 +630,29 @@ def write_reproduction(reproduction, out, *, progress=False):
     Path
         ``out``.
     """
+    return write_folder(out, lambda folder: _write_files(reproduction, folder, progress))
+
+
+def write_folder(out, write_files):
+    """Build a study's output folder with ``write_files(folder)`` and swap it into ``out``.
+
+    The files are written into a hidden temporary folder next to ``out``, then put in place
+    atomically (an earlier result of a study is replaced, other content refused, see
+    :func:`check_output_folder`); a failure or interruption removes the temporary folder and
+    leaves ``out`` as it was. ``write_files`` must also write :data:`MARKER_FILE`.
+
+    Returns
+    -------
+    Path
+        ``out`` (absolute).
+    """
     out = Path(out).absolute()
     check_output_folder(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     staging = out.parent / f".{out.name}.partial-{secrets.token_hex(4)}"
     staging.mkdir()
     try:
-        _write_files(reproduction, staging, progress)
+        write_files(staging)
         _swap_into_place(staging, out)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
@@ -636,10 +728,15 @@ def _figure(reproduction, name, figures):
 
 
 def _write_figure(reproduction, name, folder, figures, save_figure):
-    table = reproduction.tables[name]
-    write_atomic(folder / f"{name}.csv",
+    write_table_and_figure(reproduction.tables[name], lambda: _figure(reproduction, name, figures),
+                           folder / name, save_figure)
+
+
+def write_table_and_figure(table, build, stem, save_figure):
+    """``stem.csv`` from the DataFrame ``table``, then ``stem.png``/``.svg`` of ``build()``."""
+    write_atomic(stem.with_suffix(".csv"),
                  lambda handle: table.to_csv(handle, index=False, float_format="%.10g"))
-    save_figure(_figure(reproduction, name, figures), folder / name)
+    save_figure(build(), stem)
 
 
 def _swap_into_place(staging, out):
