@@ -2,14 +2,16 @@
 
 Writes into ``--out DIR``: ``fig3.png|svg|csv`` ... ``fig9``, ``summary.json``, ``summary.md``
 and ``report.html`` (with ``--preset both`` also ``presets_sweep`` and ``presets_lateral``), see
-docs/studies.md. The folder is replaced as a whole, atomically.
+docs/studies.md. The folder is replaced as a whole, atomically. With ``--model full`` (or a full
+vehicle file) the full-vehicle study of :mod:`rollplane.studies.reproduce_full`: the same
+analyses with the pulse under the front right wheel, plus braking and the bounce-pitch modes.
 """
 from __future__ import annotations
 
 import sys
 import time
 
-from . import CommandError, add_vehicle_option, parse_range
+from . import CommandError, add_vehicle_option, parse_range, vehicle_from_args
 
 
 def add_parser(subparsers):
@@ -19,11 +21,14 @@ def add_parser(subparsers):
                     "wheel over a speed sweep, time histories at 3 m/s and a rounded-step "
                     "lateral acceleration, for the three dampers; write the figures (PNG, SVG) "
                     "with their data (CSV), summary.json, summary.md and a self-contained "
-                    "report.html into DIR (replacing an earlier result there atomically).")
+                    "report.html into DIR (replacing an earlier result there atomically). "
+                    "With --model full (or a full vehicle file): the same on the whole vehicle "
+                    "(pulse under the front right wheel, the rear wheel meeting it a wheelbase "
+                    "later), plus a braking step (pitch, axle dive) and the bounce-pitch modes.")
     add_vehicle_option(parser)
     parser.add_argument("--preset", choices=("paper", "exact", "both"), default="paper",
-                        help="model preset; 'both' adds figures comparing paper and exact "
-                             "(default: paper)")
+                        help="model preset; 'both' (half-car only) adds figures comparing paper "
+                             "and exact (default: paper)")
     parser.add_argument("--speeds", default="3:15:0.5", metavar="START:STOP:STEP",
                         help="forward speeds of the sweep [m/s], inclusive (default 3:15:0.5)")
     parser.add_argument("--dampers", default=None, metavar="NAME,NAME,...",
@@ -33,15 +38,18 @@ def add_parser(subparsers):
                         help="bump height / pothole depth z_0max [m] (default 0.05)")
     parser.add_argument("--a-max", type=float, default=None, metavar="A",
                         help="lateral acceleration A_max [m/s^2] (default 6)")
+    parser.add_argument("--a-x", type=float, default=None, metavar="A",
+                        help="full vehicle: longitudinal acceleration of the braking step "
+                             "[m/s^2] (default -6)")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
     parser.add_argument("--quiet", action="store_true", help="no progress bars or summary")
     parser.set_defaults(handler=run)
 
 
 def run(args):
+    from ..studies import reproduce_full as full_study
     from ..studies.reproduce import (DEFAULT_DAMPERS, check_output_folder, headline_tables,
                                      reproduce)
-    from ..vehicle import load_vehicle
 
     speeds = parse_range(args.speeds, "speeds")
     dampers = DEFAULT_DAMPERS if args.dampers is None else tuple(
@@ -49,22 +57,41 @@ def run(args):
     if not dampers:
         raise CommandError("--dampers: give at least one damper name")
     check_output_folder(args.out)
-    vehicle = load_vehicle(args.vehicle)
+    vehicle = vehicle_from_args(args)
+    full = vehicle.model == "full"
+    if full and args.preset == "both":
+        raise CommandError("--preset both: the full-vehicle study runs one preset (paper or "
+                           "exact)")
+    if not full and args.a_x is not None:
+        raise CommandError("--a-x: the braking step is part of the full-vehicle study "
+                           "(--model full)")
     start = time.perf_counter()
-    reproduction = reproduce(vehicle, preset=args.preset, speeds=speeds, dampers=dampers,
-                             amplitude=args.amplitude, a_max=args.a_max,
-                             progress=not args.quiet, out=args.out)
+    if full:
+        reproduction = full_study.reproduce_full(
+            vehicle, preset=args.preset, speeds=speeds, dampers=dampers,
+            amplitude=args.amplitude, a_max=args.a_max, a_x=args.a_x, progress=not args.quiet,
+            out=args.out)
+    else:
+        reproduction = reproduce(vehicle, preset=args.preset, speeds=speeds, dampers=dampers,
+                                 amplitude=args.amplitude, a_max=args.a_max,
+                                 progress=not args.quiet, out=args.out)
     elapsed = time.perf_counter() - start
     if args.quiet:
         return
-    tables = headline_tables(reproduction)
+    tables = (full_study.headline_tables if full else headline_tables)(reproduction)
     tables.pop("_captions")
+    presets = [reproduction.preset] if full else list(reproduction.presets)
     print(f"rollplane reproduce: {reproduction.summary['vehicle']}, "
-          f"{', '.join(reproduction.presets)} preset, {len(speeds)} speeds "
+          f"{', '.join(presets)} preset, {len(speeds)} speeds "
           f"{min(speeds):g}-{max(speeds):g} m/s, {elapsed:.1f} s")
-    for key, title in (("peaks", f"peaks at {reproduction.settings['history_speed_m_s']:g} m/s"),
-                       ("liftoff", "lift-off speed"), ("lateral", "lateral step")):
-        print(f"\n{title}:")
-        print(tables[key].to_string(index=False, float_format=lambda x: f"{x:.4g}"))
-    print(f"\nwritten: {args.out}/report.html (figures fig3..fig9 .png/.svg/.csv, "
+    titles = {"peaks": f"peaks at {reproduction.settings['history_speed_m_s']:g} m/s",
+              "liftoff": "lift-off speed", "lateral": "lateral step",
+              "braking": "braking step (pitch positive nose down, dive positive down)",
+              "modes": "bounce-pitch modes"}
+    for key, title in titles.items():
+        if key in tables:
+            print(f"\n{title}:")
+            print(tables[key].to_string(index=False, float_format=lambda x: f"{x:.4g}"))
+    names = ", ".join(full_study.figure_names(reproduction)) if full else "fig3..fig9"
+    print(f"\nwritten: {args.out}/report.html (figures {names} .png/.svg/.csv, "
           "summary.json, summary.md)", file=sys.stdout)
