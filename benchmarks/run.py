@@ -10,7 +10,9 @@ sizes, under a minute). In one process and one run it measures:
    and, as a control, the same run with the ``paper`` preset (linearized kinematics);
 2. the paper's sweep (STUDIES.md: 3 dampers x bump/pothole x 25 speeds of 3 s, plus the three
    4-s lateral runs) through ``rollplane.simulate_many(..., series=False)``, warm; and
-   ``rollplane.studies.reproduce.reproduce()`` if it exists;
+   ``rollplane.studies.reproduce.reproduce()`` if it exists; and the full vehicle's study
+   ``rollplane.studies.reproduce_full.reproduce_full()`` (``rollplane reproduce --model full``
+   without writing files: 156 runs, the time histories, tables, summary and modes), warm;
 3. a batch of 10,000 bump runs over a (zeta_c, rho, speed) grid, peaks only, on one core and on
    all cores (``simulate_many`` as a user calls it, and the kernel ``integrate_batch`` alone);
 4. cold start: a fresh process running one simulation, with an empty compile cache
@@ -50,6 +52,7 @@ TARGETS = (
     ("single_run_max_rel_diff", "<=", 1e-6, "fast vs SciPy series, per measure (default tol.)"),
     ("rhs_eval_ns", "<", 1000.0, "cost per right-hand-side evaluation [ns]"),
     ("reproduce_warm_s", "<", 2.0, "paper sweep, warm [s]"),
+    ("fullcar_reproduce_warm_s", "<", 5.0, "full-vehicle reproduce study, warm [s]"),
     ("first_result_warm_cache_s", "<", 3.0, "fresh process, warm compile cache [s]"),
     ("batch_scaling", ">=", 1.7, "batch throughput, all cores / one core"),
     ("batch_runs_per_min_all_cores", ">=", 20000.0, "bump runs per minute, all cores"),
@@ -239,6 +242,24 @@ def bench_reproduce(quick, cores):
     return out
 
 
+def bench_fullcar_reproduce(quick, modes=True):
+    """``reproduce --model full``'s study (its defaults, no files), warm: best wall time [s].
+
+    ``modes=False`` leaves out the bounce-pitch linearizations (only for a build whose
+    ``linear.modes`` cannot take a full vehicle yet; the figure of record has them).
+    """
+    from rollplane.studies.reproduce_full import reproduce_full
+
+    reproduce_full(speeds=(3.0,), modes=modes)                          # load the kernel
+    seconds, study = _best(lambda: reproduce_full(modes=modes), 1 if quick else 2)
+    key = "fullcar_reproduce_warm_s" if modes else "fullcar_reproduce_without_modes_warm_s"
+    out = {key: seconds, "fullcar_reproduce_runs": len(study.results.sweep)
+           + len(study.results.histories)}
+    _line(f"full-vehicle reproduce study ({out['fullcar_reproduce_runs']} runs, paper preset, "
+          f"{'with' if modes else 'without'} the modes, no files): {seconds:.3f} s warm")
+    return out
+
+
 # --- 3. batch throughput -------------------------------------------------------------------
 
 def batch_cases(quick):
@@ -364,6 +385,7 @@ def run(quick=False, cyrk=True, synthesis=True):
           f"{numba.config.THREADING_LAYER}, load average {results['load_average_1min']:.2f})")
     results.update(bench_single_run(quick))
     results.update(bench_reproduce(quick, cores))
+    results.update(bench_fullcar_reproduce(quick))
     results.update(bench_batch(quick, cores))
     results.update(bench_cold_start())
     if cyrk and quick:   # its compile alone is ~10 s of the minute
