@@ -8,6 +8,7 @@ analyses with the pulse under the front right wheel, plus braking and the bounce
 """
 from __future__ import annotations
 
+import importlib
 import sys
 import time
 
@@ -47,7 +48,6 @@ def add_parser(subparsers):
 
 
 def run(args):
-    from ..studies import reproduce_full as full_study
     from ..studies.reproduce import (DEFAULT_DAMPERS, check_output_folder, headline_tables,
                                      reproduce)
 
@@ -59,6 +59,8 @@ def run(args):
     check_output_folder(args.out)
     vehicle = vehicle_from_args(args)
     full = vehicle.model == "full"
+    # the module (the package exports its function under the same name)
+    full_study = importlib.import_module("rollplane.studies.reproduce_full")
     if full and args.preset == "both":
         raise CommandError("--preset both: the full-vehicle study runs one preset (paper or "
                            "exact)")

@@ -446,7 +446,8 @@ def headline_tables(reproduction):
     lateral = pd.DataFrame([{
         "damper": labels[d], "peak roll [deg]": q["peak_roll_deg"],
         "steady roll [deg]": q["steady_roll_deg"],
-        "peak roll rate [deg/s]": q["peak_roll_rate_deg_s"], "peak pitch [deg]": q["peak_pitch_deg"],
+        "peak roll rate [deg/s]": q["peak_roll_rate_deg_s"],
+        "peak pitch [deg]": q["peak_pitch_deg"],
         "peak camber FL [deg]": q["peak_camber_FL_deg"],
         "peak camber FR [deg]": q["peak_camber_FR_deg"],
         "jacking [mm]": s["jacking_mm"]["lateral"][d]}
@@ -567,10 +568,6 @@ def build_figure(reproduction, name):
 
 # --- report ----------------------------------------------------------------------------------
 
-def _by_damper(reproduction, getter, unit):
-    return base._by_damper(reproduction, getter, unit)
-
-
 def figure_descriptions(reproduction):
     """What each figure shows, with its key numbers: name -> (title, text)."""
     s = reproduction.summary
@@ -584,7 +581,7 @@ def figure_descriptions(reproduction):
     a_max, a_x = st["lateral"]["a_max_m_s2"], st["braking"]["a_max_m_s2"]
     sigma = st["lateral"]["sigma_1_s"]
     delay = st["wheelbase_delay_s"]
-    by = lambda getter, unit: _by_damper(reproduction, getter, unit)  # noqa: E731
+    by = lambda getter, unit: base._by_damper(reproduction, getter, unit)  # noqa: E731
     liftoff = {inp: "; ".join(
         f"{label} front {_speed(s['liftoff_speed'][inp][d]['front'])}, rear "
         f"{_speed(s['liftoff_speed'][inp][d]['rear'])}"
