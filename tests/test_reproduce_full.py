@@ -410,3 +410,14 @@ def test_cli_errors_are_one_line(tmp_path, capsys, argv, text):
     err = capsys.readouterr().err
     assert text in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "x").exists()
+
+
+def test_cli_checks_the_model_of_a_vehicle_file(tmp_path, capsys):
+    path = tmp_path / "car.toml"
+    assert main(["init", "--model", "full", str(path)]) == 0
+    capsys.readouterr()
+    assert main(["reproduce", "--vehicle", str(path), "--model", "half", "--out",
+                 str(tmp_path / "x")]) == 1
+    err = capsys.readouterr().err
+    assert "--model half" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "x").exists()
