@@ -748,9 +748,9 @@ def derived_data(vehicle):
     """Derived data of a full vehicle for reports and ``rollplane info`` (SI, keys name the unit).
 
     Per corner: motion ratio, spring free length and preload, static tire deflection and load;
-    per axle: roll centre, the static axle load, and the ride rate per wheel and ride frequency
-    (the body-to-wheel heave stiffness of the linearized model, FULLCAR.md 7.5, from
-    :func:`rollplane.linear.axle_ride_rates`).
+    per axle: roll centre, the static axle load (the ride rates per wheel and ride frequencies of
+    the linearized model, FULLCAR.md 7.5, are :func:`rollplane.linear.ride_rates`; ``rollplane
+    info`` adds them).
     """
     statics = static_equilibrium(vehicle)
     sprung = vehicle.sprung
