@@ -12,15 +12,14 @@ start and fitted model), ``correlation.png|svg``, ``report.html``.
 from __future__ import annotations
 
 import re
-import secrets
-import shutil
 from datetime import datetime, timezone
 from pathlib import Path
 
 from . import __version__
 from . import report as rep
 from .results import write_atomic, write_json
-from .studies.reproduce import _swap_into_place, check_output_folder
+from .studies.reproduce import check_output_folder
+from .studies.reproduce import write_folder as _write_folder
 
 COMPARE_MARKER = ".rollplane-compare"
 CALIBRATE_MARKER = ".rollplane-calibrate"
@@ -50,20 +49,12 @@ def write_folder(out, command, write_files):
     -------
     Path
     """
-    out = Path(out).absolute()
-    check_folder(out, command)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    staging = out.parent / f".{out.name}.partial-{secrets.token_hex(4)}"
-    staging.mkdir()
-    try:
-        write_files(staging)
-        write_atomic(staging / _marker(command),
+    def write_with_marker(folder):
+        write_files(folder)
+        write_atomic(folder / _marker(command),
                      lambda handle: handle.write(f"rollplane {__version__} {command}\n"))
-        _swap_into_place(staging, out)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
-    return out
+
+    return _write_folder(out, write_with_marker, _marker(command), command)
 
 
 def file_stem(name):

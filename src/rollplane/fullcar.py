@@ -723,11 +723,7 @@ def system_matrices(vehicle, preset, x, t=0.0, p=None):
 
 def initial_state(state=None):
     """The run's initial state ``[q, q_dot]`` (default: the static equilibrium, zeros)."""
-    x0 = np.zeros(N_STATE) if state is None else np.asarray(state, dtype=float)
-    if x0.shape != (N_STATE,) or not np.all(np.isfinite(x0)):
-        raise ValueError(f"initial_state must be {N_STATE} finite values "
-                         f"[{', '.join(STATE_NAMES)}, and their rates]")
-    return x0
+    return half.initial_state(state, STATE_NAMES)
 
 
 def apply_damper(vehicle, make):

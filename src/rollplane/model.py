@@ -1030,12 +1030,14 @@ def derived_data(vehicle):
 KERNEL = integrator.build("halfcar", evaluate, N_STATE, N_OUTPUTS)
 
 
-def initial_state(state=None):
-    """The run's initial state ``[q, q_dot]`` (default: the static equilibrium, zeros)."""
-    x0 = np.zeros(N_STATE) if state is None else np.asarray(state, dtype=float)
-    if x0.shape != (N_STATE,) or not np.all(np.isfinite(x0)):
-        raise ValueError(f"initial_state must be {N_STATE} finite values "
-                         f"[{', '.join(STATE_NAMES)}, and their rates]")
+def initial_state(state=None, state_names=STATE_NAMES):
+    """The run's initial state ``[q, q_dot]`` of a model with coordinates ``state_names``
+    (default: the static equilibrium, zeros)."""
+    n_state = 2 * len(state_names)
+    x0 = np.zeros(n_state) if state is None else np.asarray(state, dtype=float)
+    if x0.shape != (n_state,) or not np.all(np.isfinite(x0)):
+        raise ValueError(f"initial_state must be {n_state} finite values "
+                         f"[{', '.join(state_names)}, and their rates]")
     return x0
 
 

@@ -633,13 +633,15 @@ def write_reproduction(reproduction, out, *, progress=False):
     return write_folder(out, lambda folder: _write_files(reproduction, folder, progress))
 
 
-def write_folder(out, write_files):
-    """Build a study's output folder with ``write_files(folder)`` and swap it into ``out``.
+def write_folder(out, write_files, marker=MARKER_FILE, command="reproduce"):
+    """Build a command's output folder with ``write_files(folder)`` and swap it into ``out``.
 
     The files are written into a hidden temporary folder next to ``out``, then put in place
-    atomically (an earlier result of a study is replaced, other content refused, see
-    :func:`check_output_folder`); a failure or interruption removes the temporary folder and
-    leaves ``out`` as it was. ``write_files`` must also write :data:`MARKER_FILE`.
+    atomically (an earlier result of ``rollplane command`` is replaced, other content refused,
+    see :func:`check_output_folder`); a failure or interruption removes the temporary folder and
+    leaves ``out`` as it was. ``write_files`` must also write the file ``marker`` (default
+    :data:`MARKER_FILE`). Every command that writes a folder (reproduce, validate, compare,
+    calibrate) goes through here.
 
     Returns
     -------
@@ -647,7 +649,7 @@ def write_folder(out, write_files):
         ``out`` (absolute).
     """
     out = Path(out).absolute()
-    check_output_folder(out)
+    check_output_folder(out, marker, command)
     out.parent.mkdir(parents=True, exist_ok=True)
     staging = out.parent / f".{out.name}.partial-{secrets.token_hex(4)}"
     staging.mkdir()
