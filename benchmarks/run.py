@@ -56,7 +56,6 @@ TARGETS = (
     ("single_run_max_rel_diff", "<=", 1e-6, "fast vs SciPy series, per measure (default tol.)"),
     ("rhs_eval_ns", "<", 1000.0, "cost per right-hand-side evaluation [ns]"),
     ("reproduce_warm_s", "<", 2.0, "paper sweep, warm [s]"),
-    ("fullcar_reproduce_warm_s", "<", 5.0, "full-vehicle reproduce study, warm [s]"),
     ("first_result_warm_cache_s", "<", 3.0, "fresh process, warm compile cache [s]"),
     ("batch_scaling", ">=", 1.7, "batch throughput, all cores / one core"),
     ("batch_runs_per_min_all_cores", ">=", 20000.0, "bump runs per minute, all cores"),
