@@ -494,22 +494,26 @@ def static_equilibrium(vehicle):
 
     FULLCAR.md 3: the body's three equations at rest (heave, pitch, roll) cannot fix four
     preloads alone (a four-wheeled body is statically indeterminate: warp), so the sprung weight
-    is split between the axles by the lever rule, and each axle's preloads and tire loads follow
-    from its own corner equations, as for the half-car (MODEL.md 6,
-    :func:`rollplane.model.axle_static_equilibrium`); each axle also carries its share of the roll
-    moment of a laterally off-centre CG. The pitch equation then balances by construction.
+    is split between the axles by the lever rule, and each axle carries its share as a half-car
+    axle carries its sprung weight: at the CG, with the roll moment of a laterally off-centre CG
+    about that axle's own roll centre; its preloads and tire loads then follow from its own corner
+    equations (MODEL.md 6, :func:`rollplane.model.axle_static_equilibrium`, the same rule as
+    :func:`rollplane.vehicle.axle_half_car`). The body's pitch and roll equations balance by
+    construction.
 
     Returns
     -------
     tuple of StaticEquilibrium
         ``(front, rear)``, each per side ``(left, right)``.
     """
-    ray, raz = roll_axis(vehicle)
-    _, _, _, Gz_p = kin.chassis_point(vehicle.sprung.cg[0], vehicle.sprung.cg[1], ray, raz, 0.0,
-                                      0.0, True)
-    return tuple(half.axle_static_equilibrium(axle, load, load * Gz_p, vehicle.gravity,
-                                              f"axles.{axle.name}.corners")
-                 for axle, load in zip((vehicle.front, vehicle.rear), axle_loads(vehicle)))
+    gy, gz = vehicle.sprung.cg
+    statics = []
+    for axle, load in zip((vehicle.front, vehicle.rear), axle_loads(vehicle)):
+        rcy, rcz = axle.roll_centre
+        _, _, _, Gz_p = kin.chassis_point(gy, gz, rcy, rcz, 0.0, 0.0, True)
+        statics.append(half.axle_static_equilibrium(axle, load, load * Gz_p, vehicle.gravity,
+                                                    f"axles.{axle.name}.corners"))
+    return tuple(statics)
 
 
 def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, longitudinal=None,
