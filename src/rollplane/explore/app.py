@@ -1,0 +1,772 @@
+"""The explorer's page: one :class:`Explorer` per browser tab (a Bokeh server session).
+
+Built with Panel on Bokeh (docs/explore.md says why): widgets and figures are Python objects; a
+widget change runs the model on the server and updates the figures' ``ColumnDataSource`` data,
+which Bokeh sends to the browser as binary arrays. Nothing is plotted by hand-written JavaScript.
+
+Flow of a change: the value a page sends is checked by :func:`.case.parse_field` (refused with a
+message if out of bounds); the case is run with damper A and damper B (:func:`.case.run_case`,
+about 2 ms each); the time histories, the peaks table, the rear view and the export texts are
+updated in one document patch; then the peak curve over speed is computed in a worker thread
+(:func:`rollplane.simulate_many` in small chunks, a newer change makes an older sweep stop) and
+drawn when it is done. A failed run shows its message and leaves the last good figures.
+"""
+from __future__ import annotations
+
+import html
+import io
+import math
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from functools import partial
+
+import numpy as np
+import panel as pn
+from bokeh.models import ColumnDataSource, Div, Range1d, Span
+from bokeh.plotting import figure
+
+from . import case as cs
+from . import export, poses
+
+COLOURS = {"A": "#1f5fa8", "B": "#d0451b"}
+DASHES = {"A": "solid", "B": "dashed"}
+REAR_VIEW_Y = (-1.05, 1.05)     # [m] drawn range of the rear view
+REAR_VIEW_Z = (-0.12, 0.90)     # [m]
+REAR_VIEW_WIDTH = 600           # [px] of the drawing frame
+MAX_PLOT_POINTS = 1500        # history samples drawn per line (min/max envelope beyond)
+ANIMATION_INTERVAL_MS = 50    # player frame interval [ms]
+PLAYBACK = {"1/10 (slow motion)": 0.1, "1/4": 0.25, "1/2": 0.5, "real time": 1.0}
+EXAGGERATION = {"off (to scale)": 1.0, "x2": 2.0, "x5": 5.0, "x10": 10.0}
+SWEEP_DELAY_MS = 150          # pause after a run before its sweep starts [ms]
+SWEEP_CHUNK = 4               # cases per simulate_many call of a sweep (a stale sweep stops
+                              # between chunks)
+# one batch at a time over the process: Numba's default threading layer runs one parallel
+# region at a time, and two tabs may sweep together
+SWEEP_LOCK = threading.Lock()
+
+CSS = """
+.rp-peaks table {border-collapse: collapse; font-size: 12.5px; width: 100%;}
+.rp-peaks th, .rp-peaks td {padding: 2px 6px; border-bottom: 1px solid #e3e3e3;
+  text-align: right; white-space: nowrap;}
+.rp-peaks td:first-child, .rp-peaks th:first-child {text-align: left;}
+.rp-peaks tr.rp-selected td {background: #f3f7fc; font-weight: 600;}
+.rp-peaks .rp-lower {color: #1b7f3b;} .rp-peaks .rp-higher {color: #b3261e;}
+.rp-readout {font-family: monospace; font-size: 12.5px; line-height: 1.45;}
+.rp-note {color: #555; font-size: 12px;}
+pre.rp-command {white-space: pre-wrap; word-break: break-all; font-size: 11.5px;
+  background: #f6f6f6; padding: 6px; margin: 0;}
+"""
+INVALID_CSS = ":host(.rp-invalid) input {border: 2px solid #b3261e; background: #fdecea;}"
+
+
+class NumberField:
+    """A slider with a text box for one :class:`.case.Field`.
+
+    The slider reports on release (``value_throttled``); a typed value is parsed and checked by
+    :func:`.case.parse_field`. A refused value is reported through ``on_error`` and marked on the
+    box; the field keeps its last good value (which the runs go on using).
+    """
+
+    def __init__(self, spec, value, on_change, on_error, key):
+        self.spec, self.key, self.value = spec, key, float(value)
+        self._on_change, self._on_error = on_change, on_error
+        self.slider = pn.widgets.FloatSlider(
+            name=spec.title, start=spec.low, end=spec.high, step=spec.step,
+            value=spec.to_display(self.value), show_value=False, sizing_mode="stretch_width",
+            css_classes=[f"rp-slider-{key}"], margin=(2, 5))
+        self.text = pn.widgets.TextInput(value=spec.format(self.value), width=80,
+                                         css_classes=[f"rp-input-{key}"], margin=(16, 5, 2, 0),
+                                         stylesheets=[INVALID_CSS])
+        self.slider.param.watch(self._slid, "value_throttled")
+        self.text.param.watch(self._typed, "value")
+        self.panel = pn.Row(self.slider, self.text, sizing_mode="stretch_width", margin=0)
+
+    def _slid(self, event):
+        value = round(float(event.new), cs._decimals(self.spec.step) + 3) * self.spec.scale
+        self.value = value
+        self.text.value = self.spec.format(value)   # the same value: _typed finds no change
+        self._clear()
+        self._on_change(self.key)
+
+    def _typed(self, event):
+        try:
+            value = cs.parse_field(self.spec, event.new)
+        except cs.FieldError as exc:
+            self.text.css_classes = [f"rp-input-{self.key}", "rp-invalid"]
+            self._on_error(self.key, f"{exc} - refused; the runs keep "
+                                     f"{self.spec.format(self.value)}")
+            return
+        self._clear()
+        if value == self.value:
+            return
+        self.value = value
+        self.slider.value = self.spec.to_display(value)
+        self._on_change(self.key)
+
+    def _clear(self):
+        if "rp-invalid" in self.text.css_classes:
+            self.text.css_classes = [f"rp-input-{self.key}"]
+        self._on_error(self.key, None)
+
+    def set(self, value):
+        """Set the field (SI) without running."""
+        self.value = float(value)
+        self.slider.value = self.spec.to_display(self.value)
+        self.text.value = self.spec.format(self.value)
+
+
+def _div(css_class, width):
+    """A Bokeh Div (HTML) with the page's style sheet."""
+    return Div(text="", css_classes=[css_class], stylesheets=[CSS], width=width)
+
+
+class AppContext:
+    """What every session shares: the vehicle and its source text, the warm-up state, a worker."""
+
+    def __init__(self, vehicle, source_text):
+        self.vehicle = vehicle
+        self.source_text = source_text
+        self.geos = poses.geometries(vehicle)
+        self.warm = threading.Event()
+        self.warm_error = None
+
+    def warm_up(self):
+        """Compile (or load from the cache) the kernels: one run and one batch."""
+        try:
+            case = cs.default_case(self.vehicle)
+            damper_a, _ = cs.default_dampers(self.vehicle)
+            damper = cs.build_damper(damper_a, self.vehicle, "warm_up")
+            cs.run_case(case, damper, self.vehicle)
+            sweep = cs.sweep(case, damper, self.vehicle)
+            with SWEEP_LOCK:
+                cs.run_sweep_chunk(sweep.cases[:2], self.vehicle.with_damper(damper))
+        except Exception as exc:  # reported on the page
+            self.warm_error = f"{type(exc).__name__}: {exc}"
+        finally:
+            self.warm.set()
+
+
+def _envelope(t, values, limit=MAX_PLOT_POINTS):
+    """Min/max envelope of a long signal for drawing (every peak stays visible)."""
+    n = len(t)
+    if n <= limit:
+        return t, values
+    buckets = limit // 2
+    size = n // buckets
+    m = buckets * size
+    tb = t[:m].reshape(buckets, size)
+    vb = values[:m].reshape(buckets, size)
+    lo, hi = vb.argmin(axis=1), vb.argmax(axis=1)
+    rows = np.arange(buckets)
+    first = np.minimum(lo, hi)
+    second = np.maximum(lo, hi)
+    t_out = np.column_stack([tb[rows, first], tb[rows, second]]).ravel()
+    v_out = np.column_stack([vb[rows, first], vb[rows, second]]).ravel()
+    return t_out, v_out
+
+
+class Explorer:
+    """The page of one session."""
+
+    def __init__(self, context):
+        self.ctx = context
+        self.vehicle = context.vehicle
+        self.doc = pn.state.curdoc
+        self.case = cs.default_case(self.vehicle)
+        dampers = cs.default_dampers(self.vehicle)
+        self.damper_values = {"A": dict(dampers[0]), "B": dict(dampers[1])}
+        self.results = {}
+        self.errors = {}
+        self.run_count = 0
+        self.last_run_ms = None
+        self.sweep_frames = None
+        self._forces_of = {}
+        self.sweep_variable = "speed"
+        self._sweep_generation = 0
+        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rp-sweep")
+        self._building = True
+        self._build_widgets()
+        self._build_figures()
+        self.layout = self._layout()
+        self._building = False
+        self.run()
+
+    # --- widgets --------------------------------------------------------------------------
+    def _build_widgets(self):
+        v = self.vehicle
+        self.preset = pn.widgets.Select(name="preset", options=list(cs.PRESETS),
+                                        value=self.case.preset, css_classes=["rp-preset"])
+        inputs = cs.input_choices(v)
+        self.input = pn.widgets.Select(name="input", options={b: a for a, b in inputs.items()},
+                                       value=self.case.input, css_classes=["rp-input"])
+        wheels = cs.wheel_choices(v)
+        self.wheel = pn.widgets.Select(name="wheel", options={b: a for a, b in wheels.items()},
+                                       value=self.case.wheel)
+        self.road_class = pn.widgets.Select(name="road class (ISO 8608)",
+                                            options=list(cs.ROAD_CLASSES),
+                                            value=self.case.road_class)
+        for widget in (self.preset, self.input, self.wheel, self.road_class):
+            widget.param.watch(self._case_select, "value")
+        self.fields = {name: NumberField(spec, getattr(self.case, name), self._changed,
+                                         self._field_error, name)
+                       for name, spec in cs.CASE_FIELDS.items()}
+        self.damper_kind, self.damper_fields, self.damper_boxes = {}, {}, {}
+        for label in ("A", "B"):
+            values = self.damper_values[label]
+            kind = pn.widgets.Select(name=f"damper {label}", options=list(cs.DAMPER_KINDS),
+                                     value=values["kind"], css_classes=[f"rp-kind-{label}"])
+            kind.param.watch(partial(self._kind_changed, label), "value")
+            self.damper_kind[label] = kind
+            self.damper_fields[label] = {}
+            self.damper_boxes[label] = pn.Column(margin=0, sizing_mode="stretch_width")
+            self._make_damper_fields(label)
+        self.measures = pn.widgets.MultiChoice(
+            name="time histories", value=list(cs.DEFAULT_MEASURES),
+            options={cs.measure_title(m): m for m in cs.MEASURES}, max_items=6,
+            sizing_mode="stretch_width")
+        self.measures.param.watch(self._measures_changed, "value")
+        self.sweep_measure = pn.widgets.Select(
+            name="peak curve of", options={cs.measure_title(m): m for m in cs.SWEEP_MEASURES},
+            value="z_s_ddot", width=300)
+        self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
+        self.player = pn.widgets.Player(name="time", start=0, end=1, value=0,
+                                        interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
+                                        show_value=False, sizing_mode="stretch_width",
+                                        css_classes=["rp-player"])
+        self.player.param.watch(lambda e: self._draw_frame(), "value")
+        self.playback = pn.widgets.Select(name="playback", options=PLAYBACK, value=0.1,
+                                          width=140)
+        self.playback.param.watch(self._playback_changed, "value")
+        self.exaggeration = pn.widgets.Select(name="motion exaggeration", options=EXAGGERATION,
+                                              value=1.0, width=140)
+        self.exaggeration.param.watch(lambda e: self._draw_frame(), "value")
+        self.show_b = pn.widgets.Checkbox(name="overlay damper B", value=True)
+        self.show_b.param.watch(lambda e: self._draw_frame(), "value")
+        self.message = pn.pane.Alert("", alert_type="danger", visible=False,
+                                     css_classes=["rp-message"], sizing_mode="stretch_width")
+        # texts that change with every run are Bokeh Divs (a property change, no pane update)
+        self.status = _div("rp-status", width=420)
+        self.readout = _div("rp-readout", width=REAR_VIEW_WIDTH + 60)
+        self.peaks = _div("rp-peaks", width=420)
+        self.sweep_status = _div("rp-sweep-status", width=360)
+        self.command = _div("rp-command-box", width=340)
+        self.download_script = pn.widgets.FileDownload(
+            callback=self._script_file, filename=export.SCRIPT_FILE, button_type="primary",
+            label="Export command line (.sh)", sizing_mode="stretch_width")
+        self.download_vehicle = pn.widgets.FileDownload(
+            callback=self._vehicle_file, filename=export.VEHICLE_FILE, button_type="primary",
+            label="Export vehicle (.toml)", sizing_mode="stretch_width")
+
+    def _make_damper_fields(self, label):
+        values = self.damper_values[label]
+        specs = cs.DAMPER_FIELDS[values["kind"]]
+        self.damper_fields[label] = {
+            name: NumberField(spec, values[name], partial(self._damper_changed, label),
+                              self._field_error, f"{label}-{name}")
+            for name, spec in specs.items()}
+        self.damper_boxes[label].objects = [f.panel for f in self.damper_fields[label].values()]
+
+    # --- figures --------------------------------------------------------------------------
+    def _build_figures(self):
+        self.history_src = {k: ColumnDataSource({"t": []}, name=f"history_{k}") for k in "AB"}
+        self.cursor_spans = []
+        self.history_box = pn.GridBox(ncols=2, sizing_mode="stretch_width")
+        self._make_history_figures()
+
+        self.sweep_src = {k: ColumnDataSource({"x": [], "y": []}, name=f"sweep_{k}")
+                          for k in "AB"}
+        fig = figure(height=280, sizing_mode="stretch_width", toolbar_location="above",
+                     tools="pan,wheel_zoom,box_zoom,reset,save,hover",
+                     tooltips=[("x", "@x{0.00}"), ("|peak|", "@y{0.0000}")])
+        for k in "AB":
+            fig.line("x", "y", source=self.sweep_src[k], color=COLOURS[k], line_width=2,
+                     line_dash=DASHES[k], legend_label=f"damper {k}")
+            fig.scatter("x", "y", source=self.sweep_src[k], color=COLOURS[k], size=5)
+        self.sweep_span = Span(location=self.case.speed, dimension="height",
+                               line_color="#888888", line_dash="dotted")
+        fig.add_layout(self.sweep_span)
+        fig.legend.location = "top_left"
+        self.sweep_fig = fig
+
+        self.pose_src = {k: {name: ColumnDataSource() for name in (
+            "chassis", "tires", "spindles", "arms", "struts", "arb", "joints", "wheel_planes")}
+            for k in "AB"}
+        self.road_src = ColumnDataSource({"y": [], "z": []}, name="road")
+        # to scale: the frame's pixels per metre are equal in y and z
+        y_span, z_span = REAR_VIEW_Y, REAR_VIEW_Z
+        fig = figure(frame_width=REAR_VIEW_WIDTH,
+                     frame_height=int(round(REAR_VIEW_WIDTH * (z_span[1] - z_span[0])
+                                            / (y_span[1] - y_span[0]))),
+                     x_range=Range1d(*y_span), y_range=Range1d(*z_span),
+                     tools="pan,wheel_zoom,reset,save", toolbar_location="above",
+                     x_axis_label="y [m] (toward the right wheel)", y_axis_label="z [m]")
+        fig.patch("y", "z", source=self.road_src, color="#8d6e4f", alpha=0.55,
+                  line_color="#5b4632")
+        for k in "BA":   # A on top
+            src, colour = self.pose_src[k], COLOURS[k]
+            alpha = 1.0 if k == "A" else 0.45
+            renderers = [
+                fig.patch("y", "z", source=src["chassis"], color="#9aa5b1", alpha=0.35 * alpha,
+                          line_color="#59636e", line_alpha=alpha),
+                fig.patches("ys", "zs", source=src["tires"], color="#333333", alpha=0.18 * alpha,
+                            line_color="#222222", line_alpha=alpha, line_width=1.5),
+                fig.multi_line("ys", "zs", source=src["wheel_planes"], color="#222222",
+                               alpha=0.5 * alpha, line_dash="dotted"),
+                fig.patches("ys", "zs", source=src["spindles"], color=colour,
+                            alpha=0.35 * alpha, line_color=colour, line_alpha=alpha,
+                            line_width=2),
+                fig.multi_line("ys", "zs", source=src["arms"], color=colour, alpha=alpha,
+                               line_width=4),
+                fig.multi_line("ys", "zs", source=src["struts"], color="#777777",
+                               alpha=0.7 * alpha, line_width=9),
+                fig.multi_line("ys", "zs", source=src["arb"], color=colour, alpha=alpha,
+                               line_width=1.5, line_dash="dashdot"),
+                fig.scatter("y", "z", source=src["joints"], size=6, fill_color="white",
+                            line_color=colour, alpha=alpha),
+            ]
+            if k == "B":
+                self.b_renderers = renderers
+        self.pose_fig = fig
+
+        self.force_src = {k: ColumnDataSource({"v": [], "f": []}) for k in "AB"}
+        fig = figure(height=210, sizing_mode="stretch_width", toolbar_location=None,
+                     x_axis_label="strut rate [m/s] (compression +)",
+                     y_axis_label="damper force [kN]", tools="")
+        for k in "AB":
+            fig.line("v", "f", source=self.force_src[k], color=COLOURS[k], line_width=2,
+                     line_dash=DASHES[k], legend_label=k)
+        fig.legend.location = "top_left"
+        self.force_fig = fig
+
+    def _make_history_figures(self):
+        figures, self.cursor_spans = [], []
+        x_range = None
+        for name in self.measures.value:
+            fig = figure(height=210, sizing_mode="stretch_width", title=cs.measure_title(name),
+                         tools="pan,xwheel_zoom,box_zoom,reset,save", toolbar_location="right",
+                         x_axis_label="t [s]")
+            if x_range is None:
+                x_range = fig.x_range
+            else:
+                fig.x_range = x_range
+            for k in "AB":
+                fig.line("t", name, source=self.history_src[k], color=COLOURS[k],
+                         line_width=1.6, line_dash=DASHES[k], legend_label=f"damper {k}")
+            fig.legend.location = "top_right"
+            fig.legend.label_text_font_size = "9pt"
+            span = Span(location=0.0, dimension="height", line_color="#888888",
+                        line_dash="dotted")
+            fig.add_layout(span)
+            self.cursor_spans.append(span)
+            figures.append(fig)
+        self.history_box.objects = figures
+
+    def _layout(self):
+        v = self.vehicle
+        head = pn.pane.HTML(
+            f"<b>rollplane explore</b> &mdash; {html.escape(v.name)}"
+            f"<br><span class='rp-note'>vehicle: {html.escape(str(v.source))}, "
+            f"C_crit {v.critical_damping:g} N s/m</span>", stylesheets=[CSS],
+            sizing_mode="stretch_width")
+        case_box = pn.Column(self.preset, self.input, self.wheel, self.road_class,
+                             *[f.panel for f in self.fields.values()],
+                             sizing_mode="stretch_width")
+        self.case_box = case_box
+        dampers = pn.Column(
+            *[item for label in "AB" for item in (self.damper_kind[label],
+                                                  self.damper_boxes[label])],
+            self.force_fig, sizing_mode="stretch_width")
+        exports = pn.Column(self.download_script, self.download_vehicle, self.command,
+                            sizing_mode="stretch_width")
+        sidebar = pn.Column(
+            head, self.message,
+            pn.Card(case_box, title="Case", sizing_mode="stretch_width"),
+            pn.Card(dampers, title="Dampers A and B", sizing_mode="stretch_width"),
+            pn.Card(exports, title="Export", sizing_mode="stretch_width", collapsed=False),
+            width=380, margin=(5, 10))
+        rear = pn.Column(
+            pn.pane.HTML("<b>Rear view</b> <span class='rp-note'>drawn to scale from the "
+                         "simulated poses; A solid, B faint; tire width schematic</span>",
+                         stylesheets=[CSS]),
+            self.pose_fig, self.player,
+            pn.Row(self.playback, self.exaggeration, self.show_b), self.readout,
+            sizing_mode="stretch_width")
+        peaks = pn.Column(pn.pane.HTML("<b>Peaks</b> <span class='rp-note'>signed peak of each "
+                                       "measure; B vs A: change of |peak|</span>",
+                                       stylesheets=[CSS]),
+                          self.peaks, self.status, sizing_mode="stretch_width")
+        main = pn.Column(
+            pn.Row(rear, peaks, sizing_mode="stretch_width"),
+            self.measures, self.history_box,
+            pn.Row(pn.pane.HTML("<b>Peak versus speed</b>", stylesheets=[CSS]),
+                   self.sweep_measure, self.sweep_status),
+            self.sweep_fig, sizing_mode="stretch_width")
+        self._show_case_fields()
+        return pn.Row(sidebar, main, sizing_mode="stretch_width")
+
+    # --- events ---------------------------------------------------------------------------
+    def _field_error(self, key, message):
+        if message is None:
+            self.errors.pop(key, None)
+        else:
+            self.errors[key] = message
+        self._show_messages()
+
+    def _show_messages(self, run_message=None):
+        lines = list(self.errors.values())
+        if run_message:
+            lines.append(run_message)
+        text = "\n\n".join(html.escape(line) for line in lines)
+        if text != self.message.object:
+            self.message.object = text
+        if self.message.visible != bool(lines):
+            self.message.visible = bool(lines)
+
+    def _case_select(self, event):
+        if self._building:
+            return
+        self._show_case_fields()
+        self.run()
+
+    def _changed(self, key):
+        if not self._building:
+            self.run()
+
+    def _damper_changed(self, label, key):
+        self._changed(key)
+
+    def _kind_changed(self, label, event):
+        for name in list(self.errors):
+            if name.startswith(f"{label}-"):
+                self.errors.pop(name)
+        self.damper_values[label] = cs.default_damper_values(event.new, self.vehicle)
+        self._make_damper_fields(label)
+        self._show_messages()
+        self.run()
+
+    def _measures_changed(self, event):
+        if not event.new:
+            self.measures.value = list(event.old)   # at least one plot
+            return
+        with pn.io.hold(self.doc):
+            self._make_history_figures()
+            self._draw_histories()
+            self._draw_frame()
+
+    def _playback_changed(self, event):
+        t = self._frame_time(event.old)
+        self._set_player_range(time_s=t)
+
+    def _show_case_fields(self):
+        road = self.input.value == "road"
+        pulse = self.input.value in ("bump", "pothole")
+        lateral = self.input.value == "lateral"
+        visible = {"amplitude": pulse, "x_d": pulse, "a_max": lateral, "sigma": lateral,
+                   "duration": not road, "road_length": road, "road_seed": road, "speed": True}
+        for name, f in self.fields.items():
+            f.panel.visible = visible[name]
+        self.wheel.visible = pulse
+        self.road_class.visible = road
+
+    # --- runs -----------------------------------------------------------------------------
+    def current_case(self):
+        """The case of the widgets (every value already checked)."""
+        values = {name: f.value for name, f in self.fields.items()}
+        values["road_seed"] = int(values["road_seed"])
+        return cs.check_case(cs.Case(preset=self.preset.value, input=self.input.value,
+                                     wheel=self.wheel.value, road_class=self.road_class.value,
+                                     **values))
+
+    def current_dampers(self):
+        """Damper dictionaries of A and B from the widgets (SI)."""
+        out = {}
+        for label in "AB":
+            values = {"kind": self.damper_kind[label].value}
+            values.update({name: f.value for name, f in self.damper_fields[label].items()})
+            out[label] = cs.check_damper(values)
+        return out
+
+    def run(self):
+        """Run the case with both dampers and redraw (keeps the last good figures on failure)."""
+        # every change of a Bokeh model goes through Panel's hold: it takes the document lock
+        # and sends the changes as one patch
+        with pn.io.hold(self.doc):
+            self._run()
+
+    def _run(self):
+        try:
+            case = self.current_case()
+            values = self.current_dampers()
+            dampers = {k: cs.build_damper(values[k], self.vehicle, f"explore_{k}") for k in "AB"}
+        except (cs.FieldError, ValueError) as exc:
+            self._show_messages(f"{exc}")
+            return
+        start = time.perf_counter()
+        results = {k: cs.run_case(case, dampers[k], self.vehicle) for k in "AB"}
+        elapsed = (time.perf_counter() - start) * 1e3
+        failed = [k for k in "AB" if not results[k].ok]
+        if failed:
+            k = failed[0]
+            self._show_messages(f"damper {k}: {results[k].message}. The figures show the last "
+                                f"good run.")
+            self.status.text = (f"<span class='rp-note' data-run-status='failed'>run failed "
+                                  f"({elapsed:.1f} ms)</span>")
+            return
+        self.case, self.damper_values, self.results = case, values, results
+        self.dampers = dampers
+        self.run_count += 1
+        self.last_run_ms = elapsed
+        self._show_messages()
+        self._draw_histories()
+        self._draw_peaks()
+        self._draw_forces()
+        self._set_player_range(time_s=self._frame_time(self.player.value))
+        self._draw_frame()
+        self._draw_export()
+        self.sweep_span.location = case.a_max if case.input == "lateral" else case.speed
+        n = len(results["A"].time)
+        self.status.text = (
+            f"<span class='rp-note' data-run-count='{self.run_count}'>run {self.run_count}: "
+            f"A and B {elapsed:.1f} ms ({n} samples each, {case.preset} preset)</span>")
+        self._start_sweep(case, dampers)
+
+    def _draw_histories(self):
+        if not self.results:
+            return
+        for k in "AB":
+            result = self.results[k]
+            data = {}
+            for name in self.measures.value:
+                t, values = _envelope(result.time, cs.measure_values(result, name))
+                data["t"], data[name] = t, values
+            self.history_src[k].data = data
+
+    def _draw_peaks(self):
+        selected = set(self.measures.value)
+        rows = []
+        peaks = {k: cs.measure_peaks(self.results[k]) for k in "AB"}
+        for name in cs.MEASURES:
+            a, b = peaks["A"][name], peaks["B"][name]
+            if abs(a) > 0:
+                change = (abs(b) - abs(a)) / abs(a) * 100.0
+                klass = "rp-lower" if change < 0 else "rp-higher"
+                diff = f"<span class='{klass}'>{change:+.1f}</span>"
+                diff_value = repr(change)
+            else:
+                diff, diff_value = "&ndash;", ""
+            rows.append(
+                f"<tr class='{'rp-selected' if name in selected else ''}'>"
+                f"<td>{html.escape(cs.measure_title(name))}</td>"
+                f"<td data-peak='{name}' data-damper='A' data-value='{a!r}'>{a:.4g}</td>"
+                f"<td data-peak='{name}' data-damper='B' data-value='{b!r}'>{b:.4g}</td>"
+                f"<td data-diff='{name}' data-value='{diff_value}'>{diff}</td></tr>")
+        desc = {k: html.escape(cs.describe_damper(self.damper_values[k])) for k in "AB"}
+        self.peaks.text = (
+            f"<div class='rp-peaks'><table data-run='{self.run_count}'><tr><th>measure</th><th>A</th><th>B</th>"
+            f"<th>B vs A [%]</th></tr>{''.join(rows)}</table>"
+            f"<p class='rp-note'>A: {desc['A']}<br>B: {desc['B']}</p></div>")
+
+    def _draw_forces(self):
+        velocity = np.linspace(-1.0, 1.0, 201)
+        for k in "AB":
+            if self._forces_of.get(k) == self.damper_values[k]:
+                continue
+            self._forces_of[k] = dict(self.damper_values[k])
+            self.force_src[k].data = {"v": velocity,
+                                      "f": self.dampers[k].force_at(velocity) / 1e3}
+
+    # --- animation ------------------------------------------------------------------------
+    def _stride(self):
+        """Samples per animation frame."""
+        result = self.results["A"]
+        dt = float(result.time[1] - result.time[0]) if len(result.time) > 1 else 1e-3
+        return max(1, int(round(self.playback.value * ANIMATION_INTERVAL_MS * 1e-3 / dt)))
+
+    def _frame_time(self, frame):
+        if not self.results:
+            return 0.0
+        index = min(int(frame) * self._stride(), len(self.results["A"].time) - 1)
+        return float(self.results["A"].time[index])
+
+    def _set_player_range(self, time_s=0.0):
+        n = len(self.results["A"].time)
+        stride = self._stride()
+        end = max(1, (n - 1) // stride)
+        dt = float(self.results["A"].time[1] - self.results["A"].time[0])
+        frame = min(end, int(round(time_s / dt / stride)))
+        self.player.param.update(end=end, value=frame)
+
+    def _draw_frame(self):
+        if not self.results:
+            return
+        result_a = self.results["A"]
+        index = min(int(self.player.value) * self._stride(), len(result_a.time) - 1)
+        t = float(result_a.time[index])
+        exact = self.case.preset == "exact"
+        k_motion = float(self.exaggeration.value)
+        try:
+            frames = {k: poses.drawing(poses.result_pose(self.results[k],
+                                                         min(index, len(self.results[k].time) - 1),
+                                                         self.ctx.geos, exact, k_motion))
+                      for k in "AB"}
+        except poses.AssemblyError as exc:
+            self.readout.text = (f"<span class='rp-readout' data-time='{t!r}'>t = {t:.3f} s: "
+                                 f"the exaggerated "
+                                   f"pose cannot be drawn ({html.escape(str(exc))}); reduce the "
+                                   f"exaggeration</span>")
+            return
+        with pn.io.hold(self.doc):
+            for k in "AB":
+                for name, src in self.pose_src[k].items():
+                    src.data = frames[k][name]
+            self.road_src.data = frames["A"]["road"]
+            for renderer in self.b_renderers:
+                renderer.visible = bool(self.show_b.value)
+            for span in self.cursor_spans:
+                span.location = t
+            if k_motion == 1.0:
+                self.pose_fig.title.text = f"t = {t:.3f} s, motion to scale"
+                self.pose_fig.title.text_color = "#222222"
+            else:
+                self.pose_fig.title.text = (f"t = {t:.3f} s, MOTION EXAGGERATED x{k_motion:g} "
+                                            "(not to scale)")
+                self.pose_fig.title.text_color = "#b3261e"
+            parts = []
+            for k in "AB":
+                r = self.results[k]
+                i = min(index, len(r.time) - 1)
+                parts.append(f"{k}: roll {r['roll_deg'][i]:+.2f} deg, camber L "
+                             f"{r['camber_L_deg'][i]:+.2f} / R {r['camber_R_deg'][i]:+.2f} deg, "
+                             f"tire load L {r['F_tL'][i]:.0f} / R {r['F_tR'][i]:.0f} N")
+            self.readout.text = (f"<div class='rp-readout' data-time='{t!r}' "
+                                 f"data-frame='{self.player.value}'>"
+                                   f"t = {t:.3f} s<br>{'<br>'.join(parts)}</div>")
+
+    # --- background sweep -----------------------------------------------------------------
+    def _start_sweep(self, case, dampers):
+        """Start the peak curve after a short pause (a drag of several changes sweeps once)."""
+        self._sweep_generation += 1
+        generation = self._sweep_generation
+        self.sweep_status.text = "<span class='rp-note'>computing the peak curve...</span>"
+
+        def submit():
+            if generation == self._sweep_generation:
+                self._executor.submit(self._sweep_job, generation, case, dampers)
+
+        if self.doc is None:   # no server (a script or test drives the page object)
+            submit()
+        else:
+            self.doc.add_timeout_callback(submit, SWEEP_DELAY_MS)
+
+    def _sweep_job(self, generation, case, dampers):
+        frames, variable, values, error = {}, "speed", (), None
+        if generation != self._sweep_generation:
+            return
+        try:
+            import numba
+            import pandas as pd
+
+            # one core for the sweep, the other stays free for the page's own runs
+            numba.set_num_threads(1)
+
+            for k in "AB":
+                sweep = cs.sweep(case, dampers[k], self.vehicle)
+                vehicle = self.vehicle.with_damper(dampers[k])
+                cases = [dict(c, damper=None) for c in sweep.cases]
+                parts = []
+                for start in range(0, len(cases), SWEEP_CHUNK):
+                    if generation != self._sweep_generation:
+                        return   # a newer change started another sweep
+                    with SWEEP_LOCK:
+                        parts.append(cs.run_sweep_chunk(cases[start:start + SWEEP_CHUNK],
+                                                        vehicle))
+                frames[k] = pd.concat(parts, ignore_index=True)
+                variable, values = sweep.variable, sweep.values
+        except Exception as exc:   # shown on the page
+            error = f"{type(exc).__name__}: {exc}"
+        done = partial(self._sweep_done, generation, variable, values, frames, error)
+        if self.doc is None:
+            done()
+        else:
+            self.doc.add_next_tick_callback(done)
+
+    def _sweep_done(self, generation, variable, values, frames, error):
+        if generation != self._sweep_generation:
+            return
+        if error:
+            self.sweep_status.text = f"<span class='rp-higher'>{html.escape(error)}</span>"
+            return
+        self.sweep_frames, self.sweep_variable, self.sweep_values = frames, variable, values
+        self._draw_sweep()
+
+    def _draw_sweep(self):
+        if not self.sweep_frames:
+            return
+        measure = self.sweep_measure.value
+        xs = list(self.sweep_values)
+        failed = 0
+        with pn.io.hold(self.doc):
+            for k in "AB":
+                ys = cs.sweep_peaks(self.sweep_frames[k], measure)
+                failed += sum(y is None for y in ys)
+                self.sweep_src[k].data = {"x": xs, "y": [math.nan if y is None else y
+                                                         for y in ys]}
+            label = ("lateral acceleration A_max [m/s^2]" if self.sweep_variable == "a_max"
+                     else "speed [m/s]")
+            self.sweep_fig.xaxis.axis_label = label
+            self.sweep_fig.yaxis.axis_label = f"|peak| {cs.measure_title(measure)}"
+            note = f", {failed} run(s) failed (gaps)" if failed else ""
+            self.sweep_status.text = (f"<span class='rp-note' data-sweep='{self.run_count}'>"
+                                        f"{len(xs)} {self.sweep_variable} values x 2 dampers"
+                                        f"{note}</span>")
+
+    # --- export ---------------------------------------------------------------------------
+    def _draw_export(self):
+        text = export.script(self.case, self.damper_values, self.ctx.source_text,
+                             self.vehicle.name)
+        self.command.text = f"<pre class='rp-command'>{html.escape(text)}</pre>"
+
+    def _script_file(self):
+        return io.StringIO(export.script(self.case, self.damper_values, self.ctx.source_text,
+                                         self.vehicle.name))
+
+    def _vehicle_file(self):
+        return io.StringIO(export.vehicle_toml(self.ctx.source_text, self.damper_values))
+
+    def close(self):
+        """Stop the worker (session destroyed)."""
+        self._sweep_generation += 1
+        self._executor.shutdown(wait=False, cancel_futures=True)
+
+
+def create_app(context):
+    """The page of a new session: the explorer, or a loading screen while the kernel compiles."""
+    pn.extension(raw_css=[CSS], notifications=False)
+    if context.warm.is_set():
+        return _explorer_page(context)
+    holder = pn.Column(pn.pane.HTML(
+        "<h3>rollplane explore</h3><p class='rp-loading'>Compiling the model kernel (the first "
+        "start after installing or upgrading takes about 20 s; later starts load it from the "
+        "cache in under a second). The page opens by itself when it is ready.</p>"),
+        sizing_mode="stretch_width")
+    doc = pn.state.curdoc
+
+    def check():
+        if context.warm.is_set():
+            callback.stop()
+            holder.objects = [_explorer_page(context)]
+
+    callback = pn.state.add_periodic_callback(check, period=300)
+    del doc
+    return holder
+
+
+def _explorer_page(context):
+    if context.warm_error:
+        return pn.pane.Alert(f"The model could not start: {context.warm_error}",
+                             alert_type="danger")
+    explorer = Explorer(context)
+    pn.state.on_session_destroyed(lambda session_context: explorer.close())
+    explorer.layout.explorer = explorer   # reachable for tests of a session
+    return explorer.layout

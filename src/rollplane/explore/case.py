@@ -1,0 +1,422 @@
+"""The explorer's case: fields with units and bounds, validation, dampers, runs and sweeps.
+
+Pure functions over the public API (:func:`rollplane.simulate`, :func:`rollplane.simulate_many`,
+:mod:`rollplane.damper`, :func:`rollplane.ride.simulate_ride`); the web page (:mod:`.app`) only
+collects values and shows what these return. Every number a page sends goes through
+:func:`parse_field` first: a value outside its field's bounds is refused with a one-line message
+and never reaches the model.
+
+Values are SI inside (m, m/s, N s/m); a field may be shown in another unit (``mm`` for the pulse
+amplitude), converted at the edge by its ``scale``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from .. import damper as damper_mod
+from .. import ride
+from ..results import signed_peak
+from ..solve import simulate, simulate_many
+
+
+class FieldError(ValueError):
+    """A value typed on the page is refused (the message names the field and its bounds)."""
+
+
+@dataclass(frozen=True)
+class Field:
+    """One numeric input of the page.
+
+    Attributes
+    ----------
+    name : str
+        Key in the case or damper dictionary.
+    label : str
+        What the page calls it.
+    unit : str
+        Display unit (``-`` for none).
+    low, high : float
+        Accepted range in display units (inclusive).
+    step : float
+        Slider step in display units.
+    scale : float
+        SI value of one display unit (``1e-3`` for mm) [SI / display unit].
+    integer : bool
+        Only whole numbers are accepted.
+    """
+
+    name: str
+    label: str
+    unit: str
+    low: float
+    high: float
+    step: float
+    scale: float = 1.0
+    integer: bool = False
+
+    @property
+    def title(self):
+        """Label with unit, e.g. ``speed [m/s]``."""
+        return self.label if self.unit == "-" else f"{self.label} [{self.unit}]"
+
+    def to_display(self, value):
+        """SI value -> display units, rounded to the slider step's decimals."""
+        return round(value / self.scale, _decimals(self.step) + 3)
+
+    def format(self, value):
+        """SI value as the page shows it (``%g`` of the display value)."""
+        return f"{self.to_display(value):g}"
+
+
+def _decimals(step):
+    text = f"{step:g}"
+    return len(text.split(".")[1]) if "." in text else 0
+
+
+def _fields(*items):
+    return {item.name: item for item in items}
+
+
+# the case (input and run); bounds: what a bump/pothole/lateral study of a car needs, and within
+# what the model handles (the linkage fails to assemble beyond some bump heights: a run message)
+CASE_FIELDS = _fields(
+    Field("speed", "speed", "m/s", 0.5, 40.0, 0.5),
+    Field("amplitude", "pulse height/depth", "mm", 1.0, 500.0, 1.0, scale=1e-3),
+    Field("x_d", "pulse length", "m", 0.1, 5.0, 0.05),
+    Field("a_max", "lateral acceleration A_max", "m/s^2", 0.5, 12.0, 0.25),
+    Field("sigma", "lateral rise rate sigma", "1/s", 1.0, 50.0, 0.5),
+    Field("duration", "duration", "s", 0.5, 10.0, 0.5),
+    Field("road_length", "road length", "m", 20.0, 500.0, 10.0),
+    Field("road_seed", "road seed", "-", 0.0, 10_000.0, 1.0, integer=True),
+)
+
+DAMPER_FIELDS = {
+    "linear": _fields(Field("coefficient", "C_s", "N s/m", 100.0, 20_000.0, 50.0)),
+    "bilinear": _fields(Field("zeta_c", "zeta_c (compression C_c/C_crit)", "-", 0.01, 1.5, 0.005),
+                        Field("rho", "rho (rebound/compression)", "-", 0.1, 10.0, 0.05)),
+    "multistage": _fields(
+        Field("compression_low", "compression, low speed", "N s/m", 100.0, 20_000.0, 50.0),
+        Field("compression_knee", "compression knee", "m/s", 0.01, 2.0, 0.01),
+        Field("compression_high", "compression, high speed", "N s/m", 0.0, 20_000.0, 50.0),
+        Field("rebound_low", "rebound, low speed", "N s/m", 100.0, 40_000.0, 50.0),
+        Field("rebound_knee", "rebound knee", "m/s", 0.01, 2.0, 0.01),
+        Field("rebound_high", "rebound, high speed", "N s/m", 0.0, 40_000.0, 50.0)),
+}
+DAMPER_KINDS = tuple(DAMPER_FIELDS)
+PRESETS = ("exact", "paper")
+ROAD_CLASSES = ("A", "B", "C", "D", "E", "F", "G", "H")
+
+# the paper's measures (MODEL.md 8), as the page shows them: column -> (label, unit, scale
+# [SI per display unit], from static). "From static" measures are the change from the first
+# sample, the static equilibrium (MODEL.md 6): the strut deflection column counts from the
+# spring's free length, the travel an engineer reads counts from ride height.
+MEASURES = {
+    "z_s_ddot": ("sprung-mass vertical acceleration", "m/s^2", 1.0, False),
+    "z_G_ddot": ("CG vertical acceleration", "m/s^2", 1.0, False),
+    "y_G_ddot": ("CG lateral acceleration", "m/s^2", 1.0, False),
+    "roll_deg": ("roll angle", "deg", 1.0, False),
+    "roll_rate_deg_s": ("roll rate", "deg/s", 1.0, False),
+    "camber_L_deg": ("camber left", "deg", 1.0, False),
+    "camber_R_deg": ("camber right", "deg", 1.0, False),
+    "y_uL": ("wheel lateral displacement left", "mm", 1e-3, False),
+    "y_uR": ("wheel lateral displacement right", "mm", 1e-3, False),
+    "s_L": ("contact-patch lateral displacement left", "mm", 1e-3, False),
+    "s_R": ("contact-patch lateral displacement right", "mm", 1e-3, False),
+    "dl_L": ("strut travel from static left (compression +)", "mm", 1e-3, True),
+    "dl_R": ("strut travel from static right (compression +)", "mm", 1e-3, True),
+    "dl_dot_R": ("strut rate right", "m/s", 1.0, False),
+    "f_damper_R": ("damper force right", "N", 1.0, False),
+    "F_tL": ("tire load left", "N", 1.0, False),
+    "F_tR": ("tire load right", "N", 1.0, False),
+    "nlt": ("normalized load transfer NLT", "-", 1.0, False),
+}
+DEFAULT_MEASURES = ("z_s_ddot", "roll_deg", "camber_R_deg", "nlt")
+# the peak curve uses the peaks of simulate_many, which has no series to subtract the static
+# value from
+SWEEP_MEASURES = tuple(name for name, item in MEASURES.items() if not item[3])
+
+
+def measure_title(name):
+    """``label [unit]`` of a measure."""
+    label, unit = MEASURES[name][:2]
+    return label if unit == "-" else f"{label} [{unit}]"
+
+
+def measure_values(result, name):
+    """A measure's samples of a result in display units (``MEASURES``)."""
+    _, _, scale, from_static = MEASURES[name]
+    values = result[name]
+    if from_static and len(values):
+        values = values - values[0]
+    return values / scale
+
+
+def measure_peaks(result):
+    """Signed peak of every measure of a result, display units (MODEL.md 8)."""
+    return {name: signed_peak(measure_values(result, name)) for name in MEASURES}
+
+
+def input_choices(vehicle):
+    """The inputs the page offers for ``vehicle``: key -> label.
+
+    A function of the vehicle so that a vehicle with four corners (FULLCAR.md) can offer its own
+    (braking, a pothole at one of four wheels) without changing the page.
+    """
+    return {"bump": "bump (Eq. 19)", "pothole": "pothole (Eq. 19)",
+            "lateral": "lateral step (Eq. 20)", "road": "random road (ISO 8608)"}
+
+
+def wheel_choices(vehicle):
+    """The wheels a pulse can meet on ``vehicle``: key -> label."""
+    return {"right": "right wheel", "left": "left wheel", "both": "both wheels"}
+
+
+@dataclass(frozen=True)
+class Case:
+    """One run of the explorer, without its damper (SI units)."""
+
+    preset: str = "exact"
+    input: str = "bump"
+    wheel: str = "right"
+    speed: float = 3.0            # [m/s]
+    amplitude: float = 0.05       # [m]
+    x_d: float = 0.4              # [m]
+    a_max: float = 6.0            # [m/s^2]
+    sigma: float = 10.0           # [1/s]
+    duration: float = 3.0         # [s] (bump, pothole, lateral; a road run lasts length/speed)
+    road_class: str = "C"
+    road_length: float = 100.0    # [m]
+    road_seed: int = 1
+
+    def with_(self, **changes):
+        """A copy with fields replaced (each checked like a typed value)."""
+        return check_case(replace(self, **changes))
+
+
+def default_case(vehicle):
+    """The case the page opens with (the paper's 50-mm bump at 3 m/s, right wheel)."""
+    return Case()
+
+
+def default_dampers(vehicle):
+    """Dampers A and B the page opens with: the paper's asymmetric damper (a) and its
+    energy-equivalent linear damper."""
+    critical = vehicle.critical_damping
+    coefficient = damper_mod.equivalent_linear_coefficient(0.1, 5.0, critical)
+    return ({"kind": "bilinear", "zeta_c": 0.1, "rho": 5.0},
+            {"kind": "linear", "coefficient": round(coefficient, 1)})
+
+
+def default_damper_values(kind, vehicle):
+    """Start values of a damper kind when the user switches to it (SI)."""
+    critical = vehicle.critical_damping
+    if kind == "linear":
+        return {"kind": "linear", "coefficient": round(0.3 * critical, -1)}
+    if kind == "bilinear":
+        return {"kind": "bilinear", "zeta_c": 0.2, "rho": 2.0}
+    if kind == "multistage":
+        return {"kind": "multistage", "compression_low": round(0.3 * critical, -1),
+                "compression_knee": 0.1, "compression_high": round(0.1 * critical, -1),
+                "rebound_low": round(0.9 * critical, -1), "rebound_knee": 0.1,
+                "rebound_high": round(0.3 * critical, -1)}
+    raise FieldError(f"damper type must be one of {', '.join(DAMPER_KINDS)}, got {kind!r}")
+
+
+# --- validation ----------------------------------------------------------------------------------
+
+def parse_field(spec, text):
+    """Parse a value typed on the page (display units) into SI, or refuse it.
+
+    Parameters
+    ----------
+    spec : Field
+    text : str or float
+        What the page sent.
+
+    Returns
+    -------
+    float
+        The SI value.
+
+    Raises
+    ------
+    FieldError
+        Not a number, not finite, not whole where it must be, or outside ``[low, high]``; the
+        message names the field, its unit and its range.
+    """
+    where = f"{spec.title}"
+    try:
+        value = float(str(text).strip().replace(",", "."))
+    except ValueError:
+        raise FieldError(f"{where}: {str(text)!r} is not a number") from None
+    if not math.isfinite(value):
+        raise FieldError(f"{where}: must be a finite number, got {text!r}")
+    if spec.integer and value != int(value):
+        raise FieldError(f"{where}: must be a whole number, got {text!r}")
+    if not spec.low <= value <= spec.high:
+        raise FieldError(f"{where}: must be between {spec.low:g} and {spec.high:g}, got "
+                         f"{value:g}")
+    return float(int(value)) * spec.scale if spec.integer else value * spec.scale
+
+
+def check_value(spec, value):
+    """Check an SI value against a field's bounds (raises :class:`FieldError`)."""
+    parse_field(spec, repr(value / spec.scale))
+    return value
+
+
+def check_case(case):
+    """Return ``case`` if every field is within its bounds, else raise :class:`FieldError`."""
+    if case.preset not in PRESETS:
+        raise FieldError(f"preset must be one of {', '.join(PRESETS)}, got {case.preset!r}")
+    if case.input not in ("bump", "pothole", "lateral", "road"):
+        raise FieldError(f"input must be bump, pothole, lateral or road, got {case.input!r}")
+    if case.wheel not in ("right", "left", "both"):
+        raise FieldError(f"wheel must be right, left or both, got {case.wheel!r}")
+    if case.road_class not in ROAD_CLASSES:
+        raise FieldError(f"road class must be one of A..H, got {case.road_class!r}")
+    for name, spec in CASE_FIELDS.items():
+        check_value(spec, getattr(case, name))
+    return case
+
+
+def check_damper(values):
+    """Return a damper dictionary if its kind and values are valid, else raise
+    :class:`FieldError`."""
+    kind = values.get("kind")
+    if kind not in DAMPER_FIELDS:
+        raise FieldError(f"damper type must be one of {', '.join(DAMPER_KINDS)}, got {kind!r}")
+    for name, spec in DAMPER_FIELDS[kind].items():
+        if name not in values:
+            raise FieldError(f"{spec.title}: missing")
+        check_value(spec, values[name])
+    return values
+
+
+# --- dampers, runs, sweeps ---------------------------------------------------------------------
+
+def build_damper(values, vehicle, label):
+    """The :class:`~rollplane.damper.Damper` of a damper dictionary (SI values).
+
+    ``bilinear`` takes its compression coefficient from ``zeta_c`` and the vehicle's critical
+    damping (Eq. 18, MODEL.md 3.3), as ``rollplane simulate --damper bilinear`` does.
+    """
+    check_damper(values)
+    kind = values["kind"]
+    if kind == "linear":
+        return damper_mod.linear(values["coefficient"], label=label)
+    if kind == "bilinear":
+        return damper_mod.bilinear(values["zeta_c"], values["rho"], vehicle.critical_damping,
+                                   label=label)
+    keys = DAMPER_FIELDS["multistage"]
+    return damper_mod.multistage(**{key: values[key] for key in keys}, label=label)
+
+
+def describe_damper(values):
+    """A short text of a damper dictionary, e.g. ``bilinear zeta_c 0.1, rho 5``."""
+    kind = values["kind"]
+    parts = [f"{name} {values[name]:g}" for name in DAMPER_FIELDS[kind]]
+    return f"{kind} " + ", ".join(parts)
+
+
+_ROAD_CACHE = {}
+
+
+def road_input(case, vehicle):
+    """The random road of a case (:func:`rollplane.ride.random_road_input`; cached per
+    class, length, seed and vehicle track)."""
+    key = (case.road_class, case.road_length, int(case.road_seed), ride.track_width(vehicle))
+    if key not in _ROAD_CACHE:
+        if len(_ROAD_CACHE) > 16:
+            _ROAD_CACHE.clear()
+        spec = ride.road_spec(case.road_class, vehicle=vehicle, length_m=case.road_length,
+                              seed=int(case.road_seed))
+        _ROAD_CACHE[key] = ride.random_road_input(spec)
+    return _ROAD_CACHE[key]
+
+
+def simulate_kwargs(case, speed=None, a_max=None):
+    """Keyword arguments of :func:`rollplane.simulate` for a bump, pothole or lateral case."""
+    speed = case.speed if speed is None else speed
+    if case.input in ("bump", "pothole"):
+        return dict(preset=case.preset, input=case.input, speed=speed,
+                    amplitude=case.amplitude, x_d=case.x_d, wheel=case.wheel,
+                    duration=case.duration)
+    if case.input == "lateral":
+        return dict(preset=case.preset, input="lateral", speed=speed,
+                    a_max=case.a_max if a_max is None else a_max, sigma=case.sigma,
+                    duration=case.duration)
+    raise FieldError(f"input {case.input!r} has no simulate() options (a road run)")
+
+
+def run_case(case, damper, vehicle):
+    """Simulate a case with one damper.
+
+    Parameters
+    ----------
+    case : Case
+    damper : Damper
+    vehicle : Vehicle
+
+    Returns
+    -------
+    SimulationResult
+        Its ``status`` and ``message`` tell a failed run (the linkage cannot assemble).
+    """
+    check_case(case)
+    if case.input == "road":
+        road = road_input(case, vehicle)
+        return ride.simulate_ride(vehicle, road, case.speed, damper=damper, preset=case.preset)
+    return simulate(vehicle, damper=damper, **simulate_kwargs(case))
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """The peak-versus-speed (or -A_max) curve of one case and one damper: its cases."""
+
+    variable: str                 # "speed" or "a_max"
+    values: tuple                 # SI values of the variable
+    cases: list = field(repr=False)
+    road: object = None           # shared road table of a road sweep
+
+
+SWEEP_SPEEDS = tuple(float(v) for v in range(1, 26))            # [m/s]
+SWEEP_A_MAX = tuple(0.5 * k for k in range(1, 21))               # [m/s^2]
+SWEEP_ROAD_SPEEDS = tuple(float(v) for v in range(5, 31, 2))    # [m/s]
+
+
+def sweep(case, damper, vehicle):
+    """The cases of the peak curve of a case: speed for road inputs, A_max for the lateral step
+    (whose response does not depend on speed).
+
+    Returns
+    -------
+    Sweep
+        ``cases`` are keyword arguments of :func:`rollplane.simulate_many`.
+    """
+    check_case(case)
+    if case.input == "lateral":
+        cases = [dict(simulate_kwargs(case, a_max=a), damper=damper) for a in SWEEP_A_MAX]
+        return Sweep("a_max", SWEEP_A_MAX, cases)
+    if case.input == "road":
+        road = road_input(case, vehicle)
+        cases = [dict(preset=case.preset, input="road", road=road.profile, speed=v,
+                      duration=road.duration(v), damper=damper) for v in SWEEP_ROAD_SPEEDS]
+        return Sweep("speed", SWEEP_ROAD_SPEEDS, cases, road)
+    cases = [dict(simulate_kwargs(case, speed=v), damper=damper) for v in SWEEP_SPEEDS]
+    return Sweep("speed", SWEEP_SPEEDS, cases)
+
+
+def run_sweep_chunk(cases, vehicle):
+    """Peaks of some sweep cases (:func:`rollplane.simulate_many` with ``series=False``, all
+    cores): a DataFrame with ``peak_<signal>``, ``status``, ``message`` per case."""
+    return simulate_many(cases, vehicle, series=False)
+
+
+def sweep_peaks(frame, measure):
+    """Peak magnitudes of ``measure`` (display units) of a sweep frame; a failed run -> None
+    (drawn as a gap, never as NaN or zero)."""
+    scale = MEASURES[measure][2]
+    return [abs(float(peak)) / scale if status == "ok" else None
+            for peak, status in zip(frame[f"peak_{measure}"], frame["status"])]

@@ -1,0 +1,142 @@
+"""Linkage poses of a run, for the explorer's animated rear view.
+
+Every point comes from the project's kinematics: the hard points of each corner at the simulated
+generalized coordinates ``q = (z_s, phi_s, z_uL, z_uR)`` of a sample are
+:func:`rollplane.studies.kinematic_curves.linkage_points` (spindle pose by
+:func:`rollplane.kinematics.spindle_pose`, chassis points by
+:func:`rollplane.kinematics.chassis_point`, MODEL.md 4); this module only arranges them into
+shapes (chassis, arms, spindles, struts, tires, anti-roll-bar levers, road) drawn to scale in the
+rear view of MODEL.md 2 (``y`` toward the right wheel, ``z`` up, metres).
+
+An exaggeration factor ``k`` multiplies the motion from the static design pose (``q`` and the
+road heights) before the linkage is assembled: at ``k = 1`` (the default) the drawing is the
+simulated pose itself.
+"""
+from __future__ import annotations
+
+import math
+
+from ..model import side_geometries
+from ..plots.kinematics import DRAWN_TIRE_WIDTH
+from ..studies.kinematic_curves import AssemblyError, linkage_points
+
+SIDES = ("left", "right")
+ROAD_HALF_WIDTH = 1.3      # [m], how far the road is drawn from the centreline
+ROAD_DEPTH = 0.12          # [m], thickness of the drawn road band below the lowest point
+GROUND_FLAT = 0.25         # [m], flat road drawn on each side of a contact patch
+
+
+def geometries(vehicle):
+    """``{"left": geo, "right": geo}`` of a vehicle (:func:`rollplane.model.side_geometries`)."""
+    left, right = side_geometries(vehicle)
+    return {"left": left, "right": right}
+
+
+def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
+    """Both corners at one sample.
+
+    Parameters
+    ----------
+    geos : dict
+        :func:`geometries`.
+    q : tuple of float
+        ``(z_s, phi_s, z_uL, z_uR)`` [m, rad, m, m] (the result columns of the same names).
+    road_heights : tuple of float
+        Road elevation under the left and right wheel ``(z_0L, z_0R)`` [m].
+    exact : bool
+        Exact (``exact`` preset) or linearized (``paper`` preset) kinematics.
+    exaggeration : float
+        Factor on the motion from the design pose [-], >= 1.
+
+    Returns
+    -------
+    dict
+        ``"left"``, ``"right"``: :func:`~rollplane.studies.kinematic_curves.linkage_points`;
+        ``"road"``: ``(z_0L, z_0R)`` [m] (exaggerated like the motion).
+
+    Raises
+    ------
+    AssemblyError
+        Where the (exaggerated) pose cannot assemble.
+    """
+    if not (math.isfinite(exaggeration) and exaggeration >= 1.0):
+        raise ValueError(f"exaggeration must be a finite number >= 1, got {exaggeration!r}")
+    z_s, phi_s, z_ul, z_ur = (exaggeration * float(x) for x in q)
+    pose = {"left": linkage_points(geos["left"], z_s, phi_s, z_ul, exact),
+            "right": linkage_points(geos["right"], z_s, phi_s, z_ur, exact)}
+    pose["road"] = tuple(exaggeration * float(z) for z in road_heights)
+    return pose
+
+
+def result_pose(result, index, geos, exact=True, exaggeration=1.0):
+    """:func:`sample_pose` at sample ``index`` of a :class:`~rollplane.results.SimulationResult`."""
+    q = tuple(result[name][index] for name in ("z_s", "phi_s", "z_uL", "z_uR"))
+    road = (result["z_0L"][index], result["z_0R"][index])
+    return sample_pose(geos, q, road, exact, exaggeration)
+
+
+def _tire_outline(points, width=DRAWN_TIRE_WIDTH):
+    """Corners of the tire's rear-view rectangle (radius ``R``, schematic width), turned by the
+    spindle angle ``phi`` with ``R(phi)`` of MODEL.md 2."""
+    c_y, c_z = points["C"]
+    radius, phi = points["radius"], points["phi"]
+    c, s = math.cos(phi), math.sin(phi)
+    half = width / 2.0
+    corners = ((-half, -radius), (half, -radius), (half, radius), (-half, radius))
+    return ([c_y + c * y + s * z for y, z in corners], [c_z - s * y + c * z for y, z in corners])
+
+
+def drawing(pose):
+    """The shapes of a pose as column data for the rear-view plot.
+
+    Parameters
+    ----------
+    pose : dict
+        :func:`sample_pose`.
+
+    Returns
+    -------
+    dict
+        name -> columns: ``chassis`` (``y``, ``z``: one polygon O-M-B of both sides),
+        ``tires``, ``spindles`` (``ys``, ``zs``: one polygon per side), ``arms`` (upper M-N and
+        lower O-P of each side), ``struts`` (B-A), ``arb`` (anti-roll-bar levers Tc-Ts),
+        ``joints`` (``y``, ``z`` of every hard point), ``road`` (``y``, ``z``: the road band in
+        cross-section), ``wheel_planes`` (centre line of each wheel) [m].
+    """
+    left, right = pose["left"], pose["right"]
+    chassis = [left["O"], left["M"], left["B"], right["B"], right["M"], right["O"]]
+    tires = [_tire_outline(p) for p in (left, right)]
+
+    def lines(pairs):
+        return {"ys": [[p[a][0], p[b][0]] for p in (left, right) for a, b in pairs],
+                "zs": [[p[a][1], p[b][1]] for p in (left, right) for a, b in pairs]}
+
+    planes = {"ys": [], "zs": []}
+    for p in (left, right):
+        c_y, c_z = p["C"]
+        r, phi = p["radius"], p["phi"]
+        planes["ys"].append([c_y + r * math.sin(phi), c_y - r * math.sin(phi)])
+        planes["zs"].append([c_z + r * math.cos(phi), c_z - r * math.cos(phi)])
+    z_left, z_right = pose["road"]
+    y_left, y_right = left["patch"][0], right["patch"][0]
+    bottom = min(z_left, z_right, 0.0) - ROAD_DEPTH
+    road_y = [-ROAD_HALF_WIDTH, y_left + GROUND_FLAT, y_right - GROUND_FLAT, ROAD_HALF_WIDTH,
+              ROAD_HALF_WIDTH, -ROAD_HALF_WIDTH]
+    road_z = [z_left, z_left, z_right, z_right, bottom, bottom]
+    names = ("C", "N", "P", "M", "O", "B", "A", "Tc", "Ts")
+    return {
+        "chassis": {"y": [pt[0] for pt in chassis], "z": [pt[1] for pt in chassis]},
+        "tires": {"ys": [t[0] for t in tires], "zs": [t[1] for t in tires]},
+        "spindles": {"ys": [[p["N"][0], p["P"][0], p["C"][0]] for p in (left, right)],
+                     "zs": [[p["N"][1], p["P"][1], p["C"][1]] for p in (left, right)]},
+        "arms": lines((("M", "N"), ("O", "P"))),
+        "struts": lines((("B", "A"),)),
+        "arb": lines((("Tc", "Ts"),)),
+        "joints": {"y": [p[n][0] for p in (left, right) for n in names],
+                   "z": [p[n][1] for p in (left, right) for n in names]},
+        "road": {"y": road_y, "z": road_z},
+        "wheel_planes": planes,
+    }
+
+
+__all__ = ["AssemblyError", "geometries", "sample_pose", "result_pose", "drawing", "SIDES"]
