@@ -54,10 +54,22 @@ CSS = """
 .rp-peaks .rp-lower {color: #1b7f3b;} .rp-peaks .rp-higher {color: #b3261e;}
 .rp-readout {font-family: monospace; font-size: 12.5px; line-height: 1.45;}
 .rp-note {color: #555; font-size: 12px;}
+.rp-alert {background: #fdecea; color: #7a1c14; border: 1px solid #f1b0a8;
+  border-radius: 4px; padding: 2px 10px; font-size: 13px;}
 pre.rp-command {white-space: pre-wrap; word-break: break-all; font-size: 11.5px;
   background: #f6f6f6; padding: 6px; margin: 0;}
 """
 INVALID_CSS = ":host(.rp-invalid) input {border: 2px solid #b3261e; background: #fdecea;}"
+
+
+def _widget(cls, title, button=None, **options):
+    """A Panel widget with its title (``label`` in Panel >= 1.9, ``name`` before) and button
+    colour (``color``, formerly ``button_type``)."""
+    params = cls.param
+    options["label" if "label" in params else "name"] = title
+    if button is not None:
+        options["color" if "color" in params else "button_type"] = button
+    return cls(**options)
 
 
 class NumberField:
@@ -71,8 +83,7 @@ class NumberField:
     def __init__(self, spec, value, on_change, on_error, key):
         self.spec, self.key, self.value = spec, key, float(value)
         self._on_change, self._on_error = on_change, on_error
-        self.slider = pn.widgets.FloatSlider(
-            name=spec.title, start=spec.low, end=spec.high, step=spec.step,
+        self.slider = _widget(pn.widgets.FloatSlider, spec.title, start=spec.low, end=spec.high, step=spec.step,
             value=spec.to_display(self.value), show_value=False, sizing_mode="stretch_width",
             css_classes=[f"rp-slider-{key}"], margin=(2, 5))
         self.text = pn.widgets.TextInput(value=spec.format(self.value), width=80,
@@ -195,15 +206,15 @@ class Explorer:
     # --- widgets --------------------------------------------------------------------------
     def _build_widgets(self):
         v = self.vehicle
-        self.preset = pn.widgets.Select(name="preset", options=list(cs.PRESETS),
+        self.preset = _widget(pn.widgets.Select, "preset", options=list(cs.PRESETS),
                                         value=self.case.preset, css_classes=["rp-preset"])
         inputs = cs.input_choices(v)
-        self.input = pn.widgets.Select(name="input", options={b: a for a, b in inputs.items()},
+        self.input = _widget(pn.widgets.Select, "input", options={b: a for a, b in inputs.items()},
                                        value=self.case.input, css_classes=["rp-input"])
         wheels = cs.wheel_choices(v)
-        self.wheel = pn.widgets.Select(name="wheel", options={b: a for a, b in wheels.items()},
+        self.wheel = _widget(pn.widgets.Select, "wheel", options={b: a for a, b in wheels.items()},
                                        value=self.case.wheel)
-        self.road_class = pn.widgets.Select(name="road class (ISO 8608)",
+        self.road_class = _widget(pn.widgets.Select, "road class (ISO 8608)",
                                             options=list(cs.ROAD_CLASSES),
                                             value=self.case.road_class)
         for widget in (self.preset, self.input, self.wheel, self.road_class):
@@ -214,49 +225,48 @@ class Explorer:
         self.damper_kind, self.damper_fields, self.damper_boxes = {}, {}, {}
         for label in ("A", "B"):
             values = self.damper_values[label]
-            kind = pn.widgets.Select(name=f"damper {label}", options=list(cs.DAMPER_KINDS),
+            kind = _widget(pn.widgets.Select, f"damper {label}", options=list(cs.DAMPER_KINDS),
                                      value=values["kind"], css_classes=[f"rp-kind-{label}"])
             kind.param.watch(partial(self._kind_changed, label), "value")
             self.damper_kind[label] = kind
             self.damper_fields[label] = {}
             self.damper_boxes[label] = pn.Column(margin=0, sizing_mode="stretch_width")
             self._make_damper_fields(label)
-        self.measures = pn.widgets.MultiChoice(
-            name="time histories", value=list(cs.DEFAULT_MEASURES),
+        self.measures = _widget(pn.widgets.MultiChoice, "time histories", value=list(cs.DEFAULT_MEASURES),
             options={cs.measure_title(m): m for m in cs.MEASURES}, max_items=6,
             sizing_mode="stretch_width")
         self.measures.param.watch(self._measures_changed, "value")
-        self.sweep_measure = pn.widgets.Select(
-            name="peak curve of", options={cs.measure_title(m): m for m in cs.SWEEP_MEASURES},
+        self.sweep_measure = _widget(pn.widgets.Select, "peak curve of", options={cs.measure_title(m): m for m in cs.SWEEP_MEASURES},
             value="z_s_ddot", width=300)
         self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
-        self.player = pn.widgets.Player(name="time", start=0, end=1, value=0,
+        self.player = _widget(pn.widgets.Player, "time", start=0, end=1, value=0,
                                         interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
                                         show_value=False, sizing_mode="stretch_width",
                                         css_classes=["rp-player"])
         self.player.param.watch(lambda e: self._draw_frame(), "value")
-        self.playback = pn.widgets.Select(name="playback", options=PLAYBACK, value=0.1,
+        self.playback = _widget(pn.widgets.Select, "playback", options=PLAYBACK, value=0.1,
                                           width=140)
         self.playback.param.watch(self._playback_changed, "value")
-        self.exaggeration = pn.widgets.Select(name="motion exaggeration", options=EXAGGERATION,
+        self.exaggeration = _widget(pn.widgets.Select, "motion exaggeration", options=EXAGGERATION,
                                               value=1.0, width=140)
         self.exaggeration.param.watch(lambda e: self._draw_frame(), "value")
-        self.show_b = pn.widgets.Checkbox(name="overlay damper B", value=True)
+        self.show_b = _widget(pn.widgets.Checkbox, "overlay damper B", value=True)
         self.show_b.param.watch(lambda e: self._draw_frame(), "value")
-        self.message = pn.pane.Alert("", alert_type="danger", visible=False,
-                                     css_classes=["rp-message"], sizing_mode="stretch_width")
+        self.message = _div("rp-message", width=350)
+        self.message.visible = False
         # texts that change with every run are Bokeh Divs (a property change, no pane update)
         self.status = _div("rp-status", width=420)
         self.readout = _div("rp-readout", width=REAR_VIEW_WIDTH + 60)
         self.peaks = _div("rp-peaks", width=420)
         self.sweep_status = _div("rp-sweep-status", width=360)
         self.command = _div("rp-command-box", width=340)
-        self.download_script = pn.widgets.FileDownload(
-            callback=self._script_file, filename=export.SCRIPT_FILE, button_type="primary",
-            label="Export command line (.sh)", sizing_mode="stretch_width")
-        self.download_vehicle = pn.widgets.FileDownload(
-            callback=self._vehicle_file, filename=export.VEHICLE_FILE, button_type="primary",
-            label="Export vehicle (.toml)", sizing_mode="stretch_width")
+        self.download_script = _widget(
+            pn.widgets.FileDownload, "Export command line (.sh)", button="primary",
+            callback=self._script_file, filename=export.SCRIPT_FILE, sizing_mode="stretch_width")
+        self.download_vehicle = _widget(
+            pn.widgets.FileDownload, "Export vehicle (.toml)", button="primary",
+            callback=self._vehicle_file, filename=export.VEHICLE_FILE,
+            sizing_mode="stretch_width")
 
     def _make_damper_fields(self, label):
         values = self.damper_values[label]
@@ -411,15 +421,17 @@ class Explorer:
             self.errors.pop(key, None)
         else:
             self.errors[key] = message
-        self._show_messages()
+        with pn.io.hold(self.doc):
+            self._show_messages()
 
     def _show_messages(self, run_message=None):
         lines = list(self.errors.values())
         if run_message:
             lines.append(run_message)
-        text = "\n\n".join(html.escape(line) for line in lines)
-        if text != self.message.object:
-            self.message.object = text
+        text = "".join(f"<p>{html.escape(line)}</p>" for line in lines)
+        text = f"<div class='rp-alert' role='alert'>{text}</div>" if lines else ""
+        if text != self.message.text:
+            self.message.text = text
         if self.message.visible != bool(lines):
             self.message.visible = bool(lines)
 
@@ -442,7 +454,6 @@ class Explorer:
                 self.errors.pop(name)
         self.damper_values[label] = cs.default_damper_values(event.new, self.vehicle)
         self._make_damper_fields(label)
-        self._show_messages()
         self.run()
 
     def _measures_changed(self, event):
@@ -510,8 +521,9 @@ class Explorer:
             k = failed[0]
             self._show_messages(f"damper {k}: {results[k].message}. The figures show the last "
                                 f"good run.")
-            self.status.text = (f"<span class='rp-note' data-run-status='failed'>run failed "
-                                  f"({elapsed:.1f} ms)</span>")
+            self.status.text = (f"<span class='rp-note' data-run-count='{self.run_count}' "
+                                f"data-run-status='failed'>the last run failed "
+                                f"({elapsed:.1f} ms); showing run {self.run_count}</span>")
             return
         self.case, self.damper_values, self.results = case, values, results
         self.dampers = dampers

@@ -1,0 +1,299 @@
+"""The explorer without a browser: field validation, export texts, rear-view poses, the page's
+logic on a session object, and the server's listening address.
+
+References: the exported files are checked by running them through the public API and the
+command line (``rollplane simulate``) and comparing with the page's own run; poses against the
+vehicle file's hard points (arm lengths, tire radius) and the model's output columns; the
+listening socket through the operating system (psutil).
+"""
+from __future__ import annotations
+
+import json
+import math
+import shlex
+
+import numpy as np
+import pytest
+
+import rollplane
+from rollplane import cli
+from rollplane.explore import case as cs
+from rollplane.explore import export, poses
+
+pn = pytest.importorskip("panel")
+
+
+@pytest.fixture(scope="module")
+def vehicle():
+    return rollplane.load_vehicle()
+
+
+# --- fields -------------------------------------------------------------------------------------
+
+def test_parse_field_accepts_in_range_and_converts_to_si():
+    assert cs.parse_field(cs.CASE_FIELDS["speed"], "12.5") == 12.5
+    assert cs.parse_field(cs.CASE_FIELDS["amplitude"], " 80 ") == pytest.approx(0.08)
+    assert cs.parse_field(cs.CASE_FIELDS["amplitude"], "1") == pytest.approx(1e-3)
+    assert cs.parse_field(cs.DAMPER_FIELDS["bilinear"]["zeta_c"], "0,25") == 0.25
+
+
+@pytest.mark.parametrize("name, text, fragment", [
+    ("speed", "-3", "speed [m/s]: must be between 0.5 and 40, got -3"),
+    ("speed", "0", "between 0.5 and 40"),
+    ("speed", "abc", "is not a number"),
+    ("speed", "nan", "finite"),
+    ("speed", "inf", "finite"),
+    ("amplitude", "501", "pulse height/depth [mm]"),
+    ("road_seed", "1.5", "whole number"),
+])
+def test_parse_field_refuses_bad_values_naming_the_field(name, text, fragment):
+    with pytest.raises(cs.FieldError, match=None) as info:
+        cs.parse_field(cs.CASE_FIELDS[name], text)
+    assert fragment in str(info.value)
+
+
+def test_damper_fields_refuse_out_of_range():
+    with pytest.raises(cs.FieldError, match="zeta_c"):
+        cs.parse_field(cs.DAMPER_FIELDS["bilinear"]["zeta_c"], "2")
+    with pytest.raises(cs.FieldError, match="rho"):
+        cs.check_damper({"kind": "bilinear", "zeta_c": 0.1, "rho": 0.0})
+    with pytest.raises(cs.FieldError, match="damper type"):
+        cs.check_damper({"kind": "magic"})
+
+
+def test_check_case_refuses_bad_choices():
+    with pytest.raises(cs.FieldError, match="preset"):
+        cs.check_case(cs.Case(preset="fast"))
+    with pytest.raises(cs.FieldError, match="speed"):
+        cs.Case().with_(speed=-1.0)
+
+
+# --- runs ---------------------------------------------------------------------------------------
+
+def test_run_case_equals_the_api_with_the_named_builders(vehicle):
+    case = cs.Case(speed=6.0, amplitude=0.07, wheel="left")
+    damper = cs.build_damper({"kind": "bilinear", "zeta_c": 0.15, "rho": 3.0}, vehicle, "x")
+    page = cs.run_case(case, damper, vehicle)
+    api = rollplane.simulate(vehicle, input="bump", speed=6.0, amplitude=0.07, wheel="left",
+                             damper="bilinear", zeta_c=0.15, rho=3.0, duration=3.0)
+    assert page.ok and api.ok
+    np.testing.assert_array_equal(page.series, api.series)
+
+
+def test_measures_from_static_start_at_zero(vehicle):
+    damper = cs.build_damper({"kind": "linear", "coefficient": 3000.0}, vehicle, "x")
+    result = cs.run_case(cs.Case(), damper, vehicle)
+    travel = cs.measure_values(result, "dl_R")
+    assert travel[0] == 0.0
+    # the column counts from the spring's free length; the travel is its change (mm)
+    assert travel[-1] == pytest.approx((result["dl_R"][-1] - result["dl_R"][0]) * 1e3)
+    peaks = cs.measure_peaks(result)
+    assert peaks["z_s_ddot"] == result.peaks()["z_s_ddot"]
+
+
+def test_sweep_peaks_match_single_runs(vehicle):
+    damper = cs.build_damper({"kind": "bilinear", "zeta_c": 0.1, "rho": 5.0}, vehicle, "x")
+    case = cs.Case(input="pothole")
+    sweep = cs.sweep(case, damper, vehicle)
+    cases = [dict(c, damper=None) for c in sweep.cases[::12]]
+    frame = cs.run_sweep_chunk(cases, vehicle.with_damper(damper))
+    curve = cs.sweep_peaks(frame, "roll_deg")
+    for speed, value in zip(sweep.values[::12], curve):
+        single = cs.run_case(case.with_(speed=speed), damper, vehicle)
+        assert value == pytest.approx(abs(single.peaks()["roll_deg"]), rel=1e-12)
+    lateral = cs.sweep(cs.Case(input="lateral", duration=4.0), damper, vehicle)
+    assert lateral.variable == "a_max" and all(c["a_max"] == a for c, a in
+                                               zip(lateral.cases, lateral.values))
+
+
+def test_failed_run_has_a_message_not_nan(vehicle):
+    damper = cs.build_damper({"kind": "bilinear", "zeta_c": 0.1, "rho": 5.0}, vehicle, "x")
+    result = cs.run_case(cs.Case(speed=10.0, amplitude=0.5), damper, vehicle)
+    assert not result.ok and "cannot assemble" in result.message
+    assert np.all(np.isfinite(result.series))
+
+
+# --- export ---------------------------------------------------------------------------------------
+
+DAMPERS = {"A": {"kind": "bilinear", "zeta_c": 0.137, "rho": 4.2},
+           "B": {"kind": "multistage", "compression_low": 3500.0, "compression_knee": 0.12,
+                 "compression_high": 900.0, "rebound_low": 9000.0, "rebound_knee": 0.08,
+                 "rebound_high": 2500.5}}
+
+
+def test_exported_vehicle_and_command_line_reproduce_the_page(tmp_path, vehicle, monkeypatch):
+    """Run the exported script's commands (rollplane simulate) on the exported vehicle file:
+    their peaks are the page's peaks, bit for bit."""
+    text = export.vehicle_toml(rollplane.vehicle.default_vehicle_text(), DAMPERS)
+    (tmp_path / export.VEHICLE_FILE).write_text(text)
+    case = cs.Case(input="pothole", speed=7.5, amplitude=0.065, x_d=0.5, wheel="both")
+    script = export.script(case, DAMPERS, rollplane.vehicle.default_vehicle_text(), vehicle.name)
+    commands = [line for line in script.splitlines() if line.startswith("rollplane ")]
+    assert len(commands) == 2
+    monkeypatch.chdir(tmp_path)
+    for label, command in zip("AB", commands):
+        args = shlex.split(command)
+        assert cli.main(args[1:]) == 0
+        out = args[args.index("--out") + 1]
+        peaks = json.loads((tmp_path / out / "peaks.json").read_text())
+        page = cs.run_case(case, cs.build_damper(DAMPERS[label], vehicle, "x"), vehicle).peaks()
+        for name in ("z_s_ddot", "roll_deg", "camber_R_deg", "nlt"):
+            assert peaks[name] == page[name], (label, name)
+    # the file selects damper A and loads as a vehicle
+    loaded = rollplane.load_vehicle(tmp_path / export.VEHICLE_FILE)
+    assert loaded.damper == "explore_A"
+    assert loaded.dampers["explore_B"].kind == "multistage"
+
+
+def test_exported_vehicle_comments_out_corner_dampers(tmp_path):
+    source = rollplane.vehicle.default_vehicle_text().replace(
+        '# damper = "linear"                    # optional', 'damper = "bilinear_0.2_2"  # x')
+    assert rollplane.vehicle.vehicle_from_dict(__import__("tomllib").loads(source)).right.damper
+    text = export.vehicle_toml(source, DAMPERS)
+    (tmp_path / "v.toml").write_text(text)
+    loaded = rollplane.load_vehicle(tmp_path / "v.toml")
+    assert loaded.right.damper is None and loaded.corner_damper("right").label == "explore_A"
+
+
+def test_exported_names_avoid_existing_dampers():
+    source = rollplane.vehicle.default_vehicle_text() + (
+        '\n[dampers.explore_A]\ntype = "linear"\ncoefficient = 1000.0\n')
+    names = export.damper_names(source)
+    assert names == {"A": "explore_A_2", "B": "explore_B"}
+    assert '[dampers."explore_A_2"]' in export.vehicle_toml(source, DAMPERS)
+
+
+def test_command_line_of_a_random_road_is_a_ride_run():
+    case = cs.Case(input="road", road_class="D", road_length=120.0, road_seed=7, speed=15.0)
+    line = export.command_line(case, "explore_A")
+    assert line.startswith("rollplane ride --vehicle rollplane_explore_vehicle.toml")
+    for part in ("--class D", "--length 120", "--seed 7", "--speed 15", "--damper explore_A"):
+        assert part in line
+    args = cli.build_parser().parse_args(shlex.split(line)[1:])
+    assert args.road_class == "D" and args.length == 120.0 and args.seed == 7
+
+
+def test_exact_numbers_in_the_command_line():
+    case = cs.Case(speed=0.1 + 0.2 + 2.7, amplitude=0.0123456789)
+    line = export.command_line(case, "d")
+    args = cli.build_parser().parse_args(shlex.split(line)[1:])
+    assert args.speed == case.speed and args.amplitude == case.amplitude
+
+
+# --- poses --------------------------------------------------------------------------------------
+
+def test_design_pose_stands_on_the_road(vehicle):
+    geos = poses.geometries(vehicle)
+    pose = poses.sample_pose(geos, (0.0, 0.0, 0.0, 0.0), (0.0, 0.0))
+    drawing = poses.drawing(pose)
+    radius = vehicle.right.tire.radius
+    for side, k in (("left", 0), ("right", 1)):
+        assert pose[side]["C"] == pytest.approx(vehicle.corner(side).hard_points.wheel_centre)
+        assert min(drawing["tires"]["zs"][k]) == pytest.approx(0.0, abs=1e-12)
+        assert max(drawing["tires"]["zs"][k]) == pytest.approx(2 * radius)
+    assert max(drawing["road"]["z"]) == 0.0
+
+
+def test_rolled_pose_keeps_arm_lengths_and_rotates_the_chassis(vehicle):
+    geos = poses.geometries(vehicle)
+    phi = math.radians(3.0)
+    pose = poses.sample_pose(geos, (0.01, phi, 0.03, -0.02), (0.0, 0.0))
+    for side in ("left", "right"):
+        hp = vehicle.corner(side).hard_points
+        p = pose[side]
+        assert math.dist(p["M"], p["N"]) == pytest.approx(hp.upper_arm_length, rel=1e-10)
+        assert math.dist(p["O"], p["P"]) == pytest.approx(hp.lower_arm_length, rel=1e-10)
+    chassis = poses.drawing(pose)["chassis"]
+    # the strut mounts B of both sides: the line between them turned by the roll angle
+    (yl, yr), (zl, zr) = chassis["y"][2:4], chassis["z"][2:4]
+    assert math.atan2(zl - zr, yr - yl) == pytest.approx(phi, rel=1e-12)
+
+
+def test_exaggeration_multiplies_the_motion(vehicle):
+    geos = poses.geometries(vehicle)
+    q = (0.002, 0.004, 0.005, -0.003)
+    big = poses.sample_pose(geos, q, (0.01, 0.0), exaggeration=5.0)
+    scaled = poses.sample_pose(geos, tuple(5 * x for x in q), (0.05, 0.0))
+    assert big["right"]["N"] == scaled["right"]["N"] and big["road"] == (0.05, 0.0)
+    with pytest.raises(ValueError, match="exaggeration"):
+        poses.sample_pose(geos, q, (0.0, 0.0), exaggeration=0.5)
+
+
+def test_result_pose_matches_the_model_outputs(vehicle):
+    """The drawn wheel of a sample sits where the model's output columns put it."""
+    damper = cs.build_damper({"kind": "bilinear", "zeta_c": 0.1, "rho": 5.0}, vehicle, "x")
+    result = cs.run_case(cs.Case(speed=5.0), damper, vehicle)
+    k = int(np.argmax(np.abs(result["camber_R_deg"])))
+    pose = poses.result_pose(result, k, poses.geometries(vehicle))
+    c0 = vehicle.right.hard_points.wheel_centre
+    assert pose["right"]["C"][0] - c0[0] == pytest.approx(result["y_uR"][k], abs=1e-12)
+    assert pose["right"]["C"][1] - c0[1] == pytest.approx(result["z_uR"][k], abs=1e-12)
+    assert abs(math.degrees(pose["right"]["phi"])) == pytest.approx(
+        abs(result["camber_R_deg"][k]), rel=1e-9)
+    assert pose["road"][1] == result["z_0R"][k]
+
+
+# --- the page's logic on a session object (no browser) ---------------------------------------------
+
+@pytest.fixture(scope="module")
+def explorer():
+    from rollplane.explore.app import AppContext, Explorer
+
+    context = AppContext(rollplane.load_vehicle(), rollplane.vehicle.default_vehicle_text())
+    context.warm_up()
+    page = Explorer(context)
+    yield page
+    page.close()
+
+
+def test_typed_bad_value_is_refused_and_not_run(explorer):
+    runs, speed = explorer.run_count, explorer.case.speed
+    explorer.fields["speed"].text.value = "-3"
+    assert explorer.run_count == runs and explorer.case.speed == speed
+    assert explorer.message.visible and "speed [m/s]" in explorer.message.text
+    assert "rp-invalid" in explorer.fields["speed"].text.css_classes
+    explorer.fields["speed"].text.value = "4"
+    assert explorer.run_count == runs + 1 and explorer.case.speed == 4.0
+    assert not explorer.message.visible
+
+
+def test_failed_run_keeps_the_last_good_figures(explorer):
+    explorer.fields["speed"].text.value = "10"
+    runs = explorer.run_count
+    good = explorer.results["A"]
+    table = explorer.peaks.text
+    explorer.fields["amplitude"].text.value = "500"
+    assert explorer.run_count == runs and explorer.results["A"] is good
+    assert explorer.peaks.text == table
+    assert "cannot assemble" in explorer.message.text
+    explorer.fields["amplitude"].text.value = "50"
+    assert explorer.run_count == runs + 1 and not explorer.message.visible
+
+
+def test_damper_kind_switch_runs_the_new_damper(explorer):
+    explorer.damper_kind["B"].value = "multistage"
+    assert explorer.damper_values["B"]["kind"] == "multistage"
+    assert explorer.dampers["B"].kind == "multistage"
+    assert "compression_knee" in explorer.damper_fields["B"]
+
+
+# --- server -------------------------------------------------------------------------------------
+
+def test_server_listens_on_the_loopback_only():
+    psutil = pytest.importorskip("psutil")
+    from rollplane.explore.browser import ServerProcess
+
+    server = ServerProcess()
+    try:
+        sockets = [c for c in psutil.Process(server.pid).net_connections(kind="inet")
+                   if c.status == psutil.CONN_LISTEN]
+        assert sockets, "no listening socket"
+        assert {c.laddr.ip for c in sockets} == {"127.0.0.1"}
+        assert server.url.startswith(f"http://127.0.0.1:{sockets[0].laddr.port}/")
+    finally:
+        server.stop()
+
+
+def test_cli_refuses_a_bad_port(capsys):
+    assert cli.main(["explore", "--port", "70000", "--no-browser"]) == 1
+    assert "--port" in capsys.readouterr().err

@@ -1,0 +1,177 @@
+"""The explorer in a real headless Chromium (Playwright driving Debian's ``chromium``).
+
+One server (``rollplane explore --no-browser --port 0`` in a subprocess) serves every test; each
+test opens its own page (its own Bokeh session). The values the page shows are compared with the
+public API (``rollplane.simulate``) run here, not with numbers of our own. Skipped, with how to
+install one, when no Chromium or no Playwright is available.
+"""
+from __future__ import annotations
+
+import time
+
+import pytest
+
+import rollplane
+
+pytest.importorskip("panel")
+sync_api = pytest.importorskip(
+    "playwright.sync_api", reason="Playwright is missing: pip install playwright (the test extra)")
+
+from rollplane.explore import browser as rb  # noqa: E402
+
+CHROMIUM = rb.find_chromium()
+pytestmark = pytest.mark.skipif(CHROMIUM is None, reason=rb.INSTALL_HINT)
+
+
+@pytest.fixture(scope="module")
+def server():
+    process = rb.ServerProcess()
+    yield process
+    process.stop()
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    with sync_api.sync_playwright() as playwright:
+        browser = rb.launch(playwright, CHROMIUM)
+        yield browser
+        browser.close()
+
+
+@pytest.fixture
+def page(server, chromium):
+    messages = []
+    page = chromium.new_page(viewport={"width": 1600, "height": 1300})
+    page.on("console", lambda m: messages.append((m.type, m.text)))
+    page.on("pageerror", lambda e: messages.append(("pageerror", str(e))))
+    requests = []
+    page.on("request", lambda r: requests.append(r.url))
+    page.goto(server.url)
+    page.wait_for_selector("[data-run-count]", timeout=90_000, state="attached")
+    page.messages, page.requests = messages, requests
+    yield page
+    page.close()
+
+
+def api_peak(zeta_c, rho=5.0, measure="z_s_ddot", **case):
+    """The peak ``rollplane.simulate`` gives for the page's default case (50-mm bump at 3 m/s on
+    the right wheel, 3 s, exact preset) with a bilinear damper."""
+    options = dict(input="bump", speed=3.0, amplitude=0.05, x_d=0.4, wheel="right",
+                   duration=3.0, preset="exact")
+    options.update(case)
+    result = rollplane.simulate(rollplane.load_vehicle(), damper="bilinear", zeta_c=zeta_c,
+                                rho=rho, **options)
+    return result.peaks()[measure]
+
+
+def test_page_loads_without_console_errors_and_stays_on_the_loopback(page):
+    time.sleep(1.0)   # let the first sweep arrive
+    errors = [m for m in page.messages if m[0] in ("error", "pageerror")]
+    assert errors == []
+    outside = [u for u in page.requests
+               if not u.startswith(("http://127.0.0.1:", "ws://127.0.0.1:", "blob:", "data:"))]
+    assert outside == []
+    assert page.locator("[data-peak='z_s_ddot'][data-damper='A']").count() == 1
+
+
+def test_damper_slider_gives_the_peak_of_rollplane_simulate(page):
+    value, text = rb.peak(page, "z_s_ddot", "A")
+    assert value == pytest.approx(api_peak(0.1), rel=1e-12)
+    before = rb.run_count(page)
+    rb.drag_slider(page, "A-zeta_c", 0.4)
+    rb.wait_for_run(page, before)
+    zeta_c = float(rb.field_text(page, "A-zeta_c"))
+    assert zeta_c != 0.1
+    value, text = rb.peak(page, "z_s_ddot", "A")
+    expected = api_peak(zeta_c)
+    assert value == pytest.approx(expected, rel=1e-12)
+    assert text == f"{expected:.4g}"
+    # damper B (linear) did not change
+    b_value, _ = rb.peak(page, "z_s_ddot", "B")
+    before = rb.run_count(page)
+    rb.drag_slider(page, "A-rho", 0.2)
+    rb.wait_for_run(page, before)
+    rho = float(rb.field_text(page, "A-rho"))
+    assert rb.peak(page, "roll_deg", "A")[0] == pytest.approx(
+        api_peak(zeta_c, rho, "roll_deg"), rel=1e-12)
+    assert rb.peak(page, "z_s_ddot", "B")[0] == b_value
+
+
+def test_animation_advances(page):
+    readout = page.locator("[data-time]").first
+    assert float(readout.get_attribute("data-time")) == 0.0
+    page.locator(".rp-player button.play").first.click()
+    page.wait_for_function(
+        "() => { const f = (r) => { const e = r.querySelector('[data-time]'); if (e) return e;"
+        " for (const x of r.querySelectorAll('*')) if (x.shadowRoot) { const g = f(x.shadowRoot);"
+        " if (g) return g; } return null; }; const e = f(document);"
+        " return e && Number(e.dataset.time) > 0.05; }", timeout=20_000)
+    first = float(readout.get_attribute("data-time"))
+    time.sleep(0.6)
+    assert float(readout.get_attribute("data-time")) != first
+
+
+def test_bad_value_is_refused_with_a_message(page):
+    runs = rb.run_count(page)
+    peak = rb.peak(page, "z_s_ddot", "A")
+    rb.type_value(page, "speed", "-3")
+    message = page.locator(".rp-alert").first
+    message.wait_for(state="visible", timeout=10_000)
+    assert "speed [m/s]: must be between 0.5 and 40, got -3" in message.inner_text()
+    time.sleep(0.5)
+    assert rb.run_count(page) == runs and rb.peak(page, "z_s_ddot", "A") == peak
+    # the model was never asked: a good value afterwards runs from the last good case
+    rb.type_value(page, "speed", "6")
+    rb.wait_for_run(page, runs)
+    assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(0.1, speed=6.0),
+                                                              rel=1e-12)
+    assert not message.is_visible()
+
+
+def test_failed_run_shows_its_message_and_keeps_the_plots(page):
+    rb.type_value(page, "speed", "10")
+    rb.wait_for_run(page, 1)
+    runs, peak = rb.run_count(page), rb.peak(page, "z_s_ddot", "A")
+    rb.type_value(page, "amplitude", "500")
+    message = page.locator(".rp-alert").first
+    message.wait_for(state="visible", timeout=10_000)
+    assert "cannot assemble" in message.inner_text()
+    assert rb.run_count(page) == runs and rb.peak(page, "z_s_ddot", "A") == peak
+
+
+def test_two_tabs_do_not_disturb_each_other(page, chromium, server):
+    other = rb.open_page(chromium, server.url)
+    try:
+        runs_other, peak_other = rb.run_count(other), rb.peak(other, "z_s_ddot", "A")
+        runs = rb.run_count(page)
+        rb.type_value(page, "speed", "8")
+        rb.wait_for_run(page, runs)
+        assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(0.1, speed=8.0),
+                                                                  rel=1e-12)
+        time.sleep(0.5)
+        assert rb.run_count(other) == runs_other
+        assert rb.peak(other, "z_s_ddot", "A") == peak_other
+        assert rb.field_text(other, "speed") == "3"
+    finally:
+        other.close()
+
+
+def test_export_downloads_the_case(page, tmp_path):
+    with page.expect_download() as info:
+        page.get_by_text("Export vehicle (.toml)").first.click()
+    path = tmp_path / info.value.suggested_filename
+    info.value.save_as(path)
+    vehicle = rollplane.load_vehicle(path)
+    assert vehicle.damper == "explore_A"
+    assert vehicle.dampers["explore_A"].parameters["zeta_c"] == 0.1
+    with page.expect_download() as info:
+        page.get_by_text("Export command line (.sh)").first.click()
+    script = open(info.value.path()).read()
+    assert "rollplane simulate --vehicle rollplane_explore_vehicle.toml" in script
+    assert "--damper explore_B" in script
+
+
+def test_update_latency_is_measured(page):
+    """The measurement of benchmarks/run.py works (times are reported there, not asserted)."""
+    times = rb.measure_update_latency(page, changes=3)
+    assert len(times) == 3 and all(t > 0 for t in times)
