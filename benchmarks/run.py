@@ -16,7 +16,9 @@ sizes, under a minute). In one process and one run it measures:
 4. cold start: a fresh process running one simulation, with an empty compile cache
    (``ROLLPLANE_CACHE_DIR`` pointed at a temporary folder) and then with that cache warm;
 5. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
-   with ``--no-cyrk``, and in the quick run).
+   with ``--no-cyrk``, and in the quick run);
+6. the explorer (``rollplane explore``) in a headless Chromium: slider release to redrawn plot
+   over 20 changes (``--only explore`` runs just this and merges it into the results file).
 
 It prints one line per figure, writes ``benchmarks/results.json`` and, when
 ``benchmarks/bench_synthesis.py`` has ``run(quick)``, merges that dict in. The machine may be
@@ -53,6 +55,7 @@ TARGETS = (
     ("first_result_warm_cache_s", "<", 3.0, "fresh process, warm compile cache [s]"),
     ("batch_scaling", ">=", 1.7, "batch throughput, all cores / one core"),
     ("batch_runs_per_min_all_cores", ">=", 20000.0, "bump runs per minute, all cores"),
+    ("explore_update_ms_median", "<", 300.0, "explorer: slider release to redrawn plot [ms]"),
 )
 
 
@@ -337,6 +340,53 @@ def bench_cold_start():
 
 # --- main ----------------------------------------------------------------------------------
 
+# --- 6. the explorer: slider release to redrawn plot in a headless Chromium -------------------
+
+EXPLORE_CHANGES = 20
+
+
+def bench_explore(changes=EXPLORE_CHANGES):
+    """Time from slider release to the redrawn plot of ``rollplane explore`` [ms].
+
+    The measurement of the browser test (``rollplane.explore.browser.measure_update_latency``):
+    a server subprocess, Debian's Chromium driven by Playwright, damper A's zeta_c slider dragged
+    to ``changes`` new values after two unrecorded ones; release = the page's ``pointerup``,
+    redraw = two animation frames after the new data reached BokehJS. Skipped (reported) without
+    Playwright or a Chromium.
+    """
+    try:
+        from playwright.sync_api import sync_playwright
+
+        from rollplane.explore import browser
+    except ModuleNotFoundError as exc:
+        _line(f"explore: skipped ({exc.name} missing: pip install '.[test]')")
+        return {}
+    executable = browser.find_chromium()
+    if executable is None:
+        _line(f"explore: skipped ({browser.INSTALL_HINT})")
+        return {}
+    load = os.getloadavg()[0]
+    server = browser.ServerProcess()
+    try:
+        with sync_playwright() as playwright:
+            chromium = browser.launch(playwright, executable)
+            page = browser.open_page(chromium, server.url)
+            browser.measure_update_latency(page, changes=2)   # warm the page's code paths
+            times = browser.measure_update_latency(page, changes=changes)
+            chromium.close()
+    finally:
+        server.stop()
+    results = {"explore_update_ms_median": float(np.median(times)),
+               "explore_update_ms_p95": float(np.percentile(times, 95)),
+               "explore_update_ms_max": float(np.max(times)),
+               "explore_update_changes": len(times),
+               "explore_load_average_1min": load}
+    _line(f"explore: slider release to redrawn plot over {len(times)} changes: median "
+          f"{results['explore_update_ms_median']:.0f} ms, p95 "
+          f"{results['explore_update_ms_p95']:.0f} ms (load average {load:.2f})")
+    return results
+
+
 def _check_targets(results):
     for key, op, bound, what in TARGETS:
         if key not in results:
@@ -366,6 +416,7 @@ def run(quick=False, cyrk=True, synthesis=True):
     results.update(bench_reproduce(quick, cores))
     results.update(bench_batch(quick, cores))
     results.update(bench_cold_start())
+    results.update(bench_explore())
     if cyrk and quick:   # its compile alone is ~10 s of the minute
         _line("CyRK comparison: in the full run only (python benchmarks/run.py)")
     elif cyrk:
@@ -398,8 +449,16 @@ def main(argv=None):
     parser.add_argument("--no-synthesis", action="store_true",
                         help="skip benchmarks/bench_synthesis.py")
     parser.add_argument("--out", default=str(RESULTS), help="results file (JSON)")
+    parser.add_argument("--only", choices=("explore",), default=None,
+                        help="run one benchmark and merge its figures into the results file "
+                             "(the other keys are kept)")
     args = parser.parse_args(argv)
-    results = run(quick=args.quick, cyrk=not args.no_cyrk, synthesis=not args.no_synthesis)
+    if args.only == "explore":
+        results = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
+        results.update(bench_explore())
+        _check_targets({k: v for k, v in results.items() if k.startswith("explore_")})
+    else:
+        results = run(quick=args.quick, cyrk=not args.no_cyrk, synthesis=not args.no_synthesis)
     from rollplane.results import write_json
 
     write_json(args.out, results)

@@ -23,7 +23,7 @@ from functools import partial
 
 import numpy as np
 import panel as pn
-from bokeh.models import ColumnDataSource, Div, Range1d, Span
+from bokeh.models import ColumnDataSource, Div, Label, Range1d, Span
 from bokeh.plotting import figure
 
 from . import case as cs
@@ -127,9 +127,10 @@ class NumberField:
         self.text.value = self.spec.format(self.value)
 
 
-def _div(css_class, width):
-    """A Bokeh Div (HTML) with the page's style sheet."""
-    return Div(text="", css_classes=[css_class], stylesheets=[CSS], width=width)
+def _div(css_class, width, height=None):
+    """A Bokeh Div (HTML) with the page's style sheet; with a fixed height a new text does not
+    make the browser lay out the page again."""
+    return Div(text="", css_classes=[css_class], stylesheets=[CSS], width=width, height=height)
 
 
 class AppContext:
@@ -255,11 +256,11 @@ class Explorer:
         self.message = _div("rp-message", width=350)
         self.message.visible = False
         # texts that change with every run are Bokeh Divs (a property change, no pane update)
-        self.status = _div("rp-status", width=420)
-        self.readout = _div("rp-readout", width=REAR_VIEW_WIDTH + 60)
-        self.peaks = _div("rp-peaks", width=420)
-        self.sweep_status = _div("rp-sweep-status", width=360)
-        self.command = _div("rp-command-box", width=340)
+        self.status = _div("rp-status", width=420, height=40)
+        self.readout = _div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
+        self.peaks = _div("rp-peaks", width=420, height=560)
+        self.sweep_status = _div("rp-sweep-status", width=360, height=24)
+        self.command = _div("rp-command-box", width=340, height=330)
         self.download_script = _widget(
             pn.widgets.FileDownload, "Export command line (.sh)", button="primary",
             callback=self._script_file, filename=export.SCRIPT_FILE, sizing_mode="stretch_width")
@@ -337,6 +338,10 @@ class Explorer:
             ]
             if k == "B":
                 self.b_renderers = renderers
+        self.pose_label = Label(x=8, y=8, x_units="screen", y_units="screen", text="",
+                                text_font_size="11pt", background_fill_color="white",
+                                background_fill_alpha=0.8)
+        fig.add_layout(self.pose_label)
         self.pose_fig = fig
 
         self.force_src = {k: ColumnDataSource({"v": [], "f": []}) for k in "AB"}
@@ -607,7 +612,10 @@ class Explorer:
         end = max(1, (n - 1) // stride)
         dt = float(self.results["A"].time[1] - self.results["A"].time[0])
         frame = min(end, int(round(time_s / dt / stride)))
-        self.player.param.update(end=end, value=frame)
+        changes = {name: value for name, value in (("end", end), ("value", frame))
+                   if getattr(self.player, name) != value}
+        if changes:   # an unchanged widget is not sent again
+            self.player.param.update(**changes)
 
     def _draw_frame(self):
         if not self.results:
@@ -637,13 +645,14 @@ class Explorer:
                 renderer.visible = bool(self.show_b.value)
             for span in self.cursor_spans:
                 span.location = t
+            # a Label, not the title: a new title text would lay the figure out again
             if k_motion == 1.0:
-                self.pose_fig.title.text = f"t = {t:.3f} s, motion to scale"
-                self.pose_fig.title.text_color = "#222222"
+                self.pose_label.text = f"t = {t:.3f} s, motion to scale"
+                self.pose_label.text_color = "#222222"
             else:
-                self.pose_fig.title.text = (f"t = {t:.3f} s, MOTION EXAGGERATED x{k_motion:g} "
-                                            "(not to scale)")
-                self.pose_fig.title.text_color = "#b3261e"
+                self.pose_label.text = (f"t = {t:.3f} s, MOTION EXAGGERATED x{k_motion:g} "
+                                        "(not to scale)")
+                self.pose_label.text_color = "#b3261e"
             parts = []
             for k in "AB":
                 r = self.results[k]
