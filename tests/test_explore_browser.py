@@ -38,29 +38,38 @@ def chromium():
         browser.close()
 
 
-@pytest.fixture
-def page(server, chromium):
-    messages = []
+def _open(chromium, url):
+    """A page with its console messages and requests recorded, after its first run."""
+    messages, requests = [], []
     page = chromium.new_page(viewport={"width": 1600, "height": 1300})
     page.on("console", lambda m: messages.append((m.type, m.text)))
     page.on("pageerror", lambda e: messages.append(("pageerror", str(e))))
-    requests = []
     page.on("request", lambda r: requests.append(r.url))
-    page.goto(server.url)
+    page.goto(url)
     page.wait_for_selector("[data-run-count]", timeout=90_000, state="attached")
     page.messages, page.requests = messages, requests
+    return page
+
+
+@pytest.fixture(scope="module")
+def page(server, chromium):
+    """One page (one session) for the tests in order; each test states the case it needs."""
+    page = _open(chromium, server.url)
     yield page
     page.close()
 
 
-def api_peak(zeta_c, rho=5.0, measure="z_s_ddot", **case):
-    """The peak ``rollplane.simulate`` gives for the page's default case (50-mm bump at 3 m/s on
-    the right wheel, 3 s, exact preset) with a bilinear damper."""
-    options = dict(input="bump", speed=3.0, amplitude=0.05, x_d=0.4, wheel="right",
-                   duration=3.0, preset="exact")
-    options.update(case)
-    result = rollplane.simulate(rollplane.load_vehicle(), damper="bilinear", zeta_c=zeta_c,
-                                rho=rho, **options)
+def api_peak(page, measure="z_s_ddot", damper="A"):
+    """The peak ``rollplane.simulate`` gives for the case the page shows (a bump on the right
+    wheel, exact preset, bilinear damper): the fields' values, read from the page."""
+    def value(key):
+        return float(rb.field_text(page, key))
+
+    result = rollplane.simulate(
+        rollplane.load_vehicle(), input="bump", speed=value("speed"),
+        amplitude=value("amplitude") * 1e-3, x_d=value("x_d"), wheel="right",
+        duration=value("duration"), preset="exact", damper="bilinear",
+        zeta_c=value(f"{damper}-zeta_c"), rho=value(f"{damper}-rho"))
     return result.peaks()[measure]
 
 
@@ -75,31 +84,29 @@ def test_page_loads_without_console_errors_and_stays_on_the_loopback(page):
 
 
 def test_damper_slider_gives_the_peak_of_rollplane_simulate(page):
-    value, text = rb.peak(page, "z_s_ddot", "A")
-    assert value == pytest.approx(api_peak(0.1), rel=1e-12)
+    value, _ = rb.peak(page, "z_s_ddot", "A")
+    assert value == pytest.approx(api_peak(page), rel=1e-12)
+    b_value, _ = rb.peak(page, "z_s_ddot", "B")
+    zeta_c = rb.field_text(page, "A-zeta_c")
     before = rb.run_count(page)
     rb.drag_slider(page, "A-zeta_c", 0.4)
     rb.wait_for_run(page, before)
-    zeta_c = float(rb.field_text(page, "A-zeta_c"))
-    assert zeta_c != 0.1
+    assert rb.field_text(page, "A-zeta_c") != zeta_c
     value, text = rb.peak(page, "z_s_ddot", "A")
-    expected = api_peak(zeta_c)
+    expected = api_peak(page)
     assert value == pytest.approx(expected, rel=1e-12)
     assert text == f"{expected:.4g}"
-    # damper B (linear) did not change
-    b_value, _ = rb.peak(page, "z_s_ddot", "B")
     before = rb.run_count(page)
     rb.drag_slider(page, "A-rho", 0.2)
     rb.wait_for_run(page, before)
-    rho = float(rb.field_text(page, "A-rho"))
-    assert rb.peak(page, "roll_deg", "A")[0] == pytest.approx(
-        api_peak(zeta_c, rho, "roll_deg"), rel=1e-12)
+    assert rb.peak(page, "roll_deg", "A")[0] == pytest.approx(api_peak(page, "roll_deg"),
+                                                              rel=1e-12)
+    # damper B (linear) did not change
     assert rb.peak(page, "z_s_ddot", "B")[0] == b_value
 
 
 def test_animation_advances(page):
     readout = page.locator("[data-time]").first
-    assert float(readout.get_attribute("data-time")) == 0.0
     page.locator(".rp-player button.play").first.click()
     page.wait_for_function(
         "() => { const f = (r) => { const e = r.querySelector('[data-time]'); if (e) return e;"
@@ -109,6 +116,7 @@ def test_animation_advances(page):
     first = float(readout.get_attribute("data-time"))
     time.sleep(0.6)
     assert float(readout.get_attribute("data-time")) != first
+    page.locator(".rp-player button.pause").first.click()
 
 
 def test_bad_value_is_refused_with_a_message(page):
@@ -123,35 +131,40 @@ def test_bad_value_is_refused_with_a_message(page):
     # the model was never asked: a good value afterwards runs from the last good case
     rb.type_value(page, "speed", "6")
     rb.wait_for_run(page, runs)
-    assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(0.1, speed=6.0),
-                                                              rel=1e-12)
+    assert rb.field_text(page, "speed") == "6"
+    assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(page), rel=1e-12)
     assert not message.is_visible()
 
 
 def test_failed_run_shows_its_message_and_keeps_the_plots(page):
+    runs = rb.run_count(page)
     rb.type_value(page, "speed", "10")
-    rb.wait_for_run(page, 1)
+    rb.wait_for_run(page, runs)
     runs, peak = rb.run_count(page), rb.peak(page, "z_s_ddot", "A")
     rb.type_value(page, "amplitude", "500")
     message = page.locator(".rp-alert").first
     message.wait_for(state="visible", timeout=10_000)
     assert "cannot assemble" in message.inner_text()
     assert rb.run_count(page) == runs and rb.peak(page, "z_s_ddot", "A") == peak
+    rb.type_value(page, "amplitude", "50")
+    rb.wait_for_run(page, runs)
+    message.wait_for(state="hidden", timeout=10_000)
 
 
 def test_two_tabs_do_not_disturb_each_other(page, chromium, server):
-    other = rb.open_page(chromium, server.url)
+    other = _open(chromium, server.url)
     try:
         runs_other, peak_other = rb.run_count(other), rb.peak(other, "z_s_ddot", "A")
         runs = rb.run_count(page)
-        rb.type_value(page, "speed", "8")
+        speed = "8" if rb.field_text(page, "speed") != "8" else "9"
+        rb.type_value(page, "speed", speed)
         rb.wait_for_run(page, runs)
-        assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(0.1, speed=8.0),
-                                                                  rel=1e-12)
+        assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(page), rel=1e-12)
         time.sleep(0.5)
         assert rb.run_count(other) == runs_other
         assert rb.peak(other, "z_s_ddot", "A") == peak_other
         assert rb.field_text(other, "speed") == "3"
+        assert peak_other[0] == pytest.approx(api_peak(other), rel=1e-12)
     finally:
         other.close()
 
@@ -163,12 +176,14 @@ def test_export_downloads_the_case(page, tmp_path):
     info.value.save_as(path)
     vehicle = rollplane.load_vehicle(path)
     assert vehicle.damper == "explore_A"
-    assert vehicle.dampers["explore_A"].parameters["zeta_c"] == 0.1
+    assert vehicle.dampers["explore_A"].parameters["zeta_c"] == float(
+        rb.field_text(page, "A-zeta_c"))
     with page.expect_download() as info:
         page.get_by_text("Export command line (.sh)").first.click()
     script = open(info.value.path()).read()
     assert "rollplane simulate --vehicle rollplane_explore_vehicle.toml" in script
     assert "--damper explore_B" in script
+    assert f"--speed {rb.field_text(page, 'speed')} " in script
 
 
 def test_update_latency_is_measured(page):
