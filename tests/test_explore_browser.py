@@ -119,6 +119,18 @@ def test_animation_advances(page):
     page.locator(".rp-player button.pause").first.click()
 
 
+def test_peak_curve_arrives_in_the_background_and_matches_the_api(page):
+    """The sweep of the last run (computed while the test clicked the player) is drawn; its point
+    at the page's speed is |peak| of rollplane.simulate for that case."""
+    runs = rb.run_count(page)
+    page.wait_for_selector(f"[data-sweep='{runs}']", state="attached", timeout=30_000)
+    curve = page.evaluate("() => { const d = Bokeh.documents[0].get_model_by_name('sweep_A')"
+                          ".data; return [Array.from(d.x), Array.from(d.y)]; }")
+    speed = float(rb.field_text(page, "speed"))
+    y = dict(zip(*curve))[speed]
+    assert y == pytest.approx(abs(api_peak(page)), rel=1e-12)
+
+
 def test_bad_value_is_refused_with_a_message(page):
     runs = rb.run_count(page)
     peak = rb.peak(page, "z_s_ddot", "A")

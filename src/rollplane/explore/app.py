@@ -13,6 +13,7 @@ drawn when it is done. A failed run shows its message and leaves the last good f
 """
 from __future__ import annotations
 
+import contextlib
 import html
 import io
 import math
@@ -46,8 +47,8 @@ SWEEP_CHUNK = 4               # cases per simulate_many call of a sweep (a stale
 SWEEP_LOCK = threading.Lock()
 
 CSS = """
-.rp-peaks table {border-collapse: collapse; font-size: 12.5px; width: 100%;}
-.rp-peaks th, .rp-peaks td {padding: 2px 6px; border-bottom: 1px solid #e3e3e3;
+.rp-peaks table {border-collapse: collapse; font-size: 12px; width: 100%;}
+.rp-peaks th, .rp-peaks td {padding: 1px 4px; border-bottom: 1px solid #e3e3e3;
   text-align: right; white-space: nowrap;}
 .rp-peaks td:first-child, .rp-peaks th:first-child {text-align: left;}
 .rp-peaks tr.rp-selected td {background: #f3f7fc; font-weight: 600;}
@@ -249,7 +250,7 @@ class Explorer:
                                           width=140)
         self.playback.param.watch(self._playback_changed, "value")
         self.exaggeration = _widget(pn.widgets.Select, "motion exaggeration", options=EXAGGERATION,
-                                              value=1.0, width=140)
+                                              value=1.0, width=140, css_classes=["rp-exaggeration"])
         self.exaggeration.param.watch(lambda e: self._draw_frame(), "value")
         self.show_b = _widget(pn.widgets.Checkbox, "overlay damper B", value=True)
         self.show_b.param.watch(lambda e: self._draw_frame(), "value")
@@ -258,7 +259,7 @@ class Explorer:
         # texts that change with every run are Bokeh Divs (a property change, no pane update)
         self.status = _div("rp-status", width=420, height=40)
         self.readout = _div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
-        self.peaks = _div("rp-peaks", width=420, height=560)
+        self.peaks = _div("rp-peaks", width=480, height=540)
         self.sweep_status = _div("rp-sweep-status", width=360, height=24)
         self.command = _div("rp-command-box", width=340, height=330)
         self.download_script = _widget(
@@ -338,7 +339,8 @@ class Explorer:
             ]
             if k == "B":
                 self.b_renderers = renderers
-        self.pose_label = Label(x=8, y=8, x_units="screen", y_units="screen", text="",
+        self.pose_label = Label(x=8, y=fig.frame_height - 24, x_units="screen",
+                                y_units="screen", text="",
                                 text_font_size="11pt", background_fill_color="white",
                                 background_fill_alpha=0.8)
         fig.add_layout(self.pose_label)
@@ -719,15 +721,17 @@ class Explorer:
             self.sweep_status.text = f"<span class='rp-higher'>{html.escape(error)}</span>"
             return
         self.sweep_frames, self.sweep_variable, self.sweep_values = frames, variable, values
-        self._draw_sweep()
+        # a next-tick callback holds the document lock and sends its changes as one patch;
+        # Panel's hold here could merge them into a hold of an event being processed
+        self._draw_sweep(hold=False)
 
-    def _draw_sweep(self):
+    def _draw_sweep(self, hold=True):
         if not self.sweep_frames:
             return
         measure = self.sweep_measure.value
         xs = list(self.sweep_values)
         failed = 0
-        with pn.io.hold(self.doc):
+        with pn.io.hold(self.doc) if hold else contextlib.nullcontext():
             for k in "AB":
                 ys = cs.sweep_peaks(self.sweep_frames[k], measure)
                 failed += sum(y is None for y in ys)
