@@ -113,7 +113,7 @@ def test_failed_run_has_a_message_not_nan(vehicle):
     assert np.all(np.isfinite(result.series))
 
 
-# --- export ---------------------------------------------------------------------------------------
+# --- export -------------------------------------------------------------------------------------
 
 DAMPERS = {"A": {"kind": "bilinear", "zeta_c": 0.137, "rho": 4.2},
            "B": {"kind": "multistage", "compression_low": 3500.0, "compression_knee": 0.12,
@@ -233,7 +233,7 @@ def test_result_pose_matches_the_model_outputs(vehicle):
     assert pose["road"][1] == result["z_0R"][k]
 
 
-# --- the page's logic on a session object (no browser) ---------------------------------------------
+# --- the page's logic on a session object (no browser) -------------------------------------------
 
 @pytest.fixture(scope="module")
 def explorer():

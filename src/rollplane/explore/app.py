@@ -84,7 +84,8 @@ class NumberField:
     def __init__(self, spec, value, on_change, on_error, key):
         self.spec, self.key, self.value = spec, key, float(value)
         self._on_change, self._on_error = on_change, on_error
-        self.slider = _widget(pn.widgets.FloatSlider, spec.title, start=spec.low, end=spec.high, step=spec.step,
+        self.slider = _widget(
+            pn.widgets.FloatSlider, spec.title, start=spec.low, end=spec.high, step=spec.step,
             value=spec.to_display(self.value), show_value=False, sizing_mode="stretch_width",
             css_classes=[f"rp-slider-{key}"], margin=(2, 5))
         self.text = pn.widgets.TextInput(value=spec.format(self.value), width=80,
@@ -95,7 +96,7 @@ class NumberField:
         self.panel = pn.Row(self.slider, self.text, sizing_mode="stretch_width", margin=0)
 
     def _slid(self, event):
-        value = round(float(event.new), cs._decimals(self.spec.step) + 3) * self.spec.scale
+        value = self.spec.from_display(event.new)
         self.value = value
         self.text.value = self.spec.format(value)   # the same value: _typed finds no change
         self._clear()
@@ -208,17 +209,17 @@ class Explorer:
     # --- widgets --------------------------------------------------------------------------
     def _build_widgets(self):
         v = self.vehicle
-        self.preset = _widget(pn.widgets.Select, "preset", options=list(cs.PRESETS),
-                                        value=self.case.preset, css_classes=["rp-preset"])
+        select = pn.widgets.Select
+        self.preset = _widget(select, "preset", options=list(cs.PRESETS),
+                              value=self.case.preset, css_classes=["rp-preset"])
         inputs = cs.input_choices(v)
-        self.input = _widget(pn.widgets.Select, "input", options={b: a for a, b in inputs.items()},
-                                       value=self.case.input, css_classes=["rp-input"])
+        self.input = _widget(select, "input", options={b: a for a, b in inputs.items()},
+                             value=self.case.input, css_classes=["rp-input"])
         wheels = cs.wheel_choices(v)
-        self.wheel = _widget(pn.widgets.Select, "wheel", options={b: a for a, b in wheels.items()},
-                                       value=self.case.wheel)
-        self.road_class = _widget(pn.widgets.Select, "road class (ISO 8608)",
-                                            options=list(cs.ROAD_CLASSES),
-                                            value=self.case.road_class)
+        self.wheel = _widget(select, "wheel", options={b: a for a, b in wheels.items()},
+                             value=self.case.wheel)
+        self.road_class = _widget(select, "road class (ISO 8608)",
+                                  options=list(cs.ROAD_CLASSES), value=self.case.road_class)
         for widget in (self.preset, self.input, self.wheel, self.road_class):
             widget.param.watch(self._case_select, "value")
         self.fields = {name: NumberField(spec, getattr(self.case, name), self._changed,
@@ -227,30 +228,31 @@ class Explorer:
         self.damper_kind, self.damper_fields, self.damper_boxes = {}, {}, {}
         for label in ("A", "B"):
             values = self.damper_values[label]
-            kind = _widget(pn.widgets.Select, f"damper {label}", options=list(cs.DAMPER_KINDS),
-                                     value=values["kind"], css_classes=[f"rp-kind-{label}"])
+            kind = _widget(select, f"damper {label}", options=list(cs.DAMPER_KINDS),
+                           value=values["kind"], css_classes=[f"rp-kind-{label}"])
             kind.param.watch(partial(self._kind_changed, label), "value")
             self.damper_kind[label] = kind
             self.damper_fields[label] = {}
             self.damper_boxes[label] = pn.Column(margin=0, sizing_mode="stretch_width")
             self._make_damper_fields(label)
-        self.measures = _widget(pn.widgets.MultiChoice, "time histories", value=list(cs.DEFAULT_MEASURES),
+        self.measures = _widget(
+            pn.widgets.MultiChoice, "time histories", value=list(cs.DEFAULT_MEASURES),
             options={cs.measure_title(m): m for m in cs.MEASURES}, max_items=6,
             sizing_mode="stretch_width")
         self.measures.param.watch(self._measures_changed, "value")
-        self.sweep_measure = _widget(pn.widgets.Select, "peak curve of", options={cs.measure_title(m): m for m in cs.SWEEP_MEASURES},
-            value="z_s_ddot", width=300)
+        self.sweep_measure = _widget(
+            select, "peak curve of", value="z_s_ddot", width=300,
+            options={cs.measure_title(m): m for m in cs.SWEEP_MEASURES})
         self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
         self.player = _widget(pn.widgets.Player, "time", start=0, end=1, value=0,
-                                        interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
-                                        show_value=False, sizing_mode="stretch_width",
-                                        css_classes=["rp-player"])
+                              interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
+                              show_value=False, sizing_mode="stretch_width",
+                              css_classes=["rp-player"])
         self.player.param.watch(lambda e: self._draw_frame(), "value")
-        self.playback = _widget(pn.widgets.Select, "playback", options=PLAYBACK, value=0.1,
-                                          width=140)
+        self.playback = _widget(select, "playback", options=PLAYBACK, value=0.1, width=140)
         self.playback.param.watch(self._playback_changed, "value")
-        self.exaggeration = _widget(pn.widgets.Select, "motion exaggeration", options=EXAGGERATION,
-                                              value=1.0, width=140, css_classes=["rp-exaggeration"])
+        self.exaggeration = _widget(select, "motion exaggeration", options=EXAGGERATION,
+                                    value=1.0, width=140, css_classes=["rp-exaggeration"])
         self.exaggeration.param.watch(lambda e: self._draw_frame(), "value")
         self.show_b = _widget(pn.widgets.Checkbox, "overlay damper B", value=True)
         self.show_b.param.watch(lambda e: self._draw_frame(), "value")
@@ -582,8 +584,8 @@ class Explorer:
                 f"<td data-diff='{name}' data-value='{diff_value}'>{diff}</td></tr>")
         desc = {k: html.escape(cs.describe_damper(self.damper_values[k])) for k in "AB"}
         self.peaks.text = (
-            f"<div class='rp-peaks'><table data-run='{self.run_count}'><tr><th>measure</th><th>A</th><th>B</th>"
-            f"<th>B vs A [%]</th></tr>{''.join(rows)}</table>"
+            f"<div class='rp-peaks'><table data-run='{self.run_count}'><tr><th>measure</th>"
+            f"<th>A</th><th>B</th><th>B vs A [%]</th></tr>{''.join(rows)}</table>"
             f"<p class='rp-note'>A: {desc['A']}<br>B: {desc['B']}</p></div>")
 
     def _draw_forces(self):
@@ -775,15 +777,12 @@ def create_app(context):
         "start after installing or upgrading takes about 20 s; later starts load it from the "
         "cache in under a second). The page opens by itself when it is ready.</p>"),
         sizing_mode="stretch_width")
-    doc = pn.state.curdoc
-
     def check():
         if context.warm.is_set():
             callback.stop()
             holder.objects = [_explorer_page(context)]
 
     callback = pn.state.add_periodic_callback(check, period=300)
-    del doc
     return holder
 
 

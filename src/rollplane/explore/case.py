@@ -64,6 +64,11 @@ class Field:
         """SI value -> display units, rounded to the slider step's decimals."""
         return round(value / self.scale, _decimals(self.step) + 3)
 
+    def from_display(self, value):
+        """A slider's display value -> SI, rounded to the step's decimals (the slider's
+        floating-point steps, e.g. 0.30000000000000004, become the value the page shows)."""
+        return round(float(value), _decimals(self.step) + 3) * self.scale
+
     def format(self, value):
         """SI value as the page shows it (``%g`` of the display value)."""
         return f"{self.to_display(value):g}"

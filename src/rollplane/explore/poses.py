@@ -69,7 +69,8 @@ def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
 
 
 def result_pose(result, index, geos, exact=True, exaggeration=1.0):
-    """:func:`sample_pose` at sample ``index`` of a :class:`~rollplane.results.SimulationResult`."""
+    """:func:`sample_pose` at sample ``index`` of a
+    :class:`~rollplane.results.SimulationResult`."""
     q = tuple(result[name][index] for name in ("z_s", "phi_s", "z_uL", "z_uR"))
     road = (result["z_0L"][index], result["z_0R"][index])
     return sample_pose(geos, q, road, exact, exaggeration)
