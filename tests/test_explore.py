@@ -277,6 +277,32 @@ def test_damper_kind_switch_runs_the_new_damper(explorer):
     assert "compression_knee" in explorer.damper_fields["B"]
 
 
+def test_other_inputs_run_and_sweep_their_variable(explorer):
+    explorer.input.value = "lateral"
+    assert explorer.case.input == "lateral" and explorer.results["A"].ok
+    assert max(abs(explorer.results["A"]["a_y"])) == pytest.approx(explorer.case.a_max,
+                                                                   rel=1e-3)
+    assert not explorer.fields["amplitude"].panel.visible
+    explorer.input.value = "road"
+    result = explorer.results["A"]
+    road = cs.road_input(explorer.case, explorer.vehicle)
+    assert result.ok and result.time[-1] == pytest.approx(road.duration(explorer.case.speed),
+                                                          abs=2e-3)
+    assert "rollplane ride" in explorer.command.text
+    explorer.input.value = "bump"
+
+
+def test_loading_screen_until_the_kernel_is_ready():
+    from rollplane.explore.app import AppContext, create_app
+
+    context = AppContext(rollplane.load_vehicle(), rollplane.vehicle.default_vehicle_text())
+    page = create_app(context)   # not warmed up
+    assert "Compiling the model kernel" in page.objects[0].object
+    context.warm_error = "RuntimeError: no kernel"
+    context.warm.set()
+    assert "no kernel" in create_app(context).object
+
+
 # --- server -------------------------------------------------------------------------------------
 
 def test_server_listens_on_the_loopback_only():

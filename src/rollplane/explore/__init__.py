@@ -57,7 +57,11 @@ def make_server(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, sh
     context = AppContext(vehicle, source_text)
     threading.Thread(target=context.warm_up, name="rp-warm-up", daemon=True).start()
     port = int(port) or _free_port(host)
-    origins = [f"{host}:{port}"] + ([f"localhost:{port}"] if host == DEFAULT_HOST else [])
+    if host in ("0.0.0.0", "::", ""):
+        # every interface, as asked: pages may come by any of the machine's names
+        origins = [f"*:{port}"]
+    else:
+        origins = [f"{host}:{port}"] + ([f"localhost:{port}"] if host == DEFAULT_HOST else [])
     server = pn.serve({"/": lambda: create_app(context)}, address=host, port=port,
                       websocket_origin=origins, show=False, start=False,
                       title="rollplane explore", verbose=False)
