@@ -261,10 +261,10 @@ def test_failed_run_keeps_the_last_good_figures(explorer):
     explorer.fields["speed"].text.value = "10"
     runs = explorer.run_count
     good = explorer.results["A"]
-    table = explorer.peaks.text
+    table = explorer._peaks_table
     explorer.fields["amplitude"].text.value = "500"
     assert explorer.run_count == runs and explorer.results["A"] is good
-    assert explorer.peaks.text == table
+    assert explorer.peaks.text.startswith(table) and "failed" in explorer.peaks.text
     assert "cannot assemble" in explorer.message.text
     explorer.fields["amplitude"].text.value = "50"
     assert explorer.run_count == runs + 1 and not explorer.message.visible
@@ -288,6 +288,7 @@ def test_other_inputs_run_and_sweep_their_variable(explorer):
     road = cs.road_input(explorer.case, explorer.vehicle)
     assert result.ok and result.time[-1] == pytest.approx(road.duration(explorer.case.speed),
                                                           abs=2e-3)
+    explorer.command_card.collapsed = False
     assert "rollplane ride" in explorer.command.text
     explorer.input.value = "bump"
 

@@ -196,6 +196,7 @@ class Explorer:
         self.last_run_ms = None
         self.sweep_frames = None
         self._forces_of = {}
+        self._peaks_table = ""
         self.sweep_variable = "speed"
         self._sweep_generation = 0
         self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rp-sweep")
@@ -259,9 +260,8 @@ class Explorer:
         self.message = _div("rp-message", width=350)
         self.message.visible = False
         # texts that change with every run are Bokeh Divs (a property change, no pane update)
-        self.status = _div("rp-status", width=420, height=40)
         self.readout = _div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
-        self.peaks = _div("rp-peaks", width=480, height=540)
+        self.peaks = _div("rp-peaks", width=480, height=575)   # with the run status below
         self.sweep_status = _div("rp-sweep-status", width=360, height=24)
         self.command = _div("rp-command-box", width=340, height=330)
         self.download_script = _widget(
@@ -396,7 +396,11 @@ class Explorer:
             *[item for label in "AB" for item in (self.damper_kind[label],
                                                   self.damper_boxes[label])],
             self.force_fig, sizing_mode="stretch_width")
-        exports = pn.Column(self.download_script, self.download_vehicle, self.command,
+        # the command text is drawn only while its card is open (one text less to lay out)
+        self.command_card = pn.Card(self.command, title="command line", collapsed=True,
+                                    sizing_mode="stretch_width")
+        self.command_card.param.watch(lambda e: self._draw_export(), "collapsed")
+        exports = pn.Column(self.download_script, self.download_vehicle, self.command_card,
                             sizing_mode="stretch_width")
         sidebar = pn.Column(
             head, self.message,
@@ -414,7 +418,7 @@ class Explorer:
         peaks = pn.Column(pn.pane.HTML("<b>Peaks</b> <span class='rp-note'>signed peak of each "
                                        "measure; B vs A: change of |peak|</span>",
                                        stylesheets=[CSS]),
-                          self.peaks, self.status, sizing_mode="stretch_width")
+                          self.peaks, sizing_mode="stretch_width")
         main = pn.Column(
             pn.Row(rear, peaks, sizing_mode="stretch_width"),
             self.measures, self.history_box,
@@ -530,9 +534,10 @@ class Explorer:
             k = failed[0]
             self._show_messages(f"damper {k}: {results[k].message}. The figures show the last "
                                 f"good run.")
-            self.status.text = (f"<span class='rp-note' data-run-count='{self.run_count}' "
-                                f"data-run-status='failed'>the last run failed "
-                                f"({elapsed:.1f} ms); showing run {self.run_count}</span>")
+            self.peaks.text = self._peaks_table + (
+                f"<p class='rp-note' data-run-count='{self.run_count}' "
+                f"data-run-status='failed'>the last run failed ({elapsed:.1f} ms); showing run "
+                f"{self.run_count}</p>")
             return
         self.case, self.damper_values, self.results = case, values, results
         self.dampers = dampers
@@ -540,16 +545,15 @@ class Explorer:
         self.last_run_ms = elapsed
         self._show_messages()
         self._draw_histories()
-        self._draw_peaks()
+        n = len(results["A"].time)
+        self._draw_peaks(
+            f"<p class='rp-note' data-run-count='{self.run_count}'>run {self.run_count}: "
+            f"A and B {elapsed:.1f} ms ({n} samples each, {case.preset} preset)</p>")
         self._draw_forces()
         self._set_player_range(time_s=self._frame_time(self.player.value))
         self._draw_frame()
         self._draw_export()
         self.sweep_span.location = case.a_max if case.input == "lateral" else case.speed
-        n = len(results["A"].time)
-        self.status.text = (
-            f"<span class='rp-note' data-run-count='{self.run_count}'>run {self.run_count}: "
-            f"A and B {elapsed:.1f} ms ({n} samples each, {case.preset} preset)</span>")
         self._start_sweep(case, dampers)
 
     def _draw_histories(self):
@@ -563,7 +567,8 @@ class Explorer:
                 data["t"], data[name] = t, values
             self.history_src[k].data = data
 
-    def _draw_peaks(self):
+    def _draw_peaks(self, status):
+        """The peaks table of A and B, and ``status`` (HTML) below it."""
         selected = set(self.measures.value)
         rows = []
         peaks = {k: cs.measure_peaks(self.results[k]) for k in "AB"}
@@ -583,10 +588,11 @@ class Explorer:
                 f"<td data-peak='{name}' data-damper='B' data-value='{b!r}'>{b:.4g}</td>"
                 f"<td data-diff='{name}' data-value='{diff_value}'>{diff}</td></tr>")
         desc = {k: html.escape(cs.describe_damper(self.damper_values[k])) for k in "AB"}
-        self.peaks.text = (
+        self._peaks_table = (
             f"<div class='rp-peaks'><table data-run='{self.run_count}'><tr><th>measure</th>"
             f"<th>A</th><th>B</th><th>B vs A [%]</th></tr>{''.join(rows)}</table>"
             f"<p class='rp-note'>A: {desc['A']}<br>B: {desc['B']}</p></div>")
+        self.peaks.text = self._peaks_table + status
 
     def _draw_forces(self):
         velocity = np.linspace(-1.0, 1.0, 201)
@@ -673,7 +679,6 @@ class Explorer:
         """Start the peak curve after a short pause (a drag of several changes sweeps once)."""
         self._sweep_generation += 1
         generation = self._sweep_generation
-        self.sweep_status.text = "<span class='rp-note'>computing the peak curve...</span>"
 
         def submit():
             if generation == self._sweep_generation:
@@ -750,6 +755,8 @@ class Explorer:
 
     # --- export ---------------------------------------------------------------------------
     def _draw_export(self):
+        if self.command_card.collapsed or not self.results:
+            return
         text = export.script(self.case, self.damper_values, self.ctx.source_text,
                              self.vehicle.name)
         self.command.text = f"<pre class='rp-command'>{html.escape(text)}</pre>"

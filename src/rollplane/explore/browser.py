@@ -98,7 +98,7 @@ def wait_for_run(page, after, timeout_ms=15_000):
         " if (el) return el; for (const e of root.querySelectorAll('*')) { if (e.shadowRoot) {"
         " const f = probe(e.shadowRoot); if (f) return f; } } return null; };"
         " const el = probe(document); return el && Number(el.dataset.runCount) > n; }",
-        arg=after, timeout=timeout_ms)
+        arg=after, timeout=timeout_ms, polling=100)   # not every frame: the probe walks the page
     return run_count(page)
 
 
@@ -158,11 +158,12 @@ def measure_update_latency(page, key="A-zeta_c", changes=20):
     times = []
     fractions = [0.05 + 0.9 * ((7 * k) % changes) / changes for k in range(changes)]
     for fraction in fractions:
-        before = run_count(page)
         drawn_before = page.evaluate("() => window.__rpTimer.drawn.length")
         drag_slider(page, key, fraction)
-        wait_for_run(page, before)
-        page.wait_for_function("(n) => window.__rpTimer.drawn.length > n", arg=drawn_before)
+        # a cheap condition, polled every 20 ms: the waiting must not load the page it times
+        page.wait_for_function("(n) => window.__rpTimer.drawn.length > n", arg=drawn_before,
+                               polling=20, timeout=15_000)
+        time.sleep(0.3)   # let the change's other updates (sweep, texts) settle
         up, drawn = page.evaluate("() => [window.__rpTimer.up.at(-1), "
                                   "window.__rpTimer.drawn.at(-1)]")
         times.append(drawn - up)
