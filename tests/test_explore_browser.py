@@ -199,6 +199,8 @@ def test_export_downloads_the_case(page, tmp_path):
 
 
 def test_update_latency_is_measured(page):
-    """The measurement of benchmarks/run.py works (times are reported there, not asserted)."""
-    times = rb.measure_update_latency(page, changes=3)
-    assert len(times) == 3 and all(t > 0 for t in times)
+    """The measurement of benchmarks/run.py over its 20 changes (reported, never asserted: the
+    figures go to benchmarks/results.json)."""
+    times = rb.measure_update_latency(page, changes=20)
+    assert len(times) == 20 and all(t > 0 for t in times)
+    print(f"explore: slider release to redrawn plot, median {sorted(times)[10]:.0f} ms")

@@ -163,7 +163,7 @@ def measure_update_latency(page, key="A-zeta_c", changes=20):
         # a cheap condition, polled every 20 ms: the waiting must not load the page it times
         page.wait_for_function("(n) => window.__rpTimer.drawn.length > n", arg=drawn_before,
                                polling=20, timeout=15_000)
-        time.sleep(0.3)   # let the change's other updates (sweep, texts) settle
+        time.sleep(0.2)   # let the change's other updates (sweep, texts) settle
         up, drawn = page.evaluate("() => [window.__rpTimer.up.at(-1), "
                                   "window.__rpTimer.drawn.at(-1)]")
         times.append(drawn - up)
