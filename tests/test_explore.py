@@ -293,6 +293,27 @@ def test_other_inputs_run_and_sweep_their_variable(explorer):
     explorer.input.value = "bump"
 
 
+def test_a_vehicle_file_is_the_page_vehicle(tmp_path):
+    from rollplane.explore.app import AppContext, Explorer
+
+    text = rollplane.vehicle.default_vehicle_text().replace(
+        'spring_rate = "38404 N/m"', 'spring_rate = "45000 N/m"')
+    path = tmp_path / "stiff.toml"
+    path.write_text(text)
+    vehicle = rollplane.load_vehicle(path)
+    page = Explorer(AppContext(vehicle, text))
+    try:
+        expected = rollplane.simulate(vehicle, input="bump", damper="bilinear", zeta_c=0.1,
+                                      rho=5.0).peaks()["roll_deg"]
+        assert page.results["A"].peaks()["roll_deg"] == expected
+        assert expected != rollplane.simulate(input="bump", damper="bilinear", zeta_c=0.1,
+                                              rho=5.0).peaks()["roll_deg"]
+        exported = export.vehicle_toml(page.ctx.source_text, page.damper_values)
+        assert 'spring_rate = "45000 N/m"' in exported
+    finally:
+        page.close()
+
+
 def test_loading_screen_until_the_kernel_is_ready():
     from rollplane.explore.app import AppContext, create_app
 

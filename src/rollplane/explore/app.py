@@ -151,7 +151,10 @@ class AppContext:
             case = cs.default_case(self.vehicle)
             damper_a, _ = cs.default_dampers(self.vehicle)
             damper = cs.build_damper(damper_a, self.vehicle, "warm_up")
-            cs.run_case(case, damper, self.vehicle)
+            result = cs.run_case(case, damper, self.vehicle)
+            # the page's other compiled calls: the linkage pose and the damper curve
+            poses.drawing(poses.result_pose(result, 0, self.geos))
+            damper.force_at(np.linspace(-1.0, 1.0, 3))
             sweep = cs.sweep(case, damper, self.vehicle)
             with SWEEP_LOCK:
                 cs.run_sweep_chunk(sweep.cases[:2], self.vehicle.with_damper(damper))
