@@ -36,6 +36,9 @@ def run(args):
     except ModuleNotFoundError as exc:
         raise CommandError(f"the explorer needs {exc.name}: pip install 'rollplane[explore]'") \
             from None
+    if args.host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"rollplane explore: warning: listening on {args.host}: the page (and this "
+              f"machine's CPU) is open to that network", flush=True)
     vehicle = load_vehicle(args.vehicle)
     source_text = (default_vehicle_text() if args.vehicle is None
                    else Path(args.vehicle).read_text("utf-8"))

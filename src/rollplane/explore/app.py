@@ -40,9 +40,10 @@ ANIMATION_INTERVAL_MS = 50    # player frame interval [ms]
 PLAYBACK = {"1/10 (slow motion)": 0.1, "1/4": 0.25, "1/2": 0.5, "real time": 1.0}
 EXAGGERATION = {"off (to scale)": 1.0, "x2": 2.0, "x5": 5.0, "x10": 10.0}
 SWEEP_DELAY_MS = 150          # pause after a run before its sweep starts [ms]
-SWEEP_CHUNK = 4               # cases per simulate_many call of a sweep (a stale sweep stops
-                              # between chunks)
-# one batch at a time over the process: Numba's default threading layer runs one parallel
+SWEEP_CHUNK = 2               # cases per simulate_many call of a sweep: a stale sweep stops
+                              # between chunks, and the compiled batch holds the GIL for one
+                              # chunk only (a few ms), so the page's own runs do not wait
+# one batch at a time over the process: Numba's workqueue threading layer runs one parallel
 # region at a time, and two tabs may sweep together
 SWEEP_LOCK = threading.Lock()
 
