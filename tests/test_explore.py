@@ -180,6 +180,20 @@ def test_exact_numbers_in_the_command_line():
     assert args.speed == case.speed and args.amplitude == case.amplitude
 
 
+def test_envelope_keeps_every_extreme_of_a_long_signal():
+    from rollplane.explore.widgets import envelope
+
+    t = np.linspace(0.0, 10.0, 100_001)
+    values = np.sin(37.0 * t) * np.exp(-0.2 * t)
+    values[54_321] = 3.0   # a spike between samples of any stride
+    t_out, v_out = envelope(t, values, limit=1000)
+    assert len(t_out) == len(v_out) <= 1000
+    assert v_out.max() == 3.0 and v_out.min() == values[:len(values) // 500 * 500].min()
+    assert np.all(np.diff(t_out) >= 0) and set(v_out) <= set(values)
+    short = values[:500]
+    assert envelope(t[:500], short, limit=1000)[1] is short   # short signals drawn as they are
+
+
 # --- poses --------------------------------------------------------------------------------------
 
 def test_design_pose_stands_on_the_road(vehicle):

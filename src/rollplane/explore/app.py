@@ -24,18 +24,18 @@ from functools import partial
 
 import numpy as np
 import panel as pn
-from bokeh.models import ColumnDataSource, Div, Label, Range1d, Span
+from bokeh.models import ColumnDataSource, Label, Range1d, Span
 from bokeh.plotting import figure
 
 from . import case as cs
 from . import export, poses
+from .widgets import CSS, NumberField, envelope, text_div, widget
 
 COLOURS = {"A": "#1f5fa8", "B": "#d0451b"}
 DASHES = {"A": "solid", "B": "dashed"}
 REAR_VIEW_Y = (-1.05, 1.05)     # [m] drawn range of the rear view
 REAR_VIEW_Z = (-0.12, 0.90)     # [m]
 REAR_VIEW_WIDTH = 600           # [px] of the drawing frame
-MAX_PLOT_POINTS = 1500        # history samples drawn per line (min/max envelope beyond)
 ANIMATION_INTERVAL_MS = 50    # player frame interval [ms]
 PLAYBACK = {"1/10 (slow motion)": 0.1, "1/4": 0.25, "1/2": 0.5, "real time": 1.0}
 EXAGGERATION = {"off (to scale)": 1.0, "x2": 2.0, "x5": 5.0, "x10": 10.0}
@@ -46,95 +46,6 @@ SWEEP_CHUNK = 2               # cases per simulate_many call of a sweep: a stale
 # one batch at a time over the process: Numba's workqueue threading layer runs one parallel
 # region at a time, and two tabs may sweep together
 SWEEP_LOCK = threading.Lock()
-
-CSS = """
-.rp-peaks table {border-collapse: collapse; font-size: 12px; width: 100%;}
-.rp-peaks th, .rp-peaks td {padding: 1px 4px; border-bottom: 1px solid #e3e3e3;
-  text-align: right; white-space: nowrap;}
-.rp-peaks td:first-child, .rp-peaks th:first-child {text-align: left;}
-.rp-peaks tr.rp-selected td {background: #f3f7fc; font-weight: 600;}
-.rp-peaks .rp-lower {color: #1b7f3b;} .rp-peaks .rp-higher {color: #b3261e;}
-.rp-readout {font-family: monospace; font-size: 12.5px; line-height: 1.45;}
-.rp-note {color: #555; font-size: 12px;}
-.rp-alert {background: #fdecea; color: #7a1c14; border: 1px solid #f1b0a8;
-  border-radius: 4px; padding: 2px 10px; font-size: 13px;}
-pre.rp-command {white-space: pre-wrap; word-break: break-all; font-size: 11.5px;
-  background: #f6f6f6; padding: 6px; margin: 0;}
-"""
-INVALID_CSS = ":host(.rp-invalid) input {border: 2px solid #b3261e; background: #fdecea;}"
-
-
-def _widget(cls, title, button=None, **options):
-    """A Panel widget with its title (``label`` in Panel >= 1.9, ``name`` before) and button
-    colour (``color``, formerly ``button_type``)."""
-    params = cls.param
-    options["label" if "label" in params else "name"] = title
-    if button is not None:
-        options["color" if "color" in params else "button_type"] = button
-    return cls(**options)
-
-
-class NumberField:
-    """A slider with a text box for one :class:`.case.Field`.
-
-    The slider reports on release (``value_throttled``); a typed value is parsed and checked by
-    :func:`.case.parse_field`. A refused value is reported through ``on_error`` and marked on the
-    box; the field keeps its last good value (which the runs go on using).
-    """
-
-    def __init__(self, spec, value, on_change, on_error, key):
-        self.spec, self.key, self.value = spec, key, float(value)
-        self._on_change, self._on_error = on_change, on_error
-        self.slider = _widget(
-            pn.widgets.FloatSlider, spec.title, start=spec.low, end=spec.high, step=spec.step,
-            value=spec.to_display(self.value), show_value=False, sizing_mode="stretch_width",
-            css_classes=[f"rp-slider-{key}"], margin=(2, 5))
-        self.text = pn.widgets.TextInput(value=spec.format(self.value), width=80,
-                                         css_classes=[f"rp-input-{key}"], margin=(16, 5, 2, 0),
-                                         stylesheets=[INVALID_CSS])
-        self.slider.param.watch(self._slid, "value_throttled")
-        self.text.param.watch(self._typed, "value")
-        self.panel = pn.Row(self.slider, self.text, sizing_mode="stretch_width", margin=0)
-
-    def _slid(self, event):
-        value = self.spec.from_display(event.new)
-        self.value = value
-        self.text.value = self.spec.format(value)   # the same value: _typed finds no change
-        self._clear()
-        self._on_change(self.key)
-
-    def _typed(self, event):
-        try:
-            value = cs.parse_field(self.spec, event.new)
-        except cs.FieldError as exc:
-            self.text.css_classes = [f"rp-input-{self.key}", "rp-invalid"]
-            self._on_error(self.key, f"{exc} - refused; the runs keep "
-                                     f"{self.spec.format(self.value)}")
-            return
-        self._clear()
-        if value == self.value:
-            return
-        self.value = value
-        self.slider.value = self.spec.to_display(value)
-        self._on_change(self.key)
-
-    def _clear(self):
-        if "rp-invalid" in self.text.css_classes:
-            self.text.css_classes = [f"rp-input-{self.key}"]
-        self._on_error(self.key, None)
-
-    def set(self, value):
-        """Set the field (SI) without running."""
-        self.value = float(value)
-        self.slider.value = self.spec.to_display(self.value)
-        self.text.value = self.spec.format(self.value)
-
-
-def _div(css_class, width, height=None):
-    """A Bokeh Div (HTML) with the page's style sheet; with a fixed height a new text does not
-    make the browser lay out the page again."""
-    return Div(text="", css_classes=[css_class], stylesheets=[CSS], width=width, height=height)
-
 
 class AppContext:
     """What every session shares: the vehicle and its source text, the warm-up state, a worker."""
@@ -163,25 +74,6 @@ class AppContext:
             self.warm_error = f"{type(exc).__name__}: {exc}"
         finally:
             self.warm.set()
-
-
-def _envelope(t, values, limit=MAX_PLOT_POINTS):
-    """Min/max envelope of a long signal for drawing (every peak stays visible)."""
-    n = len(t)
-    if n <= limit:
-        return t, values
-    buckets = limit // 2
-    size = n // buckets
-    m = buckets * size
-    tb = t[:m].reshape(buckets, size)
-    vb = values[:m].reshape(buckets, size)
-    lo, hi = vb.argmin(axis=1), vb.argmax(axis=1)
-    rows = np.arange(buckets)
-    first = np.minimum(lo, hi)
-    second = np.maximum(lo, hi)
-    t_out = np.column_stack([tb[rows, first], tb[rows, second]]).ravel()
-    v_out = np.column_stack([vb[rows, first], vb[rows, second]]).ravel()
-    return t_out, v_out
 
 
 class Explorer:
@@ -215,63 +107,63 @@ class Explorer:
     def _build_widgets(self):
         v = self.vehicle
         select = pn.widgets.Select
-        self.preset = _widget(select, "preset", options=list(cs.PRESETS),
+        self.preset = widget(select, "preset", options=list(cs.PRESETS),
                               value=self.case.preset, css_classes=["rp-preset"])
         inputs = cs.input_choices(v)
-        self.input = _widget(select, "input", options={b: a for a, b in inputs.items()},
+        self.input = widget(select, "input", options={b: a for a, b in inputs.items()},
                              value=self.case.input, css_classes=["rp-input"])
         wheels = cs.wheel_choices(v)
-        self.wheel = _widget(select, "wheel", options={b: a for a, b in wheels.items()},
+        self.wheel = widget(select, "wheel", options={b: a for a, b in wheels.items()},
                              value=self.case.wheel)
-        self.road_class = _widget(select, "road class (ISO 8608)",
+        self.road_class = widget(select, "road class (ISO 8608)",
                                   options=list(cs.ROAD_CLASSES), value=self.case.road_class)
-        for widget in (self.preset, self.input, self.wheel, self.road_class):
-            widget.param.watch(self._case_select, "value")
+        for choice in (self.preset, self.input, self.wheel, self.road_class):
+            choice.param.watch(self._case_select, "value")
         self.fields = {name: NumberField(spec, getattr(self.case, name), self._changed,
                                          self._field_error, name)
                        for name, spec in cs.CASE_FIELDS.items()}
         self.damper_kind, self.damper_fields, self.damper_boxes = {}, {}, {}
         for label in ("A", "B"):
             values = self.damper_values[label]
-            kind = _widget(select, f"damper {label}", options=list(cs.DAMPER_KINDS),
+            kind = widget(select, f"damper {label}", options=list(cs.DAMPER_KINDS),
                            value=values["kind"], css_classes=[f"rp-kind-{label}"])
             kind.param.watch(partial(self._kind_changed, label), "value")
             self.damper_kind[label] = kind
             self.damper_fields[label] = {}
             self.damper_boxes[label] = pn.Column(margin=0, sizing_mode="stretch_width")
             self._make_damper_fields(label)
-        self.measures = _widget(
+        self.measures = widget(
             pn.widgets.MultiChoice, "time histories", value=list(cs.DEFAULT_MEASURES),
             options={cs.measure_title(m): m for m in cs.MEASURES}, max_items=6,
             sizing_mode="stretch_width")
         self.measures.param.watch(self._measures_changed, "value")
-        self.sweep_measure = _widget(
+        self.sweep_measure = widget(
             select, "peak curve of", value="z_s_ddot", width=300,
             options={cs.measure_title(m): m for m in cs.SWEEP_MEASURES})
         self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
-        self.player = _widget(pn.widgets.Player, "time", start=0, end=1, value=0,
+        self.player = widget(pn.widgets.Player, "time", start=0, end=1, value=0,
                               interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
                               show_value=False, sizing_mode="stretch_width",
                               css_classes=["rp-player"])
         self.player.param.watch(lambda e: self._draw_frame(), "value")
-        self.playback = _widget(select, "playback", options=PLAYBACK, value=0.1, width=140)
+        self.playback = widget(select, "playback", options=PLAYBACK, value=0.1, width=140)
         self.playback.param.watch(self._playback_changed, "value")
-        self.exaggeration = _widget(select, "motion exaggeration", options=EXAGGERATION,
+        self.exaggeration = widget(select, "motion exaggeration", options=EXAGGERATION,
                                     value=1.0, width=140, css_classes=["rp-exaggeration"])
         self.exaggeration.param.watch(lambda e: self._draw_frame(), "value")
-        self.show_b = _widget(pn.widgets.Checkbox, "overlay damper B", value=True)
+        self.show_b = widget(pn.widgets.Checkbox, "overlay damper B", value=True)
         self.show_b.param.watch(lambda e: self._draw_frame(), "value")
-        self.message = _div("rp-message", width=350)
+        self.message = text_div("rp-message", width=350)
         self.message.visible = False
         # texts that change with every run are Bokeh Divs (a property change, no pane update)
-        self.readout = _div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
-        self.peaks = _div("rp-peaks", width=480, height=575)   # with the run status below
-        self.sweep_status = _div("rp-sweep-status", width=360, height=24)
-        self.command = _div("rp-command-box", width=340, height=330)
-        self.download_script = _widget(
+        self.readout = text_div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
+        self.peaks = text_div("rp-peaks", width=480, height=575)   # with the run status below
+        self.sweep_status = text_div("rp-sweep-status", width=360, height=24)
+        self.command = text_div("rp-command-box", width=340, height=330)
+        self.download_script = widget(
             pn.widgets.FileDownload, "Export command line (.sh)", button="primary",
             callback=self._script_file, filename=export.SCRIPT_FILE, sizing_mode="stretch_width")
-        self.download_vehicle = _widget(
+        self.download_vehicle = widget(
             pn.widgets.FileDownload, "Export vehicle (.toml)", button="primary",
             callback=self._vehicle_file, filename=export.VEHICLE_FILE,
             sizing_mode="stretch_width")
@@ -567,7 +459,7 @@ class Explorer:
             result = self.results[k]
             data = {}
             for name in self.measures.value:
-                t, values = _envelope(result.time, cs.measure_values(result, name))
+                t, values = envelope(result.time, cs.measure_values(result, name))
                 data["t"], data[name] = t, values
             self.history_src[k].data = data
 
