@@ -208,6 +208,16 @@ def test_design_pose_stands_on_the_road(vehicle):
     assert max(drawing["road"]["z"]) == 0.0
 
 
+def test_design_pose_has_the_vehicle_cg_and_roll_centre(vehicle):
+    pose = poses.sample_pose(poses.geometries(vehicle), (0.0, 0.0, 0.0, 0.0), (0.0, 0.0))
+    assert pose["cg"] == pytest.approx(vehicle.sprung.cg)
+    # the default vehicle has no roll-centre override: its roll centre is the kinematic one
+    assert vehicle.sprung.roll_centre is None
+    assert pose["roll_centre"] == pytest.approx(vehicle.roll_centre, abs=1e-12)
+    heaved = poses.sample_pose(poses.geometries(vehicle), (0.02, 0.0, 0.0, 0.0), (0.0, 0.0))
+    assert heaved["cg"][1] == pytest.approx(vehicle.sprung.cg[1] + 0.02)
+
+
 def test_rolled_pose_keeps_arm_lengths_and_rotates_the_chassis(vehicle):
     geos = poses.geometries(vehicle)
     phi = math.radians(3.0)

@@ -200,7 +200,8 @@ class Explorer:
         self.sweep_fig = fig
 
         self.pose_src = {k: {name: ColumnDataSource() for name in (
-            "chassis", "tires", "spindles", "arms", "struts", "arb", "joints", "wheel_planes")}
+            "chassis", "tires", "spindles", "arms", "struts", "arb", "joints", "wheel_planes",
+            "cg", "roll_centre")}
             for k in "AB"}
         self.road_src = ColumnDataSource({"y": [], "z": []}, name="road")
         # to scale: the frame's pixels per metre are equal in y and z
@@ -234,9 +235,21 @@ class Explorer:
                                line_width=1.5, line_dash="dashdot"),
                 fig.scatter("y", "z", source=src["joints"], size=6, fill_color="white",
                             line_color=colour, alpha=alpha),
+                fig.scatter("y", "z", source=src["cg"], size=11, marker="circle_cross",
+                            fill_color="white", line_color="#222222", alpha=alpha,
+                            **({"legend_label": "CG"} if k == "A" else {})),
+                fig.scatter("y", "z", source=src["roll_centre"], size=13, marker="star",
+                            color="#2e8b3a", alpha=alpha,
+                            **({"legend_label": "kinematic roll centre"} if k == "A" else {})),
             ]
             if k == "B":
                 self.b_renderers = renderers
+        fig.legend.location = "bottom_left"     # over the road band, clear of the linkage
+        fig.legend.orientation = "horizontal"
+        fig.legend.label_text_font_size = "8pt"
+        fig.legend.background_fill_alpha = 0.7
+        fig.legend.padding = 2
+        fig.legend.spacing = 0
         self.pose_label = Label(x=8, y=fig.frame_height - 24, x_units="screen",
                                 y_units="screen", text="",
                                 text_font_size="11pt", background_fill_color="white",

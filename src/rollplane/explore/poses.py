@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 
+from .. import kinematics as kin
 from ..model import side_geometries
 from ..plots.kinematics import DRAWN_TIRE_WIDTH
 from ..studies.kinematic_curves import AssemblyError, linkage_points
@@ -27,9 +28,10 @@ GROUND_FLAT = 0.25         # [m], flat road drawn on each side of a contact patc
 
 
 def geometries(vehicle):
-    """``{"left": geo, "right": geo}`` of a vehicle (:func:`rollplane.model.side_geometries`)."""
+    """``{"left": geo, "right": geo, "cg": (y, z)}`` of a vehicle: the corners' geometry arrays
+    (:func:`rollplane.model.side_geometries`) and the sprung-mass CG at design [m]."""
     left, right = side_geometries(vehicle)
-    return {"left": left, "right": right}
+    return {"left": left, "right": right, "cg": tuple(vehicle.sprung.cg)}
 
 
 def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
@@ -52,7 +54,10 @@ def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
     -------
     dict
         ``"left"``, ``"right"``: :func:`~rollplane.studies.kinematic_curves.linkage_points`;
-        ``"road"``: ``(z_0L, z_0R)`` [m] (exaggerated like the motion).
+        ``"road"``: ``(z_0L, z_0R)`` [m] (exaggerated like the motion); ``"cg"``: the
+        sprung-mass CG (Eq. 1/3, a chassis point); ``"roll_centre"``: the kinematic roll centre
+        (instant-centre method, MODEL.md 3.2), None where it does not exist (parallel force
+        lines) [m].
 
     Raises
     ------
@@ -65,6 +70,15 @@ def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
     pose = {"left": linkage_points(geos["left"], z_s, phi_s, z_ul, exact),
             "right": linkage_points(geos["right"], z_s, phi_s, z_ur, exact)}
     pose["road"] = tuple(exaggeration * float(z) for z in road_heights)
+    left = geos["left"]
+    rc0 = (left[kin.GEO_RC0Y], left[kin.GEO_RC0Z])
+    pose["cg"] = kin.chassis_point(geos["cg"][0], geos["cg"][1], rc0[0], rc0[1], z_s, phi_s,
+                                   exact)[:2]
+    try:
+        pose["roll_centre"] = kin.kinematic_roll_centre(geos["left"], geos["right"], z_s, phi_s,
+                                                        z_ul, z_ur, exact)
+    except ValueError:   # parallel arms or force lines: no finite roll centre to draw
+        pose["roll_centre"] = None
     return pose
 
 
@@ -102,7 +116,8 @@ def drawing(pose):
         ``tires``, ``spindles`` (``ys``, ``zs``: one polygon per side), ``arms`` (upper M-N and
         lower O-P of each side), ``struts`` (B-A), ``arb`` (anti-roll-bar levers Tc-Ts),
         ``joints`` (``y``, ``z`` of every hard point), ``road`` (``y``, ``z``: the road band in
-        cross-section), ``wheel_planes`` (centre line of each wheel) [m].
+        cross-section), ``wheel_planes`` (centre line of each wheel), ``cg`` and
+        ``roll_centre`` (one point each; none where there is no roll centre) [m].
     """
     left, right = pose["left"], pose["right"]
     chassis = [left["O"], left["M"], left["B"], right["B"], right["M"], right["O"]]
@@ -137,6 +152,9 @@ def drawing(pose):
                    "z": [p[n][1] for p in (left, right) for n in names]},
         "road": {"y": road_y, "z": road_z},
         "wheel_planes": planes,
+        "cg": {"y": [pose["cg"][0]], "z": [pose["cg"][1]]},
+        "roll_centre": ({"y": [pose["roll_centre"][0]], "z": [pose["roll_centre"][1]]}
+                        if pose["roll_centre"] is not None else {"y": [], "z": []}),
     }
 
 
