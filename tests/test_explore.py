@@ -369,3 +369,13 @@ def test_server_listens_on_the_loopback_only():
 def test_cli_refuses_a_bad_port(capsys):
     assert cli.main(["explore", "--port", "70000", "--no-browser"]) == 1
     assert "--port" in capsys.readouterr().err
+
+
+def test_without_chromium_the_browser_tests_say_how_to_install_it(monkeypatch):
+    from rollplane.explore import browser
+
+    monkeypatch.delenv("ROLLPLANE_CHROMIUM", raising=False)
+    monkeypatch.setattr(browser.shutil, "which", lambda name: None)
+    monkeypatch.setattr(browser.os.path, "isfile", lambda path: False)
+    assert browser.find_chromium() is None
+    assert "apt-get install chromium" in browser.INSTALL_HINT
