@@ -22,7 +22,9 @@ sizes, under a minute). In one process and one run it measures:
 6. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
    with ``--no-cyrk``, and in the quick run);
 7. the multibody cross-check (``benchmarks/bench_multibody.py``: one 3-s Exudyn run per case;
-   skipped without Exudyn or with ``--no-multibody``).
+   skipped without Exudyn or with ``--no-multibody``);
+8. the explorer (``rollplane explore``) in a headless Chromium: slider release to redrawn plot
+   over 20 changes (``--only explore`` runs just this and merges it into the results file).
 
 It prints one line per figure, writes ``benchmarks/results.json`` and, when
 ``benchmarks/bench_synthesis.py`` has ``run(quick)``, merges that dict in. The machine may be
@@ -63,6 +65,7 @@ TARGETS = (
     ("fullcar_rhs_eval_ns", "<", 1000.0, "full-vehicle right-hand-side evaluation [ns]"),
     ("fullcar_runs_per_min_all_cores", ">=", 15000.0, "full-vehicle runs per minute, all cores"),
     ("fullcar_reproduce_warm_s", "<", 5.0, "reproduce --model full, warm [s]"),
+    ("explore_update_ms_median", "<", 300.0, "explorer: slider release to redrawn plot [ms]"),
 )
 
 
@@ -365,6 +368,53 @@ def bench_cold_start():
 
 # --- main ----------------------------------------------------------------------------------
 
+# --- 6. the explorer: slider release to redrawn plot in a headless Chromium -------------------
+
+EXPLORE_CHANGES = 20
+
+
+def bench_explore(changes=EXPLORE_CHANGES):
+    """Time from slider release to the redrawn plot of ``rollplane explore`` [ms].
+
+    The measurement of the browser test (``rollplane.explore.browser.measure_update_latency``):
+    a server subprocess, Debian's Chromium driven by Playwright, damper A's zeta_c slider dragged
+    to ``changes`` new values after two unrecorded ones; release = the page's ``pointerup``,
+    redraw = two animation frames after the new data reached BokehJS. Skipped (reported) without
+    Playwright or a Chromium.
+    """
+    try:
+        from playwright.sync_api import sync_playwright
+
+        from rollplane.explore import browser
+    except ModuleNotFoundError as exc:
+        _line(f"explore: skipped ({exc.name} missing: pip install '.[test]')")
+        return {}
+    executable = browser.find_chromium()
+    if executable is None:
+        _line(f"explore: skipped ({browser.INSTALL_HINT})")
+        return {}
+    load = os.getloadavg()[0]
+    server = browser.ServerProcess()
+    try:
+        with sync_playwright() as playwright:
+            chromium = browser.launch(playwright, executable)
+            page = browser.open_page(chromium, server.url)
+            browser.measure_update_latency(page, changes=2)   # warm the page's code paths
+            times = browser.measure_update_latency(page, changes=changes)
+            chromium.close()
+    finally:
+        server.stop()
+    results = {"explore_update_ms_median": float(np.median(times)),
+               "explore_update_ms_p95": float(np.percentile(times, 95)),
+               "explore_update_ms_max": float(np.max(times)),
+               "explore_update_changes": len(times),
+               "explore_load_average_1min": load}
+    _line(f"explore: slider release to redrawn plot over {len(times)} changes: median "
+          f"{results['explore_update_ms_median']:.0f} ms, p95 "
+          f"{results['explore_update_ms_p95']:.0f} ms (load average {load:.2f})")
+    return results
+
+
 def _check_targets(results):
     for key, op, bound, what in TARGETS:
         if key not in results:
@@ -398,6 +448,7 @@ def run(quick=False, cyrk=True, synthesis=True, multibody=True):
     from bench_fullcar import run as bench_fullcar
 
     results.update(bench_fullcar(quick, _line))
+    results.update(bench_explore())
     if cyrk and quick:   # its compile alone is ~10 s of the minute
         _line("CyRK comparison: in the full run only (python benchmarks/run.py)")
     elif cyrk:
@@ -438,9 +489,17 @@ def main(argv=None):
     parser.add_argument("--no-multibody", action="store_true",
                         help="skip benchmarks/bench_multibody.py (the Exudyn cross-check)")
     parser.add_argument("--out", default=str(RESULTS), help="results file (JSON)")
+    parser.add_argument("--only", choices=("explore",), default=None,
+                        help="run one benchmark and merge its figures into the results file "
+                             "(the other keys are kept)")
     args = parser.parse_args(argv)
-    results = run(quick=args.quick, cyrk=not args.no_cyrk, synthesis=not args.no_synthesis,
-                  multibody=not args.no_multibody)
+    if args.only == "explore":
+        results = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
+        results.update(bench_explore())
+        _check_targets({k: v for k, v in results.items() if k.startswith("explore_")})
+    else:
+        results = run(quick=args.quick, cyrk=not args.no_cyrk, synthesis=not args.no_synthesis,
+                      multibody=not args.no_multibody)
     from rollplane.results import write_json
 
     write_json(args.out, results)

@@ -1,0 +1,206 @@
+"""The explorer in a real headless Chromium (Playwright driving Debian's ``chromium``).
+
+One server (``rollplane explore --no-browser --port 0`` in a subprocess) serves every test; each
+test opens its own page (its own Bokeh session). The values the page shows are compared with the
+public API (``rollplane.simulate``) run here, not with numbers of our own. Skipped, with how to
+install one, when no Chromium or no Playwright is available.
+"""
+from __future__ import annotations
+
+import time
+
+import pytest
+
+import rollplane
+
+pytest.importorskip("panel")
+sync_api = pytest.importorskip(
+    "playwright.sync_api", reason="Playwright is missing: pip install playwright (the test extra)")
+
+from rollplane.explore import browser as rb  # noqa: E402
+
+CHROMIUM = rb.find_chromium()
+pytestmark = pytest.mark.skipif(CHROMIUM is None, reason=rb.INSTALL_HINT)
+
+
+@pytest.fixture(scope="module")
+def server():
+    process = rb.ServerProcess()
+    yield process
+    process.stop()
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    with sync_api.sync_playwright() as playwright:
+        browser = rb.launch(playwright, CHROMIUM)
+        yield browser
+        browser.close()
+
+
+def _open(chromium, url):
+    """A page with its console messages and requests recorded, after its first run."""
+    messages, requests = [], []
+    page = chromium.new_page(viewport={"width": 1600, "height": 1300})
+    page.on("console", lambda m: messages.append((m.type, m.text)))
+    page.on("pageerror", lambda e: messages.append(("pageerror", str(e))))
+    page.on("request", lambda r: requests.append(r.url))
+    page.goto(url)
+    page.wait_for_selector("[data-run-count]", timeout=90_000, state="attached")
+    page.messages, page.requests = messages, requests
+    return page
+
+
+@pytest.fixture(scope="module")
+def page(server, chromium):
+    """One page (one session) for the tests in order; each test states the case it needs."""
+    page = _open(chromium, server.url)
+    yield page
+    page.close()
+
+
+def api_peak(page, measure="z_s_ddot", damper="A"):
+    """The peak ``rollplane.simulate`` gives for the case the page shows (a bump on the right
+    wheel, exact preset, bilinear damper): the fields' values, read from the page."""
+    def value(key):
+        return float(rb.field_text(page, key))
+
+    result = rollplane.simulate(
+        rollplane.load_vehicle(), input="bump", speed=value("speed"),
+        amplitude=value("amplitude") * 1e-3, x_d=value("x_d"), wheel="right",
+        duration=value("duration"), preset="exact", damper="bilinear",
+        zeta_c=value(f"{damper}-zeta_c"), rho=value(f"{damper}-rho"))
+    return result.peaks()[measure]
+
+
+def test_page_loads_without_console_errors_and_stays_on_the_loopback(page):
+    time.sleep(1.0)   # let the first sweep arrive
+    errors = [m for m in page.messages if m[0] in ("error", "pageerror")]
+    assert errors == []
+    outside = [u for u in page.requests
+               if not u.startswith(("http://127.0.0.1:", "ws://127.0.0.1:", "blob:", "data:"))]
+    assert outside == []
+    assert page.locator("[data-peak='z_s_ddot'][data-damper='A']").count() == 1
+
+
+def test_damper_slider_gives_the_peak_of_rollplane_simulate(page):
+    value, _ = rb.peak(page, "z_s_ddot", "A")
+    assert value == pytest.approx(api_peak(page), rel=1e-12)
+    b_value, _ = rb.peak(page, "z_s_ddot", "B")
+    zeta_c = rb.field_text(page, "A-zeta_c")
+    before = rb.run_count(page)
+    rb.drag_slider(page, "A-zeta_c", 0.4)
+    rb.wait_for_run(page, before)
+    assert rb.field_text(page, "A-zeta_c") != zeta_c
+    value, text = rb.peak(page, "z_s_ddot", "A")
+    expected = api_peak(page)
+    assert value == pytest.approx(expected, rel=1e-12)
+    assert text == f"{expected:.4g}"
+    before = rb.run_count(page)
+    rb.drag_slider(page, "A-rho", 0.2)
+    rb.wait_for_run(page, before)
+    assert rb.peak(page, "roll_deg", "A")[0] == pytest.approx(api_peak(page, "roll_deg"),
+                                                              rel=1e-12)
+    # damper B (linear) did not change
+    assert rb.peak(page, "z_s_ddot", "B")[0] == b_value
+
+
+def test_animation_advances(page):
+    readout = page.locator("[data-time]").first
+    page.locator(".rp-player button.play").first.click()
+    page.wait_for_function(
+        "() => { const f = (r) => { const e = r.querySelector('[data-time]'); if (e) return e;"
+        " for (const x of r.querySelectorAll('*')) if (x.shadowRoot) { const g = f(x.shadowRoot);"
+        " if (g) return g; } return null; }; const e = f(document);"
+        " return e && Number(e.dataset.time) > 0.05; }", timeout=20_000)
+    first = float(readout.get_attribute("data-time"))
+    time.sleep(0.6)
+    assert float(readout.get_attribute("data-time")) != first
+    page.locator(".rp-player button.pause").first.click()
+
+
+def test_peak_curve_arrives_in_the_background_and_matches_the_api(page):
+    """The sweep of the last run (computed while the test clicked the player) is drawn; its point
+    at the page's speed is |peak| of rollplane.simulate for that case."""
+    runs = rb.run_count(page)
+    page.wait_for_selector(f"[data-sweep='{runs}']", state="attached", timeout=30_000)
+    curve = page.evaluate("() => { const d = Bokeh.documents[0].get_model_by_name('sweep_A')"
+                          ".data; return [Array.from(d.x), Array.from(d.y)]; }")
+    speed = float(rb.field_text(page, "speed"))
+    y = dict(zip(*curve))[speed]
+    assert y == pytest.approx(abs(api_peak(page)), rel=1e-12)
+
+
+def test_bad_value_is_refused_with_a_message(page):
+    runs = rb.run_count(page)
+    peak = rb.peak(page, "z_s_ddot", "A")
+    rb.type_value(page, "speed", "-3")
+    message = page.locator(".rp-alert").first
+    message.wait_for(state="visible", timeout=10_000)
+    assert "speed [m/s]: must be between 0.5 and 40, got -3" in message.inner_text()
+    time.sleep(0.5)
+    assert rb.run_count(page) == runs and rb.peak(page, "z_s_ddot", "A") == peak
+    # the model was never asked: a good value afterwards runs from the last good case
+    rb.type_value(page, "speed", "6")
+    rb.wait_for_run(page, runs)
+    assert rb.field_text(page, "speed") == "6"
+    assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(page), rel=1e-12)
+    assert not message.is_visible()
+
+
+def test_failed_run_shows_its_message_and_keeps_the_plots(page):
+    runs = rb.run_count(page)
+    rb.type_value(page, "speed", "10")
+    rb.wait_for_run(page, runs)
+    runs, peak = rb.run_count(page), rb.peak(page, "z_s_ddot", "A")
+    rb.type_value(page, "amplitude", "500")
+    message = page.locator(".rp-alert").first
+    message.wait_for(state="visible", timeout=10_000)
+    assert "cannot assemble" in message.inner_text()
+    assert rb.run_count(page) == runs and rb.peak(page, "z_s_ddot", "A") == peak
+    rb.type_value(page, "amplitude", "50")
+    rb.wait_for_run(page, runs)
+    message.wait_for(state="hidden", timeout=10_000)
+
+
+def test_two_tabs_do_not_disturb_each_other(page, chromium, server):
+    other = _open(chromium, server.url)
+    try:
+        runs_other, peak_other = rb.run_count(other), rb.peak(other, "z_s_ddot", "A")
+        runs = rb.run_count(page)
+        speed = "8" if rb.field_text(page, "speed") != "8" else "9"
+        rb.type_value(page, "speed", speed)
+        rb.wait_for_run(page, runs)
+        assert rb.peak(page, "z_s_ddot", "A")[0] == pytest.approx(api_peak(page), rel=1e-12)
+        time.sleep(0.5)
+        assert rb.run_count(other) == runs_other
+        assert rb.peak(other, "z_s_ddot", "A") == peak_other
+        assert rb.field_text(other, "speed") == "3"
+        assert peak_other[0] == pytest.approx(api_peak(other), rel=1e-12)
+    finally:
+        other.close()
+
+
+def test_export_downloads_the_case(page, tmp_path):
+    with page.expect_download() as info:
+        page.get_by_text("Export vehicle (.toml)").first.click()
+    path = tmp_path / info.value.suggested_filename
+    info.value.save_as(path)
+    vehicle = rollplane.load_vehicle(path)
+    assert vehicle.damper == "explore_A"
+    assert vehicle.dampers["explore_A"].parameters["zeta_c"] == float(
+        rb.field_text(page, "A-zeta_c"))
+    with page.expect_download() as info:
+        page.get_by_text("Export command line (.sh)").first.click()
+    script = open(info.value.path()).read()
+    assert "rollplane simulate --vehicle rollplane_explore_vehicle.toml" in script
+    assert "--damper explore_B" in script
+    assert f"--speed {rb.field_text(page, 'speed')} " in script
+
+
+def test_update_latency_is_measured(page):
+    """The measurement of benchmarks/run.py over its 20 changes (reported, never asserted: the
+    figures go to benchmarks/results.json)."""
+    times = rb.measure_update_latency(page, changes=20)
+    assert len(times) == 20 and all(t > 0 for t in times)
+    print(f"explore: slider release to redrawn plot, median {sorted(times)[10]:.0f} ms")
