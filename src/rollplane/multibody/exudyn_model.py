@@ -42,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import forces
-from ..inputs import (LateralProfile, RoadProfile, RoundedPulse, RoundedStep, profile_elevation,
+from ..inputs import (AccelerationProfile, LateralProfile, RoadProfile, RoundedPulse, RoundedStep, profile_elevation,
                       rounded_pulse, rounded_step, series_value)
 
 SIDES = ("left", "right")
@@ -216,13 +216,13 @@ def lateral_function(lateral):
         return lambda t: 0.0
     if isinstance(lateral, RoundedStep):
         return lambda t: rounded_step(t, lateral.a_max, lateral.sigma)
-    if isinstance(lateral, LateralProfile):
-        table = lateral.table()
+    if isinstance(lateral, (LateralProfile, AccelerationProfile)):
+        table = lateral.table()   # row 1 is a_y in both tables
         t0 = float(table[0, 0])
         dt = float(table[0, 1] - table[0, 0])
         values = np.ascontiguousarray(table[1])
         return lambda t: series_value(t, t0, dt, values)
-    raise TypeError("lateral must be a RoundedStep or LateralProfile, "
+    raise TypeError("lateral must be a RoundedStep, LateralProfile or AccelerationProfile, "
                     f"got {type(lateral).__name__}")
 
 

@@ -146,7 +146,7 @@ class FullCar:
     holds: tuple = ()
 
 
-def build_full_car(body, axles, *, roads=None, lateral=None, corners=None):
+def build_full_car(body, axles, *, roads=None, lateral=None, longitudinal=None, corners=None):
     """Build the full vehicle in Exudyn.
 
     Parameters
@@ -160,6 +160,11 @@ def build_full_car(body, axles, *, roads=None, lateral=None, corners=None):
         corner (missing corners: flat road).
     lateral : input object, optional
         Lateral acceleration (a ``RoundedStep`` or ``LateralProfile``).
+    longitudinal : callable, optional
+        Longitudinal acceleration ``t -> a_x [m/s^2]`` (:func:`longitudinal_function`): the
+        inertial load ``-m_s a_x`` at ``G`` on a body that cannot move longitudinally, reacted at
+        the ground (FULLCAR.md 5), is the couple ``-m_s a_x z_G`` on the pitch coordinate, with
+        ``z_G`` the CG's current height (from the body node).
     corners : dict, optional
         ``{"front": (CornerData, CornerData), ...}`` with preloads (default: :func:`axle_corners`).
 
@@ -185,8 +190,13 @@ def build_full_car(body, axles, *, roads=None, lateral=None, corners=None):
                                             initialCoordinates=[0.0] * 4,
                                             initialCoordinates_t=[0.0] * 4,
                                             numberOfODE2Coordinates=4))
-    mbs.AddObject(ObjectGenericODE2(nodeNumbers=[body_node], massMatrix=np.diag(
-        [body.mass, body.mass, body.roll_inertia, body.pitch_inertia])))
+    body_mass = np.diag([body.mass, body.mass, body.roll_inertia, body.pitch_inertia])
+    if longitudinal is None:
+        mbs.AddObject(ObjectGenericODE2(nodeNumbers=[body_node], massMatrix=body_mass))
+    else:
+        mbs.AddObject(ObjectGenericODE2(nodeNumbers=[body_node], massMatrix=body_mass,
+                                        forceUserFunction=_PitchCouple(body.mass, cg[1],
+                                                                       longitudinal)))
     weight_marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=body_node, coordinate=1))
     mbs.AddLoad(LoadCoordinate(markerNumber=weight_marker, load=-body.mass * g))
     a_y = lateral_function(lateral)
@@ -217,6 +227,37 @@ def build_full_car(body, axles, *, roads=None, lateral=None, corners=None):
     mbs.variables["rollplane_frame_constraints"] = constraints   # keep the user functions alive
     mbs.Assemble()
     return FullCar(system_container, mbs, body_node, body, axis, frames, centres, built)
+
+
+class _PitchCouple:
+    """Force user function of the body node: the couple ``-m_s a_x(t) z_G`` on the pitch
+    coordinate (the horizontal inertial load at ``G``, height ``z_G`` = reference + displacement,
+    and its reaction at the ground, z = 0; positive pitches the nose down)."""
+
+    def __init__(self, mass, cg_height, a_x):
+        self.mass, self.cg_height, self.a_x = mass, cg_height, a_x
+
+    def __call__(self, mbs, t, item, q, q_t):
+        return [0.0, 0.0, 0.0, -self.mass * self.a_x(t) * (self.cg_height + q[1])]
+
+
+def longitudinal_function(longitudinal):
+    """Callable ``t -> a_x [m/s^2]`` for a longitudinal input object (None: zero): a
+    ``LongitudinalStep`` (Eq. 20's form) or the ``a_x`` channel of an ``AccelerationProfile``."""
+    from ..inputs import AccelerationProfile, LongitudinalStep, rounded_step, series_value
+
+    if longitudinal is None:
+        return lambda t: 0.0
+    if isinstance(longitudinal, LongitudinalStep):
+        return lambda t: rounded_step(t, longitudinal.a_max, longitudinal.sigma)
+    if isinstance(longitudinal, AccelerationProfile) and longitudinal.a_x is not None:
+        table = longitudinal.table()
+        t0 = float(table[0, 0])
+        dt = float(table[0, 1] - table[0, 0])
+        values = np.ascontiguousarray(table[2])
+        return lambda t: series_value(t, t0, dt, values)
+    raise TypeError("longitudinal must be a LongitudinalStep or an AccelerationProfile with a_x, "
+                    f"got {type(longitudinal).__name__}")
 
 
 def _flat_road(t):

@@ -176,21 +176,27 @@ def output_series(run):
 
 
 def simulate_multibody(vehicle=None, *, input="bump", speed=3.0, amplitude=None, wheel=None,
-                       x_d=None, a_max=None, sigma=None, damper=None, zeta_c=None, rho=None,
-                       duration=3.0, output_rate=1000.0, step=None):
+                       x_d=None, a_max=None, sigma=None, a_x=None, wheelbase_delay=None,
+                       damper=None, zeta_c=None, rho=None, duration=3.0, output_rate=1000.0,
+                       step=None):
     """Simulate one run of the vehicle as an Exudyn multibody system (the independent reference).
 
     The options are those of :func:`rollplane.simulate` (same names, defaults and meaning).
 
     Parameters
     ----------
-    vehicle : Vehicle, optional
-        Default: the built-in vehicle.
-    input : {"bump", "pothole", "lateral", "none"}
+    vehicle : Vehicle or FullVehicle, optional
+        Default: the built-in half-car. A full vehicle runs the multibody full vehicle
+        (:mod:`rollplane.multibody.full_car`, :func:`~rollplane.multibody.full_run.
+        simulate_full_vehicle`) and returns the columns of :data:`rollplane.fullcar.
+        OUTPUT_COLUMNS`.
+    input : {"bump", "pothole", "lateral", "braking", "none"}
         ``bump``/``pothole``: the rounded pulse of Eq. 19 (``amplitude`` [m], default 0.05;
-        ``x_d`` [m], default 0.4; ``wheel`` right/left/both, default right); ``lateral``: the
-        rounded step of Eq. 20 (``a_max`` [m/s^2], default 6; ``sigma`` [1/s], default 10);
-        ``none``: stays at rest.
+        ``x_d`` [m], default 0.4; ``wheel`` right/left/both, default right; a full vehicle:
+        FL/FR/RL/RR/left/right/front/rear/all with ``wheelbase_delay``, default True);
+        ``lateral``: the rounded step of Eq. 20 (``a_max`` [m/s^2], default 6; ``sigma`` [1/s],
+        default 10); ``braking`` (full vehicle): the rounded step of ``a_x`` [m/s^2] (default
+        -6); ``none``: stays at rest.
     speed : float
         Forward speed [m/s].
     damper : str or Damper, optional
@@ -207,19 +213,19 @@ def simulate_multibody(vehicle=None, *, input="bump", speed=3.0, amplitude=None,
     Returns
     -------
     SimulationResult
-        Every column of :data:`rollplane.model.OUTPUT_COLUMNS`; ``stats`` has the wall time of
+        Every column of the vehicle model's ``OUTPUT_COLUMNS``; ``stats`` has the wall time of
         the integration (``seconds``) and the number of steps; ``status`` ``"failed"`` with the
         time and cause in ``message`` if Exudyn could not complete the run (the signals then stop
         at the last valid sample).
     """
     from ..results import SimulationResult
     from ..solve import resolve_damper, resolve_inputs
-    from ..vehicle import Vehicle, load_vehicle
+    from ..vehicle import FullVehicle, Vehicle, load_vehicle
 
     if vehicle is None:
         vehicle = load_vehicle()
-    elif not isinstance(vehicle, Vehicle):
-        raise TypeError("vehicle must be a Vehicle (see load_vehicle), "
+    elif not isinstance(vehicle, (Vehicle, FullVehicle)):
+        raise TypeError("vehicle must be a Vehicle or FullVehicle (see load_vehicle), "
                         f"got {type(vehicle).__name__}")
     if input == "road":
         raise ValueError("input='road' is not available in the multibody engine (use bump, "
@@ -230,6 +236,18 @@ def simulate_multibody(vehicle=None, *, input="bump", speed=3.0, amplitude=None,
     step = DEFAULT_STEP if step is None else step
     if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
         raise ValueError(f"step must be a finite number of seconds > 0, got {step!r}")
+    if isinstance(vehicle, FullVehicle):
+        from .full_run import simulate_full_vehicle
+
+        return simulate_full_vehicle(
+            vehicle, input=input, speed=speed, amplitude=amplitude, wheel=wheel, x_d=x_d,
+            a_max=a_max, sigma=sigma, a_x=a_x, wheelbase_delay=wheelbase_delay, damper=damper,
+            zeta_c=zeta_c, rho=rho, duration=duration, output_rate=output_rate, step=step)
+    for name, value in (("a_x", a_x), ("wheelbase_delay", wheelbase_delay)):
+        if value is not None:
+            raise ValueError(f"{name} applies to a full vehicle only")
+    if input == "braking":
+        raise ValueError("input='braking' applies to a full vehicle only")
     road, lateral, _ = resolve_inputs(input, amplitude=amplitude, wheel=wheel, x_d=x_d,
                                       a_max=a_max, sigma=sigma)
     vehicle = resolve_damper(vehicle, damper, zeta_c, rho)
