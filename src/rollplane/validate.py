@@ -1,7 +1,8 @@
 """Validation study: rollplane's presets against an independent multibody engine (Exudyn).
 
 For each case (bump, pothole, lateral step; the linear and an asymmetric damper; a speed at which
-a wheel lifts off) the vehicle is run by the multibody engine (:mod:`rollplane.multibody`) and by
+a wheel lifts off; for a full vehicle a bump at FR that the rear wheel meets later, a pothole at
+FL, the lateral and the braking step: :data:`FULL_CASES`) the vehicle is run by the multibody engine (:mod:`rollplane.multibody`) and by
 rollplane's ``exact`` and ``paper`` presets at a tight tolerance; for every measure the largest
 difference on the common output samples is reported, absolute and relative to the measure's range
 over the run in the multibody engine. The exact preset must agree to better than
@@ -36,7 +37,15 @@ MEASURES = ("z_s", "z_s_ddot", "roll_deg", "roll_rate_deg_s", "z_uL", "z_uR", "c
 # difference is not defined and it is left out of the worst case (e.g. roll under a symmetric
 # input), its absolute difference is still reported
 NO_MOTION = {"m": 1e-9, "m/s^2": 1e-6, "deg": 1e-7, "deg/s": 1e-6, "rad": 1e-9, "N": 1e-6,
-             "m/s": 1e-9}
+             "m/s": 1e-9, "rad/s^2": 1e-6, "-": 1e-9}
+# the full vehicle (FULLCAR.md 6): body, per corner, per axle
+FULL_MEASURES = ("z_s", "z_s_ddot", "pitch_deg", "pitch_rate_deg_s", "theta_s_ddot", "roll_deg",
+                 "roll_rate_deg_s") + tuple(
+    f"{name}{c}{tail}" for name, tail in (("z_u", ""), ("camber_", "_deg"), ("y_u", ""),
+                                          ("s_", ""), ("dl_", ""), ("f_damper_", ""),
+                                          ("F_t", ""))
+    for c in ("FL", "FR", "RL", "RR")) + ("z_front", "z_rear", "theta_T_front",
+                                          "theta_T_rear", "llt")
 MARKER_FILE = ".rollplane-validate"   # marks a folder this module may replace
 ASYMMETRIC_DAMPER = {"damper": "bilinear", "zeta_c": 0.1, "rho": 5.0}   # the paper's damper (a)
 
@@ -65,6 +74,30 @@ DEFAULT_CASES = (
          "50 mm pothole at 10 m/s, bilinear damper 0.1/5: the right wheel lifts off"),
 )
 CASE_NAMES = tuple(case.name for case in DEFAULT_CASES)
+FULL_CASES = (
+    Case("bump_FR_linear", {"input": "bump", "wheel": "FR", "speed": 3.0},
+         "50 mm bump under the front-right wheel at 3 m/s (the rear-right wheel meets it L/V "
+         "= 0.9 s later), the vehicle's dampers"),
+    Case("bump_FR_asymmetric", {"input": "bump", "wheel": "FR", "speed": 3.0,
+                                **ASYMMETRIC_DAMPER},
+         "50 mm bump under FR at 3 m/s (and RR 0.9 s later), bilinear dampers zeta_c 0.1, rho 5"),
+    Case("pothole_FL_linear", {"input": "pothole", "wheel": "FL", "speed": 3.0},
+         "50 mm pothole under the front-left wheel at 3 m/s (RL 0.9 s later), the vehicle's "
+         "dampers"),
+    Case("lateral_linear", {"input": "lateral"},
+         "rounded step of lateral acceleration, 6 m/s^2, the vehicle's dampers"),
+    Case("braking_linear", {"input": "braking"},
+         "rounded step of braking, a_x = -6 m/s^2, the vehicle's dampers"),
+    Case("braking_asymmetric", {"input": "braking", **ASYMMETRIC_DAMPER},
+         "rounded step of braking, a_x = -6 m/s^2, bilinear dampers 0.1/5"),
+    Case("pothole_FL_liftoff", {"input": "pothole", "wheel": "FL", "speed": 10.0,
+                                **ASYMMETRIC_DAMPER},
+         "50 mm pothole under FL at 10 m/s (RL 0.27 s later), bilinear dampers 0.1/5: both "
+         "left wheels lift off"),
+)
+FULL_CASE_NAMES = tuple(case.name for case in FULL_CASES)
+CASES = {"half": DEFAULT_CASES, "full": FULL_CASES}
+MODEL_MEASURES = {"half": MEASURES, "full": FULL_MEASURES}
 
 
 @dataclass(frozen=True)
@@ -179,14 +212,15 @@ def run_case(vehicle, case, *, duration=3.0, step=None, step_study=True):
     paper = simulate(vehicle, preset="paper", duration=duration, **REFERENCE_TOLERANCES,
                      **case.options).raise_for_status()
     seconds["paper"] = time.perf_counter() - started
-    lifts = bool(np.min(exact["contact_L"]) == 0.0 or np.min(exact["contact_R"]) == 0.0)
+    measures = MODEL_MEASURES[vehicle.model]
+    lifts = _lifts_off(exact)
     chosen = step if step is not None else (LIFTOFF_STEP if lifts else DEFAULT_STEP)
     started = time.perf_counter()
     multibody = simulate_multibody(vehicle, duration=duration, step=chosen,
                                    **case.options).raise_for_status()
     seconds["multibody"] = time.perf_counter() - started
-    table = difference_table(multibody, {"exact": exact, "paper": paper})
-    lift_off = bool(np.min(multibody["contact_L"]) == 0.0 or np.min(multibody["contact_R"]) == 0.0)
+    table = difference_table(multibody, {"exact": exact, "paper": paper}, measures)
+    lift_off = _lifts_off(multibody)
     study = []
     if lift_off and step_study:
         for coarse in LIFTOFF_STEP_STUDY:
@@ -194,12 +228,19 @@ def run_case(vehicle, case, *, duration=3.0, step=None, step_study=True):
                 continue
             other = simulate_multibody(vehicle, duration=duration, step=coarse,
                                        **case.options).raise_for_status()
-            worst = worst_difference(difference_table(other, {"exact": exact}), "exact")
+            worst = worst_difference(difference_table(other, {"exact": exact}, measures),
+                                     "exact")
             study.append({"step_s": coarse, "exact_max_rel_diff": worst[0],
                           "worst_measure": worst[1]})
         worst = worst_difference(table, "exact")
         study.append({"step_s": chosen, "exact_max_rel_diff": worst[0], "worst_measure": worst[1]})
     return CaseResult(case, multibody, exact, paper, table, lift_off, chosen, seconds, study)
+
+
+def _lifts_off(result):
+    """Whether a wheel of the run left the ground (a ``contact_*`` column reached 0)."""
+    return any(float(np.min(result[name])) == 0.0 for name in result.columns
+               if name.startswith("contact_"))
 
 
 @dataclass(frozen=True)
@@ -224,13 +265,14 @@ def validate(vehicle=None, *, engine="exudyn", cases=None, duration=3.0, step=No
 
     Parameters
     ----------
-    vehicle : Vehicle, optional
-        Default: the built-in vehicle.
+    vehicle : Vehicle or FullVehicle, optional
+        Default: the built-in half-car. A full vehicle runs the full-vehicle cases
+        (:data:`FULL_CASES`, measures :data:`FULL_MEASURES`) with the multibody full vehicle.
     engine : {"exudyn"}
         The multibody engine.
     cases : sequence of str or Case, optional
-        Case names of :data:`CASE_NAMES` or :class:`Case` objects (default: all of
-        :data:`DEFAULT_CASES`).
+        Case names of the vehicle's model (:data:`CASE_NAMES`, :data:`FULL_CASE_NAMES`) or
+        :class:`Case` objects (default: all of that model's cases).
     duration : float
         Simulated time of every case [s].
     step : float, optional
@@ -246,16 +288,16 @@ def validate(vehicle=None, *, engine="exudyn", cases=None, duration=3.0, step=No
     """
     from . import __version__
     from .multibody import import_exudyn
-    from .vehicle import Vehicle, load_vehicle
+    from .vehicle import FullVehicle, Vehicle, load_vehicle
 
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be a finite number of seconds > 0, got {duration!r}")
     vehicle = load_vehicle() if vehicle is None else vehicle
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
-    selected = resolve_cases(cases)
+    if not isinstance(vehicle, (Vehicle, FullVehicle)):
+        raise TypeError(f"vehicle must be a Vehicle or FullVehicle, got {type(vehicle).__name__}")
+    selected = resolve_cases(cases, vehicle.model)
     exu = import_exudyn()
     results = []
     for case in selected:
@@ -273,11 +315,13 @@ def validate(vehicle=None, *, engine="exudyn", cases=None, duration=3.0, step=No
     return Validation(vehicle, engine, tuple(results), summary)
 
 
-def resolve_cases(cases):
-    """Case objects from names of :data:`CASE_NAMES` (or Case objects); unknown names raise."""
+def resolve_cases(cases, model="half"):
+    """Case objects from the case names of a model (``"half"``: :data:`CASE_NAMES`, ``"full"``:
+    :data:`FULL_CASE_NAMES`) or Case objects; unknown names raise."""
     if cases is None:
-        return DEFAULT_CASES
-    by_name = {case.name: case for case in DEFAULT_CASES}
+        return CASES[model]
+    by_name = {case.name: case for case in CASES[model]}
+    names = tuple(by_name)
     selected = []
     for case in cases:
         if isinstance(case, Case):
@@ -285,9 +329,10 @@ def resolve_cases(cases):
         elif case in by_name:
             selected.append(by_name[case])
         else:
-            raise ValueError(f"cases: unknown case {case!r} (one of {', '.join(CASE_NAMES)})")
+            raise ValueError(f"cases: unknown case {case!r} for the {model} model (one of "
+                             f"{', '.join(names)})")
     if not selected:
-        raise ValueError(f"cases: give at least one case ({', '.join(CASE_NAMES)})")
+        raise ValueError(f"cases: give at least one case ({', '.join(names)})")
     return tuple(selected)
 
 
@@ -310,7 +355,7 @@ def _summary(vehicle, engine, results, duration, generator, engine_version):
     lifted = [c for c in cases if c["lift_off"]]
     return {
         "generator": generator, "vehicle": vehicle.name, "vehicle_source": vehicle.source,
-        "engine": engine, "engine_version": engine_version, "duration_s": duration,
+        "model": vehicle.model, "engine": engine, "engine_version": engine_version, "duration_s": duration,
         "tolerance": TOLERANCE,
         "relative_to": "each measure's range (max - min) over the run in the multibody engine",
         "reference_tolerances": dict(REFERENCE_TOLERANCES),
@@ -321,7 +366,7 @@ def _summary(vehicle, engine, results, duration, generator, engine_version):
         "exact_max_rel_diff_lift_off": max((c["exact_max_rel_diff"] for c in lifted),
                                            default=None),
         "within_tolerance": all(c["within_tolerance"] for c in cases),
-        "measures": list(MEASURES),
+        "measures": list(MODEL_MEASURES[vehicle.model]),
         "cases": cases,
     }
 
@@ -384,6 +429,18 @@ def write_validation(validation, out):
     return out
 
 
+_MODEL_TEXT = {
+    "half": "The independent Exudyn multibody model: rigid chassis and spindles, the arms as "
+            "distance constraints, struts, anti-roll bar and tires as force elements, the chassis "
+            "guided in heave and roll; generalized-alpha, fixed step.",
+    "full": "The independent Exudyn multibody full vehicle: one body free in heave, pitch and "
+            "roll (no longitudinal motion, FULLCAR.md 1), each axle's linkage (rigid spindles, "
+            "the arms as distance constraints, struts, anti-roll bar and tires as force "
+            "elements) on a massless axle frame tied to the body (its roll centre heaves by "
+            "z_s - x_a sin(theta_s) and rolls with it); braking as the couple -m_s a_x z_G; "
+            "generalized-alpha, fixed step."}
+
+
 def _write_report(validation, folder, names):
     import pandas as pd
 
@@ -407,13 +464,11 @@ def _write_report(validation, folder, names):
     sections = [
         report.Section("Summary", (
             report.Text(verdict),
-            report.Text("Every case is run by the independent Exudyn multibody model "
-                        "(rigid chassis and spindles, the arms as distance constraints, struts, "
-                        "anti-roll bar and tires as force elements, the chassis guided in heave "
-                        "and roll; generalized-alpha, fixed step) and by rollplane's exact and "
-                        f"paper presets (rtol {REFERENCE_TOLERANCES['rtol']:g}). Differences are "
-                        "the largest over the common 1 kHz samples, relative to each measure's "
-                        "range in the multibody run."),
+            report.Text(_MODEL_TEXT[s.get("model", "half")] + " Every case is run by it and "
+                        "by rollplane's exact and paper presets (rtol "
+                        f"{REFERENCE_TOLERANCES['rtol']:g}). Differences are the largest over "
+                        "the common 1 kHz samples, relative to each measure's range in the "
+                        "multibody run."),
             report.Figure.from_file(folder / "differences.png",
                                     caption="Worst relative difference per case"),
             report.Table(overview, caption="Cases", digits=3)))]
@@ -441,7 +496,9 @@ def _write_report(validation, folder, names):
         sections.append(report.Section(f"Case {c['name']}", tuple(blocks)))
     facts = (("vehicle", s["vehicle"]), ("engine", f"{s['engine']} {s['engine_version']}"),
              ("duration", f"{s['duration_s']:g} s"), ("software", s["generator"]))
-    page = report.Report("Multibody cross-check of the roll-plane model", tuple(sections),
+    title = ("Multibody cross-check of the full-vehicle model" if s.get("model") == "full"
+             else "Multibody cross-check of the roll-plane model")
+    page = report.Report(title, tuple(sections),
                          subtitle="rollplane's presets against an independent Exudyn model "
                                   "(docs/validation.md)", facts=facts)
     report.write_html(folder / "report.html", page)

@@ -6,11 +6,11 @@ tables), ``differences.csv``, overlay and difference figures per case (PNG, SVG)
 """
 from __future__ import annotations
 
-from . import CommandError, add_vehicle_option
+from . import CommandError, add_vehicle_option, vehicle_from_args
 
 
 def add_parser(subparsers):
-    from ..validate import CASE_NAMES, ENGINES
+    from ..validate import CASE_NAMES, ENGINES, FULL_CASE_NAMES
 
     parser = subparsers.add_parser(
         "validate", help="cross-check the presets against an independent multibody engine",
@@ -23,7 +23,9 @@ def add_parser(subparsers):
     parser.add_argument("--engine", default="exudyn", metavar="NAME",
                         help=f"multibody engine: {', '.join(ENGINES)} (default exudyn)")
     parser.add_argument("--cases", default=None, metavar="NAME,NAME,...",
-                        help=f"cases to run (default all: {', '.join(CASE_NAMES)})")
+                        help=f"cases to run (default all of the model's; half-car: "
+                             f"{', '.join(CASE_NAMES)}; full vehicle: "
+                             f"{', '.join(FULL_CASE_NAMES)})")
     parser.add_argument("--duration", type=float, default=3.0, metavar="T",
                         help="simulated time of every case [s] (default 3)")
     parser.add_argument("--step", type=float, default=None, metavar="H",
@@ -38,22 +40,21 @@ def add_parser(subparsers):
 
 def run(args):
     from ..validate import ENGINES, check_output_folder, resolve_cases, validate, write_validation
-    from ..vehicle import load_vehicle
 
     if args.engine not in ENGINES:
         raise CommandError(f"--engine: unknown engine {args.engine!r} (one of "
                            f"{', '.join(ENGINES)})")
-    cases = None if args.cases is None else [c.strip() for c in args.cases.split(",")
-                                             if c.strip()]
-    try:
-        cases = resolve_cases(cases)
-    except ValueError as exc:
-        raise CommandError(f"--{exc}") from None
     for name, value in (("duration", args.duration), ("step", args.step)):
         if value is not None and not value > 0:
             raise CommandError(f"--{name}: must be > 0, got {value}")
     check_output_folder(args.out)
-    vehicle = load_vehicle(args.vehicle)
+    vehicle = vehicle_from_args(args)
+    cases = None if args.cases is None else [c.strip() for c in args.cases.split(",")
+                                             if c.strip()]
+    try:
+        cases = resolve_cases(cases, vehicle.model)
+    except ValueError as exc:
+        raise CommandError(f"--{exc}") from None
     try:
         validation = validate(vehicle, engine=args.engine, cases=cases, duration=args.duration,
                               step=args.step, step_study=not args.no_step_study,

@@ -9,9 +9,17 @@ from . import axis_label, plt
 OVERLAY_SIGNALS = (("z_s_ddot", "sprung vertical acceleration"), ("roll_deg", "roll angle"),
                    ("camber_R_deg", "camber right"), ("dl_R", "strut deflection right"),
                    ("F_tL", "tire force left"), ("F_tR", "tire force right"))
+FULL_OVERLAY_SIGNALS = (("z_s_ddot", "sprung vertical acceleration"), ("pitch_deg", "pitch angle"),
+                        ("roll_deg", "roll angle"), ("dl_FR", "strut deflection front right"),
+                        ("F_tFR", "tire force front right"), ("F_tRR", "tire force rear right"))
 ENGINE_STYLE = {"multibody": {"color": "0.55", "lw": 3.0, "label": "multibody (Exudyn)"},
                 "exact": {"color": "#1f77b4", "lw": 1.2, "ls": "--", "label": "exact preset"},
                 "paper": {"color": "#d62728", "lw": 1.0, "ls": ":", "label": "paper preset"}}
+
+
+def overlay_signals(run):
+    """The six signals drawn for a run: the half-car's or the full vehicle's."""
+    return FULL_OVERLAY_SIGNALS if "pitch_deg" in run.columns else OVERLAY_SIGNALS
 
 
 def overlay_figure(case_result):
@@ -19,7 +27,7 @@ def overlay_figure(case_result):
     fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True, constrained_layout=True)
     runs = {"multibody": case_result.multibody, "exact": case_result.exact,
             "paper": case_result.paper}
-    for ax, (name, text) in zip(axes.flat, OVERLAY_SIGNALS):
+    for ax, (name, text) in zip(axes.flat, overlay_signals(case_result.multibody)):
         for label, run in runs.items():
             ax.plot(run.time, run[name], **ENGINE_STYLE[label])
         ax.set_ylabel(axis_label(name, text))
@@ -36,7 +44,7 @@ def difference_figure(case_result):
     fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True, constrained_layout=True)
     reference = case_result.multibody
     floor = 1e-12   # a log axis cannot show exact agreement (zero); plotted at this floor
-    for ax, (name, text) in zip(axes.flat, OVERLAY_SIGNALS):
+    for ax, (name, text) in zip(axes.flat, overlay_signals(reference)):
         span = float(np.ptp(reference[name]))
         for label in ("exact", "paper"):
             run = getattr(case_result, label)
