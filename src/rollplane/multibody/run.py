@@ -248,6 +248,8 @@ def simulate_multibody(vehicle=None, *, input="bump", speed=3.0, amplitude=None,
             raise ValueError(f"{name} applies to a full vehicle only")
     if input == "braking":
         raise ValueError("input='braking' applies to a full vehicle only")
+    if wheel is not None and wheel not in ("left", "right", "both"):
+        raise ValueError(f"wheel must be left, right or both for a half-car, got {wheel!r}")
     road, lateral, _ = resolve_inputs(input, amplitude=amplitude, wheel=wheel, x_d=x_d,
                                       a_max=a_max, sigma=sigma)
     vehicle = resolve_damper(vehicle, damper, zeta_c, rho)

@@ -1,0 +1,123 @@
+"""The full vehicle (FULLCAR.md) against the independent Exudyn multibody full vehicle
+(issue 13: "... and for the full vehicle once it exists").
+
+Tier: independent reference (a multibody engine: one body free in heave, pitch and roll, each
+axle's linkage on a massless frame tied to it, built from the vehicle data only). Measured
+(docs/validation.md): the exact preset agrees to 3e-6 of every measure's range at the multibody
+step 1e-4 s, and the difference shrinks by 4 per halving of the step (second order), so it is
+the multibody discretization; the bound 3e-5 leaves a factor 10 for platforms, while a real
+modelling difference (the paper preset's sin(theta) -> theta, its linear arm constraint) is
+1e-2 to 1 of a range.
+"""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import rollplane
+from rollplane.cli import main
+
+# exudyn is in the test extra (CI installs it): a missing engine fails here, it is not skipped
+from rollplane.multibody import simulate_multibody
+from rollplane.validate import FULL_MEASURES, difference_table, worst_difference
+
+TIGHT = {"rtol": 1e-10, "atol": 1e-13}
+TOLERANCE = 3e-5   # exact preset vs multibody at step 1e-4 s, relative to each measure's range
+
+
+@pytest.fixture(scope="module")
+def full():
+    return rollplane.load_vehicle(model="full")
+
+
+def compare(vehicle, options, duration):
+    multibody = simulate_multibody(vehicle, duration=duration, **options).raise_for_status()
+    exact = rollplane.simulate(vehicle, preset="exact", duration=duration, **TIGHT, **options)
+    paper = rollplane.simulate(vehicle, preset="paper", duration=duration, **TIGHT, **options)
+    table = difference_table(multibody, {"exact": exact, "paper": paper}, FULL_MEASURES)
+    return multibody, exact, table
+
+
+def test_bump_at_front_right_with_the_rear_hit_agrees_with_the_exact_preset(full):
+    # FULLCAR.md 5 and 7.6: the rear-right wheel meets the pulse L / V = 0.9 s after the front
+    options = {"input": "bump", "wheel": "FR", "speed": 3.0}
+    multibody, exact, table = compare(full, options, duration=1.2)
+    worst_exact, measure_exact = worst_difference(table, "exact")
+    worst_paper, measure_paper = worst_difference(table, "paper")
+    print(f"\nbump FR: exact {worst_exact:.2e} ({measure_exact}), paper {worst_paper:.2e} "
+          f"({measure_paper})")
+    assert worst_exact < TOLERANCE, table
+    assert worst_paper > 1e-3 and worst_paper > 100.0 * worst_exact
+    # the multibody engine's own road timing: the rear tire's load peak follows the front's by
+    # L / V, and the left wheels (no input) move far less
+    t = multibody.time
+    delay = full.wheelbase / options["speed"]
+    peak_front = t[np.argmax(multibody["d_tFR"])]
+    peak_rear = t[np.argmax(multibody["d_tRR"])]
+    assert peak_rear - peak_front == pytest.approx(delay, abs=0.02)
+    assert np.ptp(multibody["z_0RR"]) == pytest.approx(0.05, rel=1e-4)
+    assert np.max(np.abs(multibody["z_0RR"][t < delay])) == 0.0
+    assert np.ptp(multibody["z_uRL"]) < 0.2 * np.ptp(multibody["z_uRR"])
+    # every column of the full vehicle is filled, finite, in rollplane's order
+    assert multibody.columns == exact.columns
+    assert np.all(np.isfinite(multibody.series))
+
+
+def test_braking_step_agrees_and_the_halved_step_quarters_the_difference(full):
+    # the braking couple -m_s a_x z_G (FULLCAR.md 5) pitches the nose down in both engines
+    options = {"input": "braking", "a_x": -6.0}
+    multibody, exact, table = compare(full, options, duration=1.0)
+    worst_exact, measure_exact = worst_difference(table, "exact")
+    worst_paper, measure_paper = worst_difference(table, "paper")
+    print(f"\nbraking: exact {worst_exact:.2e} ({measure_exact}), paper {worst_paper:.2e} "
+          f"({measure_paper})")
+    assert worst_exact < TOLERANCE, table
+    assert worst_paper > 100.0 * worst_exact
+    assert multibody["pitch_deg"][-1] > 0.5 and multibody["z_front"][-1] < 0.0
+    assert multibody["llt"][-1] > 0.0
+    # numerics: what is left is the multibody step (second order), not a modelling difference
+    short = rollplane.simulate(full, duration=0.4, **TIGHT, **options)
+    worst = [worst_difference(difference_table(
+        simulate_multibody(full, duration=0.4, step=step, **options), {"exact": short},
+        FULL_MEASURES), "exact")[0] for step in (2e-4, 1e-4)]
+    assert 3.5 < worst[0] / worst[1] < 4.5, worst
+
+
+def test_full_vehicle_options_follow_simulate(full):
+    half = rollplane.load_vehicle()
+    with pytest.raises(ValueError, match="wheel"):
+        simulate_multibody(full, input="bump", wheel="right-rear", duration=0.01)
+    with pytest.raises(ValueError, match="a_x"):
+        simulate_multibody(full, input="bump", a_x=-3.0, duration=0.01)
+    with pytest.raises(ValueError, match="full vehicle"):
+        simulate_multibody(half, input="braking", duration=0.01)
+    with pytest.raises(ValueError, match="wheel"):
+        simulate_multibody(half, input="bump", wheel="RR", duration=0.01)
+
+
+def test_validate_command_runs_the_full_vehicle_cases(tmp_path, capsys):
+    out = tmp_path / "validation"
+    assert main(["validate", "--model", "full", "--cases", "braking_asymmetric",
+                 "--duration", "0.2", "--out", str(out)]) == 0
+    assert "braking_asymmetric" in capsys.readouterr().out
+    summary = json.loads((out / "validation.json").read_text())
+    assert summary["model"] == "full" and summary["measures"] == list(FULL_MEASURES)
+    (case,) = summary["cases"]
+    assert set(case["measures"]) == set(FULL_MEASURES)
+    assert case["damper"] == "bilinear_0.1_5"
+    assert case["exact_max_rel_diff"] < TOLERANCE < case["paper_max_rel_diff"]
+    assert "full-vehicle" in (out / "report.html").read_text()
+    for name in ("differences.png", "differences.csv", "braking_asymmetric_overlay.svg",
+                 "braking_asymmetric_differences.png"):
+        assert (out / name).is_file(), name
+
+
+def test_validate_refuses_a_half_car_case_for_the_full_vehicle(tmp_path, capsys):
+    out = tmp_path / "validation"
+    assert main(["validate", "--model", "full", "--cases", "bump_linear", "--out",
+                 str(out)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--cases" in err and "bump_FR_linear" in err, err
+    assert list(tmp_path.iterdir()) == []
