@@ -63,9 +63,15 @@ def test_bump_at_front_right_with_the_rear_hit_agrees_with_the_exact_preset(full
     # every column of the full vehicle is filled, finite, in rollplane's order
     assert multibody.columns == exact.columns
     assert np.all(np.isfinite(multibody.series))
+    # numerics: twice the multibody step, four times the difference (generalized-alpha is
+    # second order), so what is left is discretization, not a difference of the models
+    coarse = simulate_multibody(full, duration=1.2, step=2e-4, **options).raise_for_status()
+    worst_coarse = worst_difference(difference_table(coarse, {"exact": exact}, FULL_MEASURES),
+                                    "exact")[0]
+    assert 3.5 < worst_coarse / worst_exact < 4.5, (worst_coarse, worst_exact)
 
 
-def test_braking_step_agrees_and_the_halved_step_quarters_the_difference(full):
+def test_braking_step_agrees_with_the_exact_preset(full):
     # the braking couple -m_s a_x z_G (FULLCAR.md 5) pitches the nose down in both engines
     options = {"input": "braking", "a_x": -6.0}
     multibody, exact, table = compare(full, options, duration=1.0)
@@ -77,12 +83,6 @@ def test_braking_step_agrees_and_the_halved_step_quarters_the_difference(full):
     assert worst_paper > 100.0 * worst_exact
     assert multibody["pitch_deg"][-1] > 0.5 and multibody["z_front"][-1] < 0.0
     assert multibody["llt"][-1] > 0.0
-    # numerics: what is left is the multibody step (second order), not a modelling difference
-    short = rollplane.simulate(full, duration=0.4, **TIGHT, **options)
-    worst = [worst_difference(difference_table(
-        simulate_multibody(full, duration=0.4, step=step, **options), {"exact": short},
-        FULL_MEASURES), "exact")[0] for step in (2e-4, 1e-4)]
-    assert 3.5 < worst[0] / worst[1] < 4.5, worst
 
 
 def test_full_vehicle_options_follow_simulate(full):

@@ -24,6 +24,8 @@ from .full_car import (AXLES, CORNER_NAMES, Body, axle_corners, build_full_car,
                        longitudinal_function)
 from .run import DEFAULT_STEP, NEWTON_TOLERANCE
 
+NEWTON_ABSOLUTE_TOLERANCE = 1e-10   # [-] of Exudyn's Newton iteration (as the half-car's run)
+
 CORNERS = ("FL", "FR", "RL", "RR")
 # FULLCAR.md 5: the wheels a pulse "under" a wheel name reaches at t = 0 and, with the wheelbase
 # delay, the rear wheels of the same tracks L / V later (a rear wheel's pulse: that wheel only)
@@ -131,7 +133,7 @@ def run_full_car(vehicle, *, road=None, lateral=None, longitudinal=None, speed=3
     integration.adaptiveStep = False
     integration.newton.useModifiedNewton = True
     integration.newton.relativeTolerance = NEWTON_TOLERANCE
-    integration.newton.absoluteTolerance = 1e-10
+    integration.newton.absoluteTolerance = NEWTON_ABSOLUTE_TOLERANCE
     integration.generalizedAlpha.spectralRadius = 0.9
     quiet_settings(settings, sensor_period=period)
     started = time.perf_counter()
