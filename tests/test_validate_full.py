@@ -11,12 +11,14 @@ modelling difference (the paper preset's sin(theta) -> theta, its linear arm con
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
 import pytest
 
 import rollplane
+from rollplane import vehicle as vehicle_mod
 from rollplane.cli import main
 
 # exudyn is in the test extra (CI installs it): a missing engine fails here, it is not skipped
@@ -85,6 +87,29 @@ def test_braking_step_agrees_with_the_exact_preset(full):
     assert multibody["llt"][-1] > 0.0
 
 
+def test_asymmetric_user_full_vehicle_agrees(full):
+    # CG off the centreline, a heavier, stiffer rear-left corner with moved hard points and its
+    # own damper; the rear roll centre given on the centreline (docs/validation.md: with a roll
+    # centre off it, the two engines split the static roll moment between the axles differently)
+    rear = full.rear
+    hp = dataclasses.replace(rear.left.hard_points, strut_upper_mount=(-0.57, 0.71),
+                             upper_arm_pivot=(-0.43, 0.545))
+    left = dataclasses.replace(rear.left, spring_rate=52000.0, unsprung_mass=45.0,
+                               hard_points=hp, damper="bilinear_0.2_2")
+    rear = dataclasses.replace(rear, left=left, roll_centre_override=(0.0, rear.roll_centre[1]))
+    user = full.replace(rear=rear, sprung=dataclasses.replace(full.sprung, cg=(0.03, 0.52)),
+                        name="asymmetric full test vehicle")
+    options = {"input": "bump", "wheel": "left", "speed": 5.0, "duration": 0.7}
+    multibody = simulate_multibody(user, **options).raise_for_status()
+    exact = rollplane.simulate(user, **TIGHT, **options)
+    preloads = multibody.metadata["spring_preload_N"]
+    assert preloads["RL"] != pytest.approx(preloads["RR"], rel=1e-3)
+    for corner, preload in preloads.items():
+        assert exact[f"f_spring_{corner}"][0] == pytest.approx(preload, rel=1e-9), corner
+    table = difference_table(multibody, {"exact": exact}, FULL_MEASURES)
+    assert worst_difference(table, "exact")[0] < TOLERANCE, table
+
+
 def test_full_vehicle_options_follow_simulate(full):
     half = rollplane.load_vehicle()
     with pytest.raises(ValueError, match="wheel"):
@@ -97,12 +122,18 @@ def test_full_vehicle_options_follow_simulate(full):
         simulate_multibody(half, input="bump", wheel="RR", duration=0.01)
 
 
-def test_validate_command_runs_the_full_vehicle_cases(tmp_path, capsys):
+def test_validate_command_runs_the_full_vehicle_cases_for_a_user_file(tmp_path, capsys):
+    text = vehicle_mod.default_full_vehicle_text().replace("cg = [0.000, 0.520]",
+                                                           "cg = [0.020, 0.520]")
+    assert "cg = [0.020, 0.520]" in text
+    path = tmp_path / "offset_full.toml"
+    path.write_text(text)
     out = tmp_path / "validation"
-    assert main(["validate", "--model", "full", "--cases", "braking_asymmetric",
+    assert main(["validate", "--vehicle", str(path), "--cases", "braking_asymmetric",
                  "--duration", "0.2", "--out", str(out)]) == 0
     assert "braking_asymmetric" in capsys.readouterr().out
     summary = json.loads((out / "validation.json").read_text())
+    assert summary["vehicle_source"] == str(path)
     assert summary["model"] == "full" and summary["measures"] == list(FULL_MEASURES)
     (case,) = summary["cases"]
     assert set(case["measures"]) == set(FULL_MEASURES)
@@ -121,3 +152,13 @@ def test_validate_refuses_a_half_car_case_for_the_full_vehicle(tmp_path, capsys)
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "--cases" in err and "bump_FR_linear" in err, err
     assert list(tmp_path.iterdir()) == []
+    assert main(["validate", "--vehicle", str(path_of_half(tmp_path)), "--model", "full",
+                 "--out", str(out)]) == 1
+    assert "--model full" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def path_of_half(folder):
+    path = folder / "half.toml"
+    path.write_text(vehicle_mod.default_vehicle_text())
+    return path
