@@ -2,10 +2,10 @@
 
 For each case (bump, pothole, lateral step; the linear and an asymmetric damper; a speed at which
 a wheel lifts off; for a full vehicle a bump at FR that the rear wheel meets later, a pothole at
-FL, the lateral and the braking step: :data:`FULL_CASES`) the vehicle is run by the multibody engine (:mod:`rollplane.multibody`) and by
-rollplane's ``exact`` and ``paper`` presets at a tight tolerance; for every measure the largest
-difference on the common output samples is reported, absolute and relative to the measure's range
-over the run in the multibody engine. The exact preset must agree to better than
+FL, the lateral and the braking step: :data:`FULL_CASES`) the vehicle is run by the multibody
+engine (:mod:`rollplane.multibody`) and by rollplane's ``exact`` and ``paper`` presets at a tight
+tolerance; for every measure the largest difference on the common output samples is reported,
+absolute and relative to the measure's range over the run in the multibody engine. The exact preset must agree to better than
 :data:`TOLERANCE` of each range; the paper preset's difference shows what the linearization costs
 (MODEL.md 5, presets). Where a wheel lifts off, the contact switch falls inside an integration
 step; the study then also repeats the multibody run at coarser steps to show how the agreement
@@ -355,7 +355,8 @@ def _summary(vehicle, engine, results, duration, generator, engine_version):
     lifted = [c for c in cases if c["lift_off"]]
     return {
         "generator": generator, "vehicle": vehicle.name, "vehicle_source": vehicle.source,
-        "model": vehicle.model, "engine": engine, "engine_version": engine_version, "duration_s": duration,
+        "model": vehicle.model, "engine": engine, "engine_version": engine_version,
+        "duration_s": duration,
         "tolerance": TOLERANCE,
         "relative_to": "each measure's range (max - min) over the run in the multibody engine",
         "reference_tolerances": dict(REFERENCE_TOLERANCES),

@@ -42,8 +42,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import forces
-from ..inputs import (AccelerationProfile, LateralProfile, RoadProfile, RoundedPulse, RoundedStep, profile_elevation,
-                      rounded_pulse, rounded_step, series_value)
+from ..inputs import (AccelerationProfile, LateralProfile, RoadProfile, RoundedPulse, RoundedStep,
+                      profile_elevation, rounded_pulse, rounded_step, series_value)
 
 SIDES = ("left", "right")
 
