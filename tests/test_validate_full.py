@@ -110,6 +110,20 @@ def test_asymmetric_user_full_vehicle_agrees(full):
     assert worst_difference(table, "exact")[0] < TOLERANCE, table
 
 
+@pytest.mark.parametrize("wheel", ["FL", "FR", "RL", "RR", "left", "right", "front", "rear", "all"])
+@pytest.mark.parametrize("delay", [True, False], ids=["delay", "at-once"])
+def test_every_wheel_option_puts_the_road_where_simulate_does(full, wheel, delay):
+    # FULLCAR.md 5, written independently in multibody.full_run: which wheels meet the pulse and
+    # when (a coarse step: the road columns are the inputs at the sample times)
+    options = {"input": "pothole", "wheel": wheel, "wheelbase_delay": delay, "speed": 10.0,
+               "duration": 0.45}
+    multibody = simulate_multibody(full, step=1e-3, **options).raise_for_status()
+    exact = rollplane.simulate(full, **options)
+    for corner in ("FL", "FR", "RL", "RR"):
+        np.testing.assert_allclose(multibody[f"z_0{corner}"], exact[f"z_0{corner}"], rtol=0,
+                                   atol=1e-12, err_msg=corner)
+
+
 def test_full_vehicle_options_follow_simulate(full):
     half = rollplane.load_vehicle()
     with pytest.raises(ValueError, match="wheel"):
