@@ -110,7 +110,8 @@ def test_asymmetric_user_full_vehicle_agrees(full):
     assert worst_difference(table, "exact")[0] < TOLERANCE, table
 
 
-@pytest.mark.parametrize("wheel", ["FL", "FR", "RL", "RR", "left", "right", "front", "rear", "all"])
+@pytest.mark.parametrize("wheel", ["FL", "FR", "RL", "RR", "left", "right", "front", "rear",
+                                   "all"])
 @pytest.mark.parametrize("delay", [True, False], ids=["delay", "at-once"])
 def test_every_wheel_option_puts_the_road_where_simulate_does(full, wheel, delay):
     # FULLCAR.md 5, written independently in multibody.full_run: which wheels meet the pulse and
