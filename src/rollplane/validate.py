@@ -376,19 +376,15 @@ def _summary(vehicle, engine, results, duration, generator, engine_version):
 
 def check_output_folder(out):
     """Refuse an output folder that is neither new, empty nor an earlier validation result."""
-    out = Path(out)
-    if out.exists() or out.is_symlink():
-        if not out.is_dir():
-            raise ValueError(f"out: {out} exists and is not a folder")
-        if any(out.iterdir()) and not (out / MARKER_FILE).is_file():
-            raise ValueError(f"out: {out} is not empty and was not written by rollplane "
-                             f"validate (no {MARKER_FILE} file); choose a new or empty folder")
+    from .studies.reproduce import check_output_folder as check
+
+    check(out, MARKER_FILE, "validate")
 
 
 def write_validation(validation, out):
     """Write ``validation.json``, the figures (PNG, SVG) and ``report.html`` into ``out``.
 
-    Everything is built in a hidden folder next to ``out`` and swapped into place (the pattern of
+    Everything is built in a hidden folder next to ``out`` and swapped into place (the writer of
     ``rollplane reproduce``): ``out`` holds either the earlier result or the complete new one.
 
     Returns
@@ -396,38 +392,27 @@ def write_validation(validation, out):
     Path
         ``out``.
     """
-    import secrets
-    import shutil
-
     from .plots import save_figure
     from .plots import validate as figures
     from .results import write_atomic, write_json
-    from .studies.reproduce import _swap_into_place
+    from .studies.reproduce import write_folder
 
-    out = Path(out).absolute()
-    check_output_folder(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    staging = out.parent / f".{out.name}.partial-{secrets.token_hex(4)}"
-    staging.mkdir()
-    try:
+    def write_files(folder):
         names = {}
-        save_figure(figures.summary_figure(validation.summary), staging / "differences")
+        save_figure(figures.summary_figure(validation.summary), folder / "differences")
         for r in validation.results:
-            save_figure(figures.overlay_figure(r), staging / f"{r.case.name}_overlay")
-            save_figure(figures.difference_figure(r), staging / f"{r.case.name}_differences")
+            save_figure(figures.overlay_figure(r), folder / f"{r.case.name}_overlay")
+            save_figure(figures.difference_figure(r), folder / f"{r.case.name}_differences")
             names[r.case.name] = (f"{r.case.name}_overlay", f"{r.case.name}_differences")
-        write_json(staging / "validation.json", validation.summary)
+        write_json(folder / "validation.json", validation.summary)
         frame = validation.to_pandas()
-        write_atomic(staging / "differences.csv",
+        write_atomic(folder / "differences.csv",
                      lambda handle: frame.to_csv(handle, index=False, float_format="%.6g"))
-        _write_report(validation, staging, names)
-        write_atomic(staging / MARKER_FILE,
+        _write_report(validation, folder, names)
+        write_atomic(folder / MARKER_FILE,
                      lambda handle: handle.write(f"{validation.summary['generator']}\n"))
-        _swap_into_place(staging, out)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
-    return out
+
+    return write_folder(out, write_files, MARKER_FILE, "validate")
 
 
 _MODEL_TEXT = {
