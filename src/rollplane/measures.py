@@ -499,33 +499,57 @@ def linear_seat_coefficients(vehicle, seat_offset=None, exact=True):
       above the roll centre: ROADS.md 4's ``f_y = h phi_s_ddot - g phi_s``);
     * roll: ``phi_s_ddot``.
 
+    On the full vehicle (module docstring, "Body point of the full vehicle") the point at station
+    ``x`` heaves with the roll axis there, ``z_a_ddot = z_s_ddot - x theta_s_ddot`` to first
+    order, and rotates about ``Ra(x)`` in roll, so
+
+    * vertical: ``z_ddot = z_s_ddot - x theta_s_ddot + (dX_z/dphi) phi_s_ddot`` (for a point
+      ``y`` off the roll axis ``dX_z/dphi = -y``: ``z_s_ddot - x theta_s_ddot - y phi_s_ddot``);
+    * lateral: as above with the roll axis at ``x``;
+    * longitudinal: ``f_x = h0 theta_s_ddot - g theta_s`` (``h0`` the height above the roll axis;
+      the input ``a_x`` is zero on a straight road at constant speed);
+    * roll: ``phi_s_ddot``; pitch: ``theta_s_ddot``.
+
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle (roll centre, CG height, gravity).
+    vehicle : Vehicle or FullVehicle
+        The vehicle (roll centre or roll axis, CG height, gravity).
     seat_offset : tuple of float
-        ``(dy, dz)`` [m] from the centreline at G's height.
+        ``(dy, dz)`` [m] (half-car) or ``(dx, dy, dz)`` [m] (full vehicle) from the default seat
+        (:func:`default_seat_point`).
     exact : bool
         Exact (True) or small-angle chassis kinematics (identical at ``q = 0``).
 
     Returns
     -------
     dict
-        Axis (``vertical``, ``lateral``, ``roll``) -> ``{output column: coefficient}`` with the
-        coefficients in [m/rad] for ``phi_s_ddot`` (vertical, lateral), [m/s^2/rad] for
-        ``phi_s`` and [-] otherwise.
+        Axis (``vertical``, ``lateral``, ``roll``; full vehicle also ``longitudinal``,
+        ``pitch``: :func:`seat_axes`) -> ``{output column: coefficient}`` with the coefficients
+        in [m/rad] for ``phi_s_ddot``, ``theta_s_ddot`` (vertical, lateral, longitudinal),
+        [m/s^2/rad] for ``phi_s``, ``theta_s`` and [-] otherwise.
     """
-    if _is_full(vehicle):
-        raise ValueError("linear_seat_coefficients: the frequency domain is not available for "
-                         "the full vehicle yet")
-    x0y, x0z = default_seat_point(vehicle, seat_offset)
-    rcy, rcz = (float(c) for c in vehicle.roll_centre)
+    point = default_seat_point(vehicle, seat_offset)
+    full = _is_full(vehicle)
+    if full:
+        from .fullcar import roll_axis_at
+
+        station, x0y, x0z = point
+        rcy, rcz = roll_axis_at(vehicle, station)
+    else:
+        x0y, x0z = point
+        rcy, rcz = (float(c) for c in vehicle.roll_centre)
     _, _, dy_dphi, dz_dphi = chassis_point(x0y, x0z, rcy, rcz, 0.0, 0.0, bool(exact))
-    return {
+    g = float(vehicle.gravity)
+    out = {
         "vertical": {"z_s_ddot": 1.0, "phi_s_ddot": float(dz_dphi)},
-        "lateral": {"phi_s_ddot": float(dy_dphi), "phi_s": -float(vehicle.gravity)},
+        "lateral": {"phi_s_ddot": float(dy_dphi), "phi_s": -g},
         "roll": {"phi_s_ddot": 1.0},
     }
+    if full:
+        out["vertical"]["theta_s_ddot"] = -float(station)
+        out["longitudinal"] = {"theta_s_ddot": float(x0z - rcz), "theta_s": -g}
+        out["pitch"] = {"theta_s_ddot": 1.0}
+    return out
 
 
 # --------------------------------------------------------------------------------------------

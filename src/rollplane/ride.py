@@ -17,11 +17,16 @@ The road enters the model as a table in *distance* (:class:`rollplane.inputs.Roa
 sampled every ``dx`` with the analytic slopes): the same table serves every speed, so a sweep over
 speed and damper is one batch per road (:func:`ride_map`).
 
-The full vehicle (FULLCAR.md 5-6) runs in the time domain: its front wheels on the road's two
-tracks, the rear wheels on the same tracks ``L / V`` later; the seat is a body point at any
-station, and the measures gain the longitudinal and pitch axes and run over four wheels
-(:mod:`rollplane.measures`). Its frequency domain needs the full vehicle's linear model, which is
-not available yet: ``method`` other than ``"time"`` is refused.
+The full vehicle (FULLCAR.md 5-6) runs both ways: its front wheels on the road's two tracks, the
+rear wheels on the same tracks ``L / V`` later; the seat is a body point at any station, and the
+measures gain the longitudinal and pitch axes and run over four wheels
+(:mod:`rollplane.measures`). In the frequency domain the four wheel inputs have the 4x4
+cross-spectral matrix ``S_4 = E S_2 E^H`` of the two tracks, ``E = [[1, 0], [0, 1], [d, 0],
+[0, d]]`` (FL, FR, RL, RR from left, right) with ``d = exp(-j omega L / V)``, so
+``H_4 S_4 H_4^H = (H_4 E) S_2 (H_4 E)^H``: the output's response to each *track* (the front
+wheel's and, ``L / V`` later, the rear wheel's, :meth:`rollplane.linear.LinearModel.transfer`
+with the track's excitation and the speed) goes through the same 2x2 formula as the half-car's
+(:func:`road_transfers`, :func:`output_psd`).
 
 Conventions are those of :mod:`rollplane.roads` (one-sided PSD ``G_d(n)`` in spatial frequency
 ``n`` [cycles/m]; temporal one-sided PSD ``S(f) = G_d(f/V)/V`` [m^2/Hz]) and of MODEL.md (SI, y
@@ -62,6 +67,8 @@ __all__ = [
     "weighted_spectra",
     "ride_timeseries",
     "LINEAR_OUTPUTS",
+    "FULL_LINEAR_OUTPUTS",
+    "linear_outputs",
     "road_transfers",
     "combined_transfer",
     "output_psd",
@@ -154,12 +161,9 @@ def _vehicle(vehicle):
     return vehicle
 
 
-def _method(method, vehicle=None):
+def _method(method):
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-    if method != "time" and getattr(vehicle, "model", "half") == "full":
-        raise ValueError(f"method {method!r}: the frequency domain is not available for the full "
-                         "vehicle yet (use the time domain)")
     return method
 
 
@@ -612,14 +616,27 @@ def ride_timeseries(result, vehicle, seat_offset=None, statics=None):
 #: the signed load transfer of :mod:`rollplane.linear`, whose RMS equals that of the magnitude).
 LINEAR_OUTPUTS = ("z_s_ddot", "phi_s_ddot", "phi_s", "F_tL", "F_tR", "dl_L", "dl_R",
                   "camber_L_deg", "camber_R_deg", "roll_deg", "nlt")
+#: The full vehicle's (FULLCAR.md 6 columns; ``nlt_front``, ``nlt_rear`` signed, ``llt`` is the
+#: longitudinal load transfer less its static value).
+FULL_LINEAR_OUTPUTS = (
+    ("z_s_ddot", "theta_s_ddot", "phi_s_ddot", "theta_s", "phi_s")
+    + tuple(f"{m}_{c}" if m == "dl" else f"{m}{c}" if m == "F_t" else f"camber_{c}_deg"
+            for m in ("F_t", "dl", "camber") for c in ("FL", "FR", "RL", "RR"))
+    + ("roll_deg", "pitch_deg", "nlt_front", "nlt_rear", "llt"))
 #: Frequency points per decade of the frequency-domain integration (log spaced over the road's
 #: temporal band). On the default vehicle the weighted RMS values change by < 1e-5 between 200
 #: and 4000 points per decade.
 DEFAULT_POINTS_PER_DECADE = 500
 
 
-def road_transfers(linear_model, frequencies):
-    """Responses of the linear model's outputs to the left and right road displacements.
+def linear_outputs(vehicle):
+    """The linear model's outputs the frequency domain uses: :data:`LINEAR_OUTPUTS` (half-car)
+    or :data:`FULL_LINEAR_OUTPUTS` (full vehicle)."""
+    return FULL_LINEAR_OUTPUTS if getattr(vehicle, "model", "half") == "full" else LINEAR_OUTPUTS
+
+
+def road_transfers(linear_model, frequencies, speed=None):
+    """Responses of the linear model's outputs to the left and right road tracks.
 
     Parameters
     ----------
@@ -627,15 +644,29 @@ def road_transfers(linear_model, frequencies):
         The linear model.
     frequencies : array_like
         Frequencies [Hz], >= 0.
+    speed : float, optional
+        Forward speed [m/s]; required for a full vehicle (its rear wheels meet the front wheels'
+        tracks ``L / V`` later), not for the half-car.
 
     Returns
     -------
     h_left, h_right : ndarray (n_f, n_outputs), complex
-        Output per metre of road under the left / right wheel (the road rate ``j omega z_0``
-        included, :meth:`rollplane.linear.LinearModel.transfer`).
+        Output per metre of road on the left / right track (the road rate ``j omega z_0``
+        included, :meth:`rollplane.linear.LinearModel.transfer`); on the full vehicle
+        ``H_front + H_rear exp(-j omega L / V)`` of that track's two wheels.
     """
     f = np.asarray(frequencies, dtype=float)
-    return linear_model.transfer(f, "left"), linear_model.transfer(f, "right")
+    if linear_model.model == "half":
+        if speed is not None:
+            raise ValueError("speed applies to a full vehicle's wheelbase delay; the half-car "
+                             "has one axle")
+        return linear_model.transfer(f, "left"), linear_model.transfer(f, "right")
+    if speed is None:
+        raise ValueError("speed: the full vehicle's road transfers need the forward speed [m/s] "
+                         "(the wheelbase delay L / V)")
+    speed = _positive("speed", speed)
+    return (linear_model.transfer(f, "left", speed=speed),
+            linear_model.transfer(f, "right", speed=speed))
 
 
 def combined_transfer(linear_model, transfers, coefficients):
@@ -758,8 +789,9 @@ def frequency_domain_measures(vehicle, road, speed, *, preset="exact", seat_offs
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle with its damper.
+    vehicle : Vehicle or FullVehicle
+        The vehicle with its damper (a full vehicle: the rear wheels on the front wheels' tracks
+        ``L / V`` later, :func:`road_transfers`; the measures with its names, FULLCAR.md 6).
     road : RoadInput or RoadSpec
         A random road (its spectrum).
     speed : float
@@ -771,7 +803,7 @@ def frequency_domain_measures(vehicle, road, speed, *, preset="exact", seat_offs
         the default seat, the centreline at G's height at the CG station (default none).
     travel_limit_m : float, optional
         Available strut travel from static [m].
-    statics : StaticEquilibrium, optional
+    statics : StaticEquilibrium or tuple of them, optional
         Precomputed statics (static tire loads).
     points_per_decade : int
         Integration points per decade of frequency.
@@ -790,10 +822,10 @@ def _frequency_domain(vehicle, road, speed, *, preset="exact", seat_offset=None,
                       travel_limit_m=None, statics=None,
                       points_per_decade=DEFAULT_POINTS_PER_DECADE):
     """:func:`frequency_domain_measures` with the spectra and the linear model's settings."""
-    from . import linear
-    from .model import static_equilibrium
+    from scipy.integrate import trapezoid
 
-    _method("frequency", vehicle)
+    from . import linear
+
     if isinstance(road, roads_mod.RoadSpec):
         spec, lead_in_m, length_m = road, road.lead_in_m, road.length_m
     else:
@@ -806,27 +838,25 @@ def _frequency_domain(vehicle, road, speed, *, preset="exact", seat_offset=None,
     if (isinstance(points_per_decade, bool) or not isinstance(points_per_decade, int)
             or points_per_decade < 50):
         raise ValueError(f"points_per_decade must be an integer >= 50, got {points_per_decade!r}")
-    statics = statics or static_equilibrium(vehicle)
-    model = linear.linearize(vehicle, preset=preset, outputs=LINEAR_OUTPUTS)
+    full = vehicle.model == "full"
+    statics = statics or _statics(vehicle)
+    model = linear.linearize(vehicle, preset=preset, outputs=linear_outputs(vehicle))
     f_lo, f_hi = speed * spec.n_min, speed * spec.n_max
     count = max(2, int(math.ceil(points_per_decade * math.log10(f_hi / f_lo))) + 1)
     f = np.geomspace(f_lo, f_hi, count)
     f[0], f[-1] = f_lo, f_hi
-    transfers = road_transfers(model, f)
+    transfers = road_transfers(model, f, speed if full else None)
     all_psd = output_psd(spec, speed, f, *transfers)
     spectra = {name: all_psd[:, i] for i, name in enumerate(model.output_names)}
     seat = measures.linear_seat_coefficients(vehicle, seat_offset, exact=preset == "exact")
     duration = (length_m - lead_in_m) / speed
-
-    from scipy.integrate import trapezoid
 
     def sigma(psd):
         return float(math.sqrt(max(0.0, trapezoid(psd, f))))
 
     out = {}
     weighted = {"f": f}
-    for axis, weighting, unit in (("vertical", "Wk", "m"), ("lateral", "Wd", "m"),
-                                  ("roll", "We", "rad")):
+    for axis, (weighting, unit) in measures.seat_axes(vehicle).items():
         psd = output_psd(spec, speed, f, *combined_transfer(model, transfers, seat[axis]))
         a_w = comfort.weighted_rms_from_psd(f, psd, weighting)
         w_psd = comfort.weighting_magnitude(weighting, f) ** 2 * psd
@@ -835,46 +865,55 @@ def _frequency_domain(vehicle, road, speed, *, preset="exact", seat_offset=None,
         out[f"mtvv_{axis}_{unit}_s2"] = None
         out[f"vdv_{axis}_{unit}_s1_75"] = comfort.estimated_vdv(a_w, duration)
         out[f"crest_factor_{axis}"] = gaussian_peak_factor(f, w_psd, duration)
-    out["a_w_total_m_s2"] = comfort.vector_total(0.0, out["a_w_lateral_m_s2"],
+    out["a_w_total_m_s2"] = comfort.vector_total(out.get("a_w_longitudinal_m_s2", 0.0),
+                                                 out["a_w_lateral_m_s2"],
                                                  out["a_w_vertical_m_s2"],
                                                  kx=measures.VECTOR_FACTORS["lateral"],
                                                  ky=measures.VECTOR_FACTORS["lateral"],
                                                  kz=measures.VECTOR_FACTORS["vertical"])
     out["comfort_reaction"] = comfort.comfort_reaction(out["a_w_total_m_s2"])
     out["evaluated_duration_s"] = duration
-    for k, side in enumerate("LR"):
-        static = float(statics.tire_load[k])
-        dlc = sigma(spectra[f"F_t{side}"]) / static
-        out[f"dlc_{side}"] = dlc
-        out[f"liftoff_fraction_{side}"] = _gaussian_exceedance(1.0, dlc)
-        out[f"static_tire_load_{side}_N"] = static
+    wheels = [c for c, _, _, _ in measures.wheel_statics(vehicle, statics)]
+    for c, static, _, _ in measures.wheel_statics(vehicle, statics):
+        dlc = sigma(spectra[f"F_t{c}"]) / static
+        out[f"dlc_{c}"] = dlc
+        out[f"liftoff_fraction_{c}"] = _gaussian_exceedance(1.0, dlc)
+        out[f"static_tire_load_{c}_N"] = static
     peaks = {}
-    for side in "LR":
-        psd = spectra[f"dl_{side}"]
+    for c in wheels:
+        psd = spectra[f"dl_{c}"]
         rms_value = sigma(psd)
         factor = gaussian_peak_factor(f, psd, duration) or 0.0
-        peaks[side] = factor * rms_value
-        out[f"travel_rms_{side}_m"] = rms_value
-        out[f"travel_max_{side}_m"] = peaks[side]
+        peaks[c] = factor * rms_value
+        out[f"travel_rms_{c}_m"] = rms_value
+        out[f"travel_max_{c}_m"] = peaks[c]
         # a zero-mean Gaussian: the expected extremes of either sign are equal
-        out[f"travel_compression_max_{side}_m"] = peaks[side]
-        out[f"travel_rebound_max_{side}_m"] = peaks[side]
-    out["travel_rms_m"] = max(out["travel_rms_L_m"], out["travel_rms_R_m"])
+        out[f"travel_compression_max_{c}_m"] = peaks[c]
+        out[f"travel_rebound_max_{c}_m"] = peaks[c]
+    out["travel_rms_m"] = max(out[f"travel_rms_{c}_m"] for c in wheels)
     out["travel_max_m"] = max(peaks.values())
     if travel_limit_m is not None:
         limit = _positive("travel_limit_m", travel_limit_m)
         out["travel_limit_m"] = limit
         out["travel_max_over_limit"] = out["travel_max_m"] / limit
-        for side in "LR":
-            out[f"travel_exceedance_fraction_{side}"] = 2.0 * _gaussian_exceedance(
-                limit, out[f"travel_rms_{side}_m"])
-    out["camber_rms_L_deg"] = sigma(spectra["camber_L_deg"])
-    out["camber_rms_R_deg"] = sigma(spectra["camber_R_deg"])
+        for c in wheels:
+            out[f"travel_exceedance_fraction_{c}"] = 2.0 * _gaussian_exceedance(
+                limit, out[f"travel_rms_{c}_m"])
+    for c in wheels:
+        out[f"camber_rms_{c}_deg"] = sigma(spectra[f"camber_{c}_deg"])
     out["roll_rms_deg"] = sigma(spectra["roll_deg"])
-    out["nlt_rms"] = sigma(spectra["nlt"])
+    if full:
+        out["pitch_rms_deg"] = sigma(spectra["pitch_deg"])
+        out["nlt_rms_front"] = sigma(spectra["nlt_front"])
+        out["nlt_rms_rear"] = sigma(spectra["nlt_rear"])
+        out["llt_rms"] = sigma(spectra["llt"])
+    else:
+        out["nlt_rms"] = sigma(spectra["nlt"])
     settings = {"dampers": model.dampers, "preset": model.preset,
                 "frequency_band_Hz": [f_lo, f_hi], "frequency_points": int(f.size),
                 "fd_error_relative": model.fd_error}
+    if full:
+        settings["wheelbase_delay_s"] = model.delay(speed)
     return {"measures": out, "spectra": weighted, "settings": settings, "model": model}
 
 
@@ -919,7 +958,7 @@ class RideAnalysis:
         out["measures"] = self.measures
         if len(self.measures) == 2:
             diff = {}
-            for key in SUMMARY_KEYS:
+            for key in keys:
                 a, b = self.measures["time"].get(key), self.measures["frequency"].get(key)
                 if isinstance(a, float) and isinstance(b, float) and b != 0.0:
                     diff[key] = 100.0 * (a - b) / b
@@ -935,9 +974,9 @@ def ride_analysis(vehicle=None, *, road, speed, damper=None, zeta_c=None, rho=No
     Parameters
     ----------
     vehicle : Vehicle or FullVehicle, optional
-        Default: the built-in vehicle. A full vehicle (FULLCAR.md 5-6): time domain only, the
-        rear wheels on the front tracks ``L / V`` later, the measures with the full vehicle's
-        names (:mod:`rollplane.measures`).
+        Default: the built-in vehicle. A full vehicle (FULLCAR.md 5-6): the rear wheels on the
+        front tracks ``L / V`` later (in the frequency domain through the delayed-road transfer
+        functions), the measures with the full vehicle's names (:mod:`rollplane.measures`).
     road : RoadInput, RoadSpec, RandomRoad, DataFrame or path
         A random road (both methods) or a measured profile (time domain only).
     speed : float
@@ -970,7 +1009,7 @@ def ride_analysis(vehicle=None, *, road, speed, damper=None, zeta_c=None, rho=No
     from .solve import resolve_damper
 
     vehicle = _vehicle(vehicle)
-    method = _method(method, vehicle)
+    method = _method(method)
     if method == "frequency" and solver_options:
         raise ValueError(f"{', '.join(solver_options)}: solver options apply to the time domain "
                          "only (method='time' or 'both')")
@@ -1091,7 +1130,7 @@ def ride_map(vehicle=None, *, speeds, classes, dampers=STUDY_DAMPERS, method="ti
     from .solve import simulate_many
 
     vehicle = _vehicle(vehicle)
-    method = _method(method, vehicle)
+    method = _method(method)
     speeds = [_positive("speeds", s) for s in speeds]
     classes = [str(c).strip().upper() for c in classes]
     dampers = list(dampers)

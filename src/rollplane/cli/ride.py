@@ -25,7 +25,8 @@ def add_parser(subparsers):
                     "DIR/timeseries.csv, DIR/ride_spectra.png and DIR/ride_timeseries.png; with "
                     "--speeds/--classes a map over speed and class for the three dampers of "
                     "STUDIES.md writes DIR/ride_map.csv and DIR/ride_map_<measure>.png. A full "
-                    "vehicle (--model full or a model = \"full\" file; time domain only) adds "
+                    "vehicle (--model full or a model = \"full\" file; both methods, the rear "
+                    "wheels on the front tracks L / V later) adds "
                     "the longitudinal and pitch axes and measures each corner.")
     add_vehicle_option(parser)
     add_damper_options(parser)
@@ -110,9 +111,6 @@ def parse_seat_offset(values, vehicle):
 def run(args):
     vehicle = vehicle_from_args(args)
     args.seat_offset = parse_seat_offset(args.seat_offset, vehicle)
-    if vehicle.model == "full" and args.method != "time":
-        raise CommandError(f"--method {args.method}: the frequency domain is not available for "
-                           "the full vehicle yet (use --method time)")
     out = Path(args.out)
     if args.speeds is not None or args.classes is not None:
         return run_map(args, vehicle, out)
