@@ -157,9 +157,9 @@ def test_full_vehicle_measures_have_the_fullcar_names(full, short_road):
     assert summary["settings"]["seat_point_m"] == pytest.approx([0.95, -0.35, full.sprung.cg[1]])
 
 
-def test_frequency_domain_is_refused_on_the_full_vehicle(full, short_road):
-    with pytest.raises(ValueError, match="not available for the full vehicle"):
-        ride.ride_analysis(full, road=short_road, speed=20.0, method="frequency")
+def test_measured_profile_runs_in_the_time_domain_only(full, short_road):
+    with pytest.raises(ValueError, match="measured profile"):
+        ride.ride_analysis(full, road=short_road.table(), speed=20.0, method="both")
     with pytest.raises(ValueError, match="seat_offset"):
         measures.seat_accelerations(rollplane.simulate(full, duration=0.05), full, (0.1, 0.2))
 
@@ -179,8 +179,7 @@ def test_ride_cli_on_the_full_vehicle(tmp_path):
     (["--model", "full", "--seat-offset", "0.9", "x", "0"], "--seat-offset"),
     (["--model", "full", "--seat-offset", "0.9", "0"], "--seat-offset"),
     (["--seat-offset", "abc", "0"], "--seat-offset"),
-    (["--model", "full", "--method", "frequency"], "--method"),
-    (["--model", "full", "--method", "both"], "--method"),
+    (["--model", "full", "--method", "both", "--seat-offset", "0", "0"], "--seat-offset"),
 ])
 def test_ride_cli_bad_input(tmp_path, capsys, argv, option):
     out = tmp_path / "bad"
