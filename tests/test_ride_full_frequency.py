@@ -27,8 +27,10 @@ def full():
 
 @pytest.fixture(scope="module")
 def long_class_c(full):
-    """Class C at 20 m/s, 2 km (100 s; the half-car's agreement test uses the same road)."""
-    spec = ride.road_spec("C", vehicle=full, length_m=2000.0, seed=2)
+    """Class C at 20 m/s, 4 km (200 s), the half-car's agreement test's seed. The pitch and roll
+    angle RMS are ~1 Hz body-mode measures: on 2 km one realisation scatters by up to ~5-7 %
+    about the spectral value, on 4 km by ~3 % (on 10 km ~1 %)."""
+    spec = ride.road_spec("C", vehicle=full, length_m=4000.0, seed=3)
     return ride.ride_analysis(full, road=spec, speed=20.0, damper="linear", method="both",
                               seat_offset=FRONT_SEAT)
 
@@ -54,8 +56,8 @@ def test_time_and_frequency_domain_agree_for_the_linear_damper(full, long_class_
     # the rear tires see the front road again L / V later: the rear DLC is its own number
     assert freq["dlc_RR"] != pytest.approx(freq["dlc_FR"], rel=0.02)
     assert time["pitch_rms_deg"] == pytest.approx(freq["pitch_rms_deg"], rel=0.05)
-    assert time["roll_rms_deg"] == pytest.approx(freq["roll_rms_deg"], rel=0.08)
-    assert freq["evaluated_duration_s"] == pytest.approx(99.5)
+    assert time["roll_rms_deg"] == pytest.approx(freq["roll_rms_deg"], rel=0.05)
+    assert freq["evaluated_duration_s"] == pytest.approx(199.5)
     summary = analysis.summary()
     assert summary["method"] == "both"
     diff = summary["time_vs_frequency_percent"]
