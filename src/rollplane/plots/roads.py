@@ -25,6 +25,9 @@ AXIS_TEXT = {
     "vertical": ("vertical acceleration, Wk", "m/s^2"),
     "lateral": ("lateral specific force, Wd", "m/s^2"),
     "roll": ("roll acceleration, We", "rad/s^2"),
+    # full vehicle (FULLCAR.md 6)
+    "longitudinal": ("longitudinal specific force, Wd", "m/s^2"),
+    "pitch": ("pitch acceleration, We", "rad/s^2"),
 }
 
 
@@ -107,7 +110,8 @@ def ride_spectra_figure(spectra, damper, title, measures=None):
     ----------
     spectra : dict
         ``RideAnalysis.spectra``: ``"time"`` and/or ``"frequency"``, each with ``f`` [Hz] and
-        per axis ``vertical``, ``lateral``, ``roll`` the weighted one-sided PSD.
+        per axis ``vertical``, ``lateral``, ``roll`` (full vehicle: also ``longitudinal``,
+        ``pitch``, a panel each) the weighted one-sided PSD.
     damper : str
         Damper name (colour and legend).
     title : str
@@ -115,9 +119,11 @@ def ride_spectra_figure(spectra, damper, title, measures=None):
     measures : dict, optional
         ``RideAnalysis.measures`` (method -> measures): the weighted RMS values go in the legend.
     """
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.6), constrained_layout=True)
+    names = [axis for axis in AXIS_TEXT if all(axis in spectra[m] for m in spectra)]
+    fig, axes = plt.subplots(1, len(names), figsize=(4.7 * len(names), 4.6),
+                             constrained_layout=True)
     colour = damper_colour(damper)
-    for ax, axis in zip(axes, ("vertical", "lateral", "roll")):
+    for ax, axis in zip(np.atleast_1d(axes), names):
         text, unit = AXIS_TEXT[axis]
         for method in ("time", "frequency"):
             if method not in spectra:
@@ -126,7 +132,7 @@ def ride_spectra_figure(spectra, damper, title, measures=None):
             psd = spectra[method][axis]
             sel = (f > 0) & (f <= 80.0)
             label = f"{method} domain"
-            key = f"a_w_{axis}_{'rad' if axis == 'roll' else 'm'}_s2"
+            key = f"a_w_{axis}_{'rad' if axis in ('roll', 'pitch') else 'm'}_s2"
             if measures and key in measures.get(method, {}):
                 label += f": a_w {measures[method][key]:.3f} {unit}"
             ax.loglog(f[sel], psd[sel], METHOD_STYLES[method], lw=1.0 if method == "time" else 1.5,
