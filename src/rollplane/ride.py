@@ -620,8 +620,9 @@ LINEAR_OUTPUTS = ("z_s_ddot", "phi_s_ddot", "phi_s", "F_tL", "F_tR", "dl_L", "dl
 #: longitudinal load transfer less its static value).
 FULL_LINEAR_OUTPUTS = (
     ("z_s_ddot", "theta_s_ddot", "phi_s_ddot", "theta_s", "phi_s")
-    + tuple(f"{m}_{c}" if m == "dl" else f"{m}{c}" if m == "F_t" else f"camber_{c}_deg"
-            for m in ("F_t", "dl", "camber") for c in ("FL", "FR", "RL", "RR"))
+    + tuple(f"F_t{c}" for c in ("FL", "FR", "RL", "RR"))
+    + tuple(f"dl_{c}" for c in ("FL", "FR", "RL", "RR"))
+    + tuple(f"camber_{c}_deg" for c in ("FL", "FR", "RL", "RR"))
     + ("roll_deg", "pitch_deg", "nlt_front", "nlt_rear", "llt"))
 #: Frequency points per decade of the frequency-domain integration (log spaced over the road's
 #: temporal band). On the default vehicle the weighted RMS values change by < 1e-5 between 200
