@@ -22,6 +22,7 @@ References
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -457,6 +458,26 @@ def _side_kinematics_at(geo, g, z_s, phi_s, z_u, z_s_dot, phi_s_dot, z_u_dot, ex
 # --- Python-level helpers (not compiled) -------------------------------------------------------
 
 def side_geometry(hard_points, roll_centre, tire_radius):
+    """Build one side's geometry array from its hard points (a new array; see
+    :func:`_side_geometry` for the parameters).
+
+    Sweeps build the same geometry for every run (a vehicle copied with another damper is a new
+    object with the same hard points), so the arrays are remembered by their (immutable) hard
+    points, roll centre and radius.
+    """
+    key = (hard_points, (float(roll_centre[0]), float(roll_centre[1])), float(tire_radius))
+    try:
+        return _cached_side_geometry(*key).copy()
+    except TypeError:   # hard points that cannot be hashed (not the frozen dataclass)
+        return _side_geometry(*key)
+
+
+@functools.lru_cache(maxsize=512)
+def _cached_side_geometry(hard_points, roll_centre, tire_radius):
+    return _side_geometry(hard_points, roll_centre, tire_radius)
+
+
+def _side_geometry(hard_points, roll_centre, tire_radius):
     """Build one side's geometry array from its hard points.
 
     Parameters
