@@ -18,8 +18,8 @@ from pathlib import Path
 from . import __version__
 from . import report as rep
 from .results import write_atomic, write_json
-from .studies.reproduce import check_output_folder
-from .studies.reproduce import write_folder as _write_folder
+from .outputs import check_output_folder
+from .outputs import write_folder as _write_folder
 
 COMPARE_MARKER = ".rollplane-compare"
 CALIBRATE_MARKER = ".rollplane-calibrate"

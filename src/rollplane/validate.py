@@ -376,7 +376,7 @@ def _summary(vehicle, engine, results, duration, generator, engine_version):
 
 def check_output_folder(out):
     """Refuse an output folder that is neither new, empty nor an earlier validation result."""
-    from .studies.reproduce import check_output_folder as check
+    from .outputs import check_output_folder as check
 
     check(out, MARKER_FILE, "validate")
 
@@ -395,7 +395,7 @@ def write_validation(validation, out):
     from .plots import save_figure
     from .plots import validate as figures
     from .results import write_atomic, write_json
-    from .studies.reproduce import write_folder
+    from .outputs import write_folder
 
     def write_files(folder):
         names = {}
