@@ -1,7 +1,7 @@
 """``rollplane explore``: the interactive damper explorer in the browser (docs/explore.md)."""
 from __future__ import annotations
 
-from . import CommandError, add_vehicle_option
+from . import CommandError, add_vehicle_option, vehicle_from_args
 
 
 def add_parser(subparsers):
@@ -9,7 +9,8 @@ def add_parser(subparsers):
         "explore", help="interactive damper explorer in the browser (Panel/Bokeh)",
         description="Serve the explorer page on this machine and open it: two dampers on the "
                     "same run, time histories, peaks, peak-versus-speed curves and the animated "
-                    "rear view of the linkage. Listens on 127.0.0.1 only unless --host says "
+                    "rear view of the linkage; the half-car, or the full vehicle with --model "
+                    "full or a full-vehicle --vehicle file. Listens on 127.0.0.1 only unless --host says "
                     "otherwise. Needs the 'explore' extra (pip install 'rollplane[explore]').")
     add_vehicle_option(parser)
     parser.add_argument("--host", default="127.0.0.1", metavar="ADDR",
@@ -25,7 +26,7 @@ def add_parser(subparsers):
 def run(args):
     from pathlib import Path
 
-    from ..vehicle import default_vehicle_text, load_vehicle
+    from ..vehicle import default_full_vehicle_text, default_vehicle_text
 
     if not 0 <= args.port <= 65535:
         raise CommandError(f"--port: must be 0..65535, got {args.port}")
@@ -39,9 +40,13 @@ def run(args):
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"rollplane explore: warning: listening on {args.host}: the page (and this "
               f"machine's CPU) is open to that network", flush=True)
-    vehicle = load_vehicle(args.vehicle)
-    source_text = (default_vehicle_text() if args.vehicle is None
-                   else Path(args.vehicle).read_text("utf-8"))
+    vehicle = vehicle_from_args(args)   # --vehicle FILE, or the built-in one of --model
+    if args.vehicle is not None:
+        source_text = Path(args.vehicle).read_text("utf-8")
+    elif vehicle.model == "full":
+        source_text = default_full_vehicle_text()
+    else:
+        source_text = default_vehicle_text()
     try:
         explore.serve(vehicle, source_text, host=args.host, port=args.port,
                       show=not args.no_browser, announce=lambda line: print(line, flush=True))

@@ -24,11 +24,11 @@ def make_server(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, sh
 
     Parameters
     ----------
-    vehicle : Vehicle, optional
-        Default: the built-in vehicle.
+    vehicle : Vehicle or FullVehicle, optional
+        Default: the built-in half-car.
     source_text : str, optional
         The vehicle's TOML text (exported with the page's dampers); default: the packaged
-        default vehicle file (then ``vehicle`` must be the default vehicle).
+        default file of the vehicle's model (then ``vehicle`` must be that default vehicle).
     host : str
         Address to listen on; the loopback ``127.0.0.1`` by default. Another interface only when
         asked (``rollplane explore --host``).
@@ -47,13 +47,14 @@ def make_server(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, sh
     """
     import panel as pn
 
-    from ..vehicle import default_vehicle_text, load_vehicle
+    from ..vehicle import default_full_vehicle_text, default_vehicle_text, load_vehicle
     from .app import AppContext, create_app
 
     if vehicle is None:
         vehicle = load_vehicle()
     if source_text is None:
-        source_text = default_vehicle_text()
+        source_text = (default_full_vehicle_text() if vehicle.model == "full"
+                       else default_vehicle_text())
     context = AppContext(vehicle, source_text)
     threading.Thread(target=context.warm_up, name="rp-warm-up", daemon=True).start()
     port = int(port) or _free_port(host)

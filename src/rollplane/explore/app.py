@@ -10,6 +10,9 @@ about 2 ms each); the time histories, the peaks table, the rear view and the exp
 updated in one document patch; then the peak curve over speed is computed in a worker thread
 (:func:`rollplane.simulate_many` in small chunks, a newer change makes an older sweep stop) and
 drawn when it is done. A failed run shows its message and leaves the last good figures.
+
+The page follows the vehicle's model: a full vehicle (FULLCAR.md) offers its four wheels and the
+braking step, its measures, dampers A and B on both axles, and the rear view of either axle.
 """
 from __future__ import annotations
 
@@ -46,6 +49,9 @@ SWEEP_CHUNK = 2               # cases per simulate_many call of a sweep: a stale
 # one batch at a time over the process: Numba's workqueue threading layer runs one parallel
 # region at a time, and two tabs may sweep together
 SWEEP_LOCK = threading.Lock()
+AXLE_VIEWS = {"front axle": "front", "rear axle": "rear"}
+SWEEP_LABELS = {"a_max": "lateral acceleration A_max [m/s^2]",
+                "a_x": "longitudinal acceleration A_x [m/s^2]", "speed": "speed [m/s]"}
 
 class AppContext:
     """What every session shares: the vehicle and its source text, the warm-up state, a worker."""
@@ -53,7 +59,10 @@ class AppContext:
     def __init__(self, vehicle, source_text):
         self.vehicle = vehicle
         self.source_text = source_text
-        self.geos = poses.geometries(vehicle)
+        # the rear view's geometry per drawn axle (a half-car has one: None)
+        self.axle_geos = ({axle: poses.geometries(vehicle, axle) for axle in ("front", "rear")}
+                          if vehicle.model == "full" else {None: poses.geometries(vehicle)})
+        self.geos = next(iter(self.axle_geos.values()))
         self.warm = threading.Event()
         self.warm_error = None
 
@@ -63,13 +72,14 @@ class AppContext:
             case = cs.default_case(self.vehicle)
             damper_a, _ = cs.default_dampers(self.vehicle)
             damper = cs.build_damper(damper_a, self.vehicle, "warm_up")
-            result = cs.run_case(case, damper, self.vehicle)
+            vehicle = cs.damped_vehicle(damper_a, self.vehicle, "warm_up")
+            result = cs.run_case(case, None, vehicle)
             # the page's other compiled calls: the linkage pose and the damper curve
             poses.drawing(poses.result_pose(result, 0, self.geos))
             damper.force_at(np.linspace(-1.0, 1.0, 3))
-            sweep = cs.sweep(case, damper, self.vehicle)
+            sweep = cs.sweep(case, None, self.vehicle)
             with SWEEP_LOCK:
-                cs.run_sweep_chunk(sweep.cases[:2], self.vehicle.with_damper(damper))
+                cs.run_sweep_chunk(sweep.cases[:2], vehicle)
         except Exception as exc:  # reported on the page
             self.warm_error = f"{type(exc).__name__}: {exc}"
         finally:
@@ -82,6 +92,8 @@ class Explorer:
     def __init__(self, context):
         self.ctx = context
         self.vehicle = context.vehicle
+        self.full = self.vehicle.model == "full"
+        self.measure_table = cs.measures_of(self.vehicle)
         self.doc = pn.state.curdoc
         self.case = cs.default_case(self.vehicle)
         dampers = cs.default_dampers(self.vehicle)
@@ -133,13 +145,18 @@ class Explorer:
             self.damper_boxes[label] = pn.Column(margin=0, sizing_mode="stretch_width")
             self._make_damper_fields(label)
         self.measures = widget(
-            pn.widgets.MultiChoice, "time histories", value=list(cs.DEFAULT_MEASURES),
-            options={cs.measure_title(m): m for m in cs.MEASURES}, max_items=6,
+            pn.widgets.MultiChoice, "time histories",
+            value=list(cs.default_measures(v, self.case)),
+            options={cs.measure_title(m): m for m in self.measure_table}, max_items=6,
             sizing_mode="stretch_width")
         self.measures.param.watch(self._measures_changed, "value")
         self.sweep_measure = widget(
             select, "peak curve of", value="z_s_ddot", width=300,
-            options={cs.measure_title(m): m for m in cs.SWEEP_MEASURES})
+            options={cs.measure_title(m): m for m in cs.sweep_measures_of(v)})
+        # a full vehicle's rear view shows one axle at a time
+        self.axle_view = widget(select, "rear view of", options=AXLE_VIEWS, value="front",
+                                width=140, css_classes=["rp-axle"], visible=self.full)
+        self.axle_view.param.watch(lambda e: self._draw_frame(), "value")
         self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
         self.player = widget(pn.widgets.Player, "time", start=0, end=1, value=0,
                               interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
@@ -157,7 +174,9 @@ class Explorer:
         self.message.visible = False
         # texts that change with every run are Bokeh Divs (a property change, no pane update)
         self.readout = text_div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
-        self.peaks = text_div("rp-peaks", width=480, height=575)   # with the run status below
+        rows = len(self.measure_table)
+        self.peaks = text_div("rp-peaks", width=480, height=575 + 22 * max(0, rows - 18))
+        # (with the run status below)
         self.sweep_status = text_div("rp-sweep-status", width=360, height=24)
         self.command = text_div("rp-command-box", width=340, height=330)
         self.download_script = widget(
@@ -292,10 +311,16 @@ class Explorer:
 
     def _layout(self):
         v = self.vehicle
+        if self.full:
+            about = (f"full vehicle (FULLCAR.md), wheelbase {v.wheelbase:g} m, C_crit front "
+                     f"{v.front.critical_damping:g} / rear {v.rear.critical_damping:g} N s/m; "
+                     f"dampers A and B on both axles")
+        else:
+            about = f"half-car, C_crit {v.critical_damping:g} N s/m"
         head = pn.pane.HTML(
             f"<b>rollplane explore</b> &mdash; {html.escape(v.name)}"
-            f"<br><span class='rp-note'>vehicle: {html.escape(str(v.source))}, "
-            f"C_crit {v.critical_damping:g} N s/m</span>", stylesheets=[CSS],
+            f"<br><span class='rp-note rp-vehicle' data-model='{v.model}'>vehicle: "
+            f"{html.escape(str(v.source))}, {about}</span>", stylesheets=[CSS],
             sizing_mode="stretch_width")
         case_box = pn.Column(self.preset, self.input, self.wheel, self.road_class,
                              *[f.panel for f in self.fields.values()],
@@ -322,7 +347,7 @@ class Explorer:
                          "simulated poses; A solid, B faint; tire width schematic</span>",
                          stylesheets=[CSS]),
             self.pose_fig, self.player,
-            pn.Row(self.playback, self.exaggeration, self.show_b), self.readout,
+            pn.Row(self.axle_view, self.playback, self.exaggeration, self.show_b), self.readout,
             sizing_mode="stretch_width")
         peaks = pn.Column(pn.pane.HTML("<b>Peaks</b> <span class='rp-note'>signed peak of each "
                                        "measure; B vs A: change of |peak|</span>",
@@ -362,6 +387,13 @@ class Explorer:
             return
         self._show_case_fields()
         self.run()
+        if self.full and self.results:
+            # the default time histories follow the excited wheel unless the user chose others
+            old = cs.default_measures(self.vehicle, self._shown_case)
+            new = cs.default_measures(self.vehicle, self.case)
+            if tuple(self.measures.value) == tuple(old) and new != old:
+                self.measures.value = list(new)
+        self._shown_case = self.case
 
     def _changed(self, key):
         if not self._building:
@@ -395,8 +427,10 @@ class Explorer:
         road = self.input.value == "road"
         pulse = self.input.value in ("bump", "pothole")
         lateral = self.input.value == "lateral"
-        visible = {"amplitude": pulse, "x_d": pulse, "a_max": lateral, "sigma": lateral,
-                   "duration": not road, "road_length": road, "road_seed": road, "speed": True}
+        braking = self.input.value == "braking"
+        visible = {"amplitude": pulse, "x_d": pulse, "a_max": lateral,
+                   "sigma": lateral or braking, "a_x": braking, "duration": not road,
+                   "road_length": road, "road_seed": road, "speed": True}
         for name, f in self.fields.items():
             f.panel.visible = visible[name]
         self.wheel.visible = pulse
@@ -409,7 +443,7 @@ class Explorer:
         values["road_seed"] = int(values["road_seed"])
         return cs.check_case(cs.Case(preset=self.preset.value, input=self.input.value,
                                      wheel=self.wheel.value, road_class=self.road_class.value,
-                                     **values))
+                                     **values), self.vehicle)
 
     def current_dampers(self):
         """Damper dictionaries of A and B from the widgets (SI)."""
@@ -432,11 +466,14 @@ class Explorer:
             case = self.current_case()
             values = self.current_dampers()
             dampers = {k: cs.build_damper(values[k], self.vehicle, f"explore_{k}") for k in "AB"}
+            # every strut (both axles of a full vehicle, each on its own C_crit)
+            damped = {k: cs.damped_vehicle(values[k], self.vehicle, f"explore_{k}")
+                      for k in "AB"}
         except (cs.FieldError, ValueError) as exc:
             self._show_messages(f"{exc}")
             return
         start = time.perf_counter()
-        results = {k: cs.run_case(case, dampers[k], self.vehicle) for k in "AB"}
+        results = {k: cs.run_case(case, None, damped[k]) for k in "AB"}
         elapsed = (time.perf_counter() - start) * 1e3
         failed = [k for k in "AB" if not results[k].ok]
         if failed:
@@ -448,8 +485,10 @@ class Explorer:
                 f"data-run-status='failed'>the last run failed ({elapsed:.1f} ms); showing run "
                 f"{self.run_count}</p>")
             return
+        if not hasattr(self, "_shown_case"):
+            self._shown_case = case
         self.case, self.damper_values, self.results = case, values, results
-        self.dampers = dampers
+        self.dampers, self.damped = dampers, damped
         self.run_count += 1
         self.last_run_ms = elapsed
         self._show_messages()
@@ -462,8 +501,9 @@ class Explorer:
         self._set_player_range(time_s=self._frame_time(self.player.value))
         self._draw_frame()
         self._draw_export()
-        self.sweep_span.location = case.a_max if case.input == "lateral" else case.speed
-        self._start_sweep(case, dampers)
+        self.sweep_span.location = {"lateral": case.a_max, "braking": case.a_x}.get(
+            case.input, case.speed)
+        self._start_sweep(case, damped)
 
     def _draw_histories(self):
         if not self.results:
@@ -481,7 +521,7 @@ class Explorer:
         selected = set(self.measures.value)
         rows = []
         peaks = {k: cs.measure_peaks(self.results[k]) for k in "AB"}
-        for name in cs.MEASURES:
+        for name in self.measure_table:
             a, b = peaks["A"][name], peaks["B"][name]
             if abs(a) > 0:
                 change = (abs(b) - abs(a)) / abs(a) * 100.0
@@ -544,10 +584,12 @@ class Explorer:
         t = float(result_a.time[index])
         exact = self.case.preset == "exact"
         k_motion = float(self.exaggeration.value)
+        axle = self.axle_view.value if self.full else None
+        geos = self.ctx.axle_geos[axle]
         try:
             frames = {k: poses.drawing(poses.result_pose(self.results[k],
                                                          min(index, len(self.results[k].time) - 1),
-                                                         self.ctx.geos, exact, k_motion))
+                                                         geos, exact, k_motion))
                       for k in "AB"}
         except poses.AssemblyError as exc:
             self.readout.text = (f"<span class='rp-readout' data-time='{t!r}'>t = {t:.3f} s: "
@@ -565,40 +607,53 @@ class Explorer:
             for span in self.cursor_spans:
                 span.location = t
             # a Label, not the title: a new title text would lay the figure out again
+            where = ""
+            if self.full:
+                i = min(index, len(result_a.time) - 1)
+                where = (f"{axle} axle, pitch A {result_a['pitch_deg'][i]:+.2f} deg "
+                         f"(nose down +), ")
             if k_motion == 1.0:
-                self.pose_label.text = f"t = {t:.3f} s, motion to scale"
+                self.pose_label.text = f"t = {t:.3f} s, {where}motion to scale"
                 self.pose_label.text_color = "#222222"
             else:
-                self.pose_label.text = (f"t = {t:.3f} s, MOTION EXAGGERATED x{k_motion:g} "
-                                        "(not to scale)")
+                self.pose_label.text = (f"t = {t:.3f} s, {where}MOTION EXAGGERATED "
+                                        f"x{k_motion:g} (not to scale)")
                 self.pose_label.text_color = "#b3261e"
             parts = []
+            c = poses.AXLE_PREFIX[axle] if self.full else ""
             for k in "AB":
                 r = self.results[k]
                 i = min(index, len(r.time) - 1)
-                parts.append(f"{k}: roll {r['roll_deg'][i]:+.2f} deg, camber L "
-                             f"{r['camber_L_deg'][i]:+.2f} / R {r['camber_R_deg'][i]:+.2f} deg, "
-                             f"tire load L {r['F_tL'][i]:.0f} / R {r['F_tR'][i]:.0f} N")
+                pitch = ""
+                if self.full:
+                    value = float(r["pitch_deg"][i])
+                    pitch = (f"pitch <span data-pitch='{k}' data-value='{value!r}'>"
+                             f"{value:+.2f}</span> deg, ")
+                parts.append(f"{k}: {pitch}roll {r['roll_deg'][i]:+.2f} deg, camber L "
+                             f"{r[f'camber_{c}L_deg'][i]:+.2f} / R "
+                             f"{r[f'camber_{c}R_deg'][i]:+.2f} deg, tire load L "
+                             f"{r[f'F_t{c}L'][i]:.0f} / R {r[f'F_t{c}R'][i]:.0f} N")
             self.readout.text = (f"<div class='rp-readout' data-time='{t!r}' "
                                  f"data-frame='{self.player.value}'>"
                                    f"t = {t:.3f} s<br>{'<br>'.join(parts)}</div>")
 
     # --- background sweep -----------------------------------------------------------------
-    def _start_sweep(self, case, dampers):
-        """Start the peak curve after a short pause (a drag of several changes sweeps once)."""
+    def _start_sweep(self, case, damped):
+        """Start the peak curve after a short pause (a drag of several changes sweeps once);
+        ``damped``: label -> the vehicle with that damper on every strut."""
         self._sweep_generation += 1
         generation = self._sweep_generation
 
         def submit():
             if generation == self._sweep_generation:
-                self._executor.submit(self._sweep_job, generation, case, dampers)
+                self._executor.submit(self._sweep_job, generation, case, damped)
 
         if self.doc is None:   # no server (a script or test drives the page object)
             submit()
         else:
             self.doc.add_timeout_callback(submit, SWEEP_DELAY_MS)
 
-    def _sweep_job(self, generation, case, dampers):
+    def _sweep_job(self, generation, case, damped):
         frames, variable, values, error = {}, "speed", (), None
         if generation != self._sweep_generation:
             return
@@ -610,9 +665,9 @@ class Explorer:
             numba.set_num_threads(1)
 
             for k in "AB":
-                sweep = cs.sweep(case, dampers[k], self.vehicle)
-                vehicle = self.vehicle.with_damper(dampers[k])
-                cases = [dict(c, damper=None) for c in sweep.cases]
+                sweep = cs.sweep(case, None, self.vehicle)
+                vehicle = damped[k]
+                cases = sweep.cases
                 parts = []
                 for start in range(0, len(cases), SWEEP_CHUNK):
                     if generation != self._sweep_generation:
@@ -653,9 +708,7 @@ class Explorer:
                 failed += sum(y is None for y in ys)
                 self.sweep_src[k].data = {"x": xs, "y": [math.nan if y is None else y
                                                          for y in ys]}
-            label = ("lateral acceleration A_max [m/s^2]" if self.sweep_variable == "a_max"
-                     else "speed [m/s]")
-            self.sweep_fig.xaxis.axis_label = label
+            self.sweep_fig.xaxis.axis_label = SWEEP_LABELS[self.sweep_variable]
             self.sweep_fig.yaxis.axis_label = f"|peak| {cs.measure_title(measure)}"
             note = f", {failed} run(s) failed (gaps)" if failed else ""
             self.sweep_status.text = (f"<span class='rp-note' data-sweep='{self.run_count}'>"
@@ -675,7 +728,8 @@ class Explorer:
                                          self.vehicle.name))
 
     def _vehicle_file(self):
-        return io.StringIO(export.vehicle_toml(self.ctx.source_text, self.damper_values))
+        return io.StringIO(export.vehicle_file(self.vehicle, self.ctx.source_text,
+                                               self.damper_values))
 
     def close(self):
         """Stop the worker (session destroyed)."""

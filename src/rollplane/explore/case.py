@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass, field, replace
 
 from .. import damper as damper_mod
-from .. import ride
+from .. import models, ride
 from ..results import signed_peak
 from ..solve import simulate, simulate_many
 
@@ -90,7 +90,10 @@ CASE_FIELDS = _fields(
     Field("amplitude", "pulse height/depth", "mm", 1.0, 500.0, 1.0, scale=1e-3),
     Field("x_d", "pulse length", "m", 0.1, 5.0, 0.05),
     Field("a_max", "lateral acceleration A_max", "m/s^2", 0.5, 12.0, 0.25),
-    Field("sigma", "lateral rise rate sigma", "1/s", 1.0, 50.0, 0.5),
+    Field("sigma", "rise rate sigma (lateral, braking)", "1/s", 1.0, 50.0, 0.5),
+    # full vehicle (FULLCAR.md 5): braking negative, traction positive; beyond about 1 g the
+    # tires could not transmit it
+    Field("a_x", "longitudinal acceleration A_x", "m/s^2", -12.0, 6.0, 0.25),
     Field("duration", "duration", "s", 0.5, 10.0, 0.5),
     Field("road_length", "road length", "m", 20.0, 500.0, 10.0),
     Field("road_seed", "road seed", "-", 0.0, 10_000.0, 1.0, integer=True),
@@ -137,44 +140,118 @@ MEASURES = {
     "nlt": ("normalized load transfer NLT", "-", 1.0, False),
 }
 DEFAULT_MEASURES = ("z_s_ddot", "roll_deg", "camber_R_deg", "nlt")
+
+CORNER_NAMES = {"FL": "front left", "FR": "front right", "RL": "rear left", "RR": "rear right"}
+# the full vehicle's measures (FULLCAR.md 6), same layout as MEASURES
+FULL_MEASURES = {
+    "z_s_ddot": ("sprung-mass vertical acceleration", "m/s^2", 1.0, False),
+    "pitch_deg": ("pitch angle (nose down +)", "deg", 1.0, False),
+    "pitch_rate_deg_s": ("pitch rate", "deg/s", 1.0, False),
+    "roll_deg": ("roll angle", "deg", 1.0, False),
+    "roll_rate_deg_s": ("roll rate", "deg/s", 1.0, False),
+    "z_front": ("front roll-centre heave (dive = -)", "mm", 1e-3, False),
+    "z_rear": ("rear roll-centre heave", "mm", 1e-3, False),
+    **{f"camber_{c}_deg": (f"camber {w}", "deg", 1.0, False) for c, w in CORNER_NAMES.items()},
+    **{f"dl_{c}": (f"strut travel from static {w} (compression +)", "mm", 1e-3, True)
+       for c, w in CORNER_NAMES.items()},
+    **{f"F_t{c}": (f"tire load {w}", "N", 1.0, False) for c, w in CORNER_NAMES.items()},
+    "nlt_front": ("normalized load transfer NLT front", "-", 1.0, False),
+    "nlt_rear": ("normalized load transfer NLT rear", "-", 1.0, False),
+    "llt": ("longitudinal load transfer (from static)", "-", 1.0, False),
+    "z_G_ddot": ("CG vertical acceleration", "m/s^2", 1.0, False),
+    "y_G_ddot": ("CG lateral acceleration", "m/s^2", 1.0, False),
+}
+_ALL_MEASURES = {**MEASURES, **FULL_MEASURES}
 # the peak curve uses the peaks of simulate_many, which has no series to subtract the static
 # value from
 SWEEP_MEASURES = tuple(name for name, item in MEASURES.items() if not item[3])
 
 
+def measures_of(vehicle):
+    """The measures the page shows for ``vehicle`` (its model's columns): name -> (label, unit,
+    scale, from static)."""
+    return FULL_MEASURES if vehicle.model == "full" else MEASURES
+
+
+def sweep_measures_of(vehicle):
+    """The measures the peak curve offers for ``vehicle`` (those not counted from static)."""
+    return tuple(name for name, item in measures_of(vehicle).items() if not item[3])
+
+
+def excited_corner(case):
+    """The corner of a full vehicle whose response the page shows first for a case: the first
+    wheel the pulse meets (``FR`` for inputs that meet no one wheel)."""
+    if case.input not in ("bump", "pothole"):
+        return "FR"
+    return {"left": "FL", "rear": "RR"}.get(case.wheel, case.wheel if case.wheel in
+                                            CORNER_NAMES else "FR")
+
+
+def default_measures(vehicle, case):
+    """The time histories the page opens with for ``vehicle`` and ``case``.
+
+    Half-car: :data:`DEFAULT_MEASURES`. Full vehicle: heave acceleration, pitch, roll, camber and
+    tire load of the excited corner and the tire load of the other corner of its track (the rear
+    wheel meets a front wheel's pulse ``L/V`` later, FULLCAR.md 5); for braking, the dive and
+    lift of the axles and the load transfer instead of the camber.
+    """
+    if vehicle.model != "full":
+        return DEFAULT_MEASURES
+    corner = excited_corner(case)
+    other = ("R" if corner[0] == "F" else "F") + corner[1]
+    if case.input == "braking":
+        return ("z_s_ddot", "pitch_deg", "z_front", "z_rear", "F_tFR", "F_tRR")
+    return ("z_s_ddot", "pitch_deg", "roll_deg", f"camber_{corner}_deg", f"F_t{corner}",
+            f"F_t{other}")
+
+
 def measure_title(name):
     """``label [unit]`` of a measure."""
-    label, unit = MEASURES[name][:2]
+    label, unit = _ALL_MEASURES[name][:2]
     return label if unit == "-" else f"{label} [{unit}]"
 
 
 def measure_values(result, name):
-    """A measure's samples of a result in display units (``MEASURES``)."""
-    _, _, scale, from_static = MEASURES[name]
+    """A measure's samples of a result in display units (``MEASURES``, ``FULL_MEASURES``)."""
+    _, _, scale, from_static = _ALL_MEASURES[name]
     values = result[name]
     if from_static and len(values):
         values = values - values[0]
     return values / scale
 
 
+def _result_measures(result):
+    return FULL_MEASURES if result.metadata.get("model") == "full" else MEASURES
+
+
 def measure_peaks(result):
-    """Signed peak of every measure of a result, display units (MODEL.md 8)."""
-    return {name: signed_peak(measure_values(result, name)) for name in MEASURES}
+    """Signed peak of every measure of a result (those of its model), display units (MODEL.md 8,
+    FULLCAR.md 6)."""
+    return {name: signed_peak(measure_values(result, name)) for name in _result_measures(result)}
 
 
 def input_choices(vehicle):
     """The inputs the page offers for ``vehicle``: key -> label.
 
-    A function of the vehicle so that a vehicle with four corners (FULLCAR.md) can offer its own
-    (braking, a pothole at one of four wheels) without changing the page.
+    A function of the vehicle: a full vehicle (FULLCAR.md 5) adds the braking step.
     """
-    return {"bump": "bump (Eq. 19)", "pothole": "pothole (Eq. 19)",
-            "lateral": "lateral step (Eq. 20)", "road": "random road (ISO 8608)"}
+    choices = {"bump": "bump (Eq. 19)", "pothole": "pothole (Eq. 19)",
+               "lateral": "lateral step (Eq. 20)"}
+    if vehicle.model == "full":
+        choices["braking"] = "braking / acceleration step (A_x)"
+    choices["road"] = "random road (ISO 8608)"
+    return choices
+
+
+_WHEEL_LABELS = {"right": "right wheel", "left": "left wheel", "both": "both wheels",
+                 **{c: f"{w} wheel" for c, w in CORNER_NAMES.items()},
+                 "front": "both front wheels", "rear": "both rear wheels", "all": "all four wheels"}
 
 
 def wheel_choices(vehicle):
-    """The wheels a pulse can meet on ``vehicle``: key -> label."""
-    return {"right": "right wheel", "left": "left wheel", "both": "both wheels"}
+    """The wheels a pulse can meet on ``vehicle``: key -> label (the model's ``WHEELS``; on a
+    full vehicle the rear wheel of a track meets a front wheel's pulse ``L/V`` later)."""
+    return {wheel: _WHEEL_LABELS[wheel] for wheel in models.model_of(vehicle).WHEELS}
 
 
 @dataclass(frozen=True)
@@ -189,6 +266,7 @@ class Case:
     x_d: float = 0.4              # [m]
     a_max: float = 6.0            # [m/s^2]
     sigma: float = 10.0           # [1/s]
+    a_x: float = -6.0             # [m/s^2] (full vehicle, braking: FULLCAR.md 5)
     duration: float = 3.0         # [s] (bump, pothole, lateral; a road run lasts length/speed)
     road_class: str = "C"
     road_length: float = 100.0    # [m]
@@ -200,14 +278,22 @@ class Case:
 
 
 def default_case(vehicle):
-    """The case the page opens with (the paper's 50-mm bump at 3 m/s, right wheel)."""
-    return Case()
+    """The case the page opens with (the paper's 50-mm bump at 3 m/s, right wheel; on a full
+    vehicle the front right wheel)."""
+    return Case(wheel="FR") if vehicle.model == "full" else Case()
+
+
+def critical_damping(vehicle):
+    """``C_crit`` [N s/m] the page's dampers are drawn and started with: the half-car's, or the
+    full vehicle's front axle's (each axle's own builds its bilinear damper in a run)."""
+    return vehicle.front.critical_damping if vehicle.model == "full" else \
+        vehicle.critical_damping
 
 
 def default_dampers(vehicle):
     """Dampers A and B the page opens with: the paper's asymmetric damper (a) and its
     energy-equivalent linear damper."""
-    critical = vehicle.critical_damping
+    critical = critical_damping(vehicle)
     coefficient = damper_mod.equivalent_linear_coefficient(0.1, 5.0, critical)
     return ({"kind": "bilinear", "zeta_c": 0.1, "rho": 5.0},
             {"kind": "linear", "coefficient": round(coefficient, 1)})
@@ -215,7 +301,7 @@ def default_dampers(vehicle):
 
 def default_damper_values(kind, vehicle):
     """Start values of a damper kind when the user switches to it (SI)."""
-    critical = vehicle.critical_damping
+    critical = critical_damping(vehicle)
     if kind == "linear":
         return {"kind": "linear", "coefficient": round(0.3 * critical, -1)}
     if kind == "bilinear":
@@ -271,14 +357,19 @@ def check_value(spec, value):
     return value
 
 
-def check_case(case):
-    """Return ``case`` if every field is within its bounds, else raise :class:`FieldError`."""
+def check_case(case, vehicle=None):
+    """Return ``case`` if every field is within its bounds (and its input and wheel are ones of
+    ``vehicle``, default: a half-car), else raise :class:`FieldError`."""
+    inputs = ("bump", "pothole", "lateral", "road", "braking")
+    wheels = tuple(_WHEEL_LABELS)
+    if vehicle is not None:
+        inputs, wheels = tuple(input_choices(vehicle)), tuple(wheel_choices(vehicle))
     if case.preset not in PRESETS:
         raise FieldError(f"preset must be one of {', '.join(PRESETS)}, got {case.preset!r}")
-    if case.input not in ("bump", "pothole", "lateral", "road"):
-        raise FieldError(f"input must be bump, pothole, lateral or road, got {case.input!r}")
-    if case.wheel not in ("right", "left", "both"):
-        raise FieldError(f"wheel must be right, left or both, got {case.wheel!r}")
+    if case.input not in inputs:
+        raise FieldError(f"input must be one of {', '.join(inputs)}, got {case.input!r}")
+    if case.wheel not in wheels:
+        raise FieldError(f"wheel must be one of {', '.join(wheels)}, got {case.wheel!r}")
     if case.road_class not in ROAD_CLASSES:
         raise FieldError(f"road class must be one of A..H, got {case.road_class!r}")
     for name, spec in CASE_FIELDS.items():
@@ -301,21 +392,31 @@ def check_damper(values):
 
 # --- dampers, runs, sweeps ---------------------------------------------------------------------
 
-def build_damper(values, vehicle, label):
+def build_damper(values, vehicle, label, critical=None):
     """The :class:`~rollplane.damper.Damper` of a damper dictionary (SI values).
 
-    ``bilinear`` takes its compression coefficient from ``zeta_c`` and the vehicle's critical
-    damping (Eq. 18, MODEL.md 3.3), as ``rollplane simulate --damper bilinear`` does.
+    ``bilinear`` takes its compression coefficient from ``zeta_c`` and the critical damping
+    ``critical`` [N s/m] (default :func:`critical_damping` of the vehicle; Eq. 18, MODEL.md 3.3),
+    as ``rollplane simulate --damper bilinear`` does.
     """
     check_damper(values)
     kind = values["kind"]
     if kind == "linear":
         return damper_mod.linear(values["coefficient"], label=label)
     if kind == "bilinear":
-        return damper_mod.bilinear(values["zeta_c"], values["rho"], vehicle.critical_damping,
-                                   label=label)
+        critical = critical_damping(vehicle) if critical is None else critical
+        return damper_mod.bilinear(values["zeta_c"], values["rho"], critical, label=label)
     keys = DAMPER_FIELDS["multistage"]
     return damper_mod.multistage(**{key: values[key] for key in keys}, label=label)
+
+
+def damped_vehicle(values, vehicle, label):
+    """``vehicle`` with the damper of a dictionary on every strut: on a full vehicle both axles,
+    a bilinear damper built on each axle's own ``C_crit`` (``apply_damper`` of the model, as
+    ``rollplane.simulate(damper="bilinear", ...)`` does)."""
+    check_damper(values)
+    return models.model_of(vehicle).apply_damper(
+        vehicle, lambda critical: build_damper(values, vehicle, label, critical))
 
 
 def describe_damper(values):
@@ -341,9 +442,14 @@ def road_input(case, vehicle):
     return _ROAD_CACHE[key]
 
 
-def simulate_kwargs(case, speed=None, a_max=None):
-    """Keyword arguments of :func:`rollplane.simulate` for a bump, pothole or lateral case."""
+def simulate_kwargs(case, speed=None, a_max=None, a_x=None):
+    """Keyword arguments of :func:`rollplane.simulate` for a bump, pothole, lateral or braking
+    case."""
     speed = case.speed if speed is None else speed
+    if case.input == "braking":
+        return dict(preset=case.preset, input="braking", speed=speed,
+                    a_x=case.a_x if a_x is None else a_x, sigma=case.sigma,
+                    duration=case.duration)
     if case.input in ("bump", "pothole"):
         return dict(preset=case.preset, input=case.input, speed=speed,
                     amplitude=case.amplitude, x_d=case.x_d, wheel=case.wheel,
@@ -361,15 +467,16 @@ def run_case(case, damper, vehicle):
     Parameters
     ----------
     case : Case
-    damper : Damper
-    vehicle : Vehicle
+    damper : Damper or None
+        None: the vehicle's own (e.g. :func:`damped_vehicle`).
+    vehicle : Vehicle or FullVehicle
 
     Returns
     -------
     SimulationResult
         Its ``status`` and ``message`` tell a failed run (the linkage cannot assemble).
     """
-    check_case(case)
+    check_case(case, vehicle)
     if case.input == "road":
         road = road_input(case, vehicle)
         return ride.simulate_ride(vehicle, road, case.speed, damper=damper, preset=case.preset)
@@ -380,7 +487,7 @@ def run_case(case, damper, vehicle):
 class Sweep:
     """The peak-versus-speed (or -A_max) curve of one case and one damper: its cases."""
 
-    variable: str                 # "speed" or "a_max"
+    variable: str                 # "speed", "a_max" or "a_x"
     values: tuple                 # SI values of the variable
     cases: list = field(repr=False)
     road: object = None           # shared road table of a road sweep
@@ -389,21 +496,27 @@ class Sweep:
 SWEEP_SPEEDS = tuple(float(v) for v in range(1, 26))            # [m/s]
 SWEEP_A_MAX = tuple(0.5 * k for k in range(1, 21))               # [m/s^2]
 SWEEP_ROAD_SPEEDS = tuple(float(v) for v in range(5, 31, 2))    # [m/s]
+SWEEP_BRAKING = tuple(-0.5 * k for k in range(1, 25))            # [m/s^2]
+SWEEP_TRACTION = tuple(0.5 * k for k in range(1, 13))            # [m/s^2]
 
 
 def sweep(case, damper, vehicle):
     """The cases of the peak curve of a case: speed for road inputs, A_max for the lateral step
-    (whose response does not depend on speed).
+    and A_x for braking (whose responses do not depend on speed).
 
     Returns
     -------
     Sweep
         ``cases`` are keyword arguments of :func:`rollplane.simulate_many`.
     """
-    check_case(case)
+    check_case(case, vehicle)
     if case.input == "lateral":
         cases = [dict(simulate_kwargs(case, a_max=a), damper=damper) for a in SWEEP_A_MAX]
         return Sweep("a_max", SWEEP_A_MAX, cases)
+    if case.input == "braking":
+        values = SWEEP_BRAKING if case.a_x <= 0 else SWEEP_TRACTION
+        cases = [dict(simulate_kwargs(case, a_x=a), damper=damper) for a in values]
+        return Sweep("a_x", values, cases)
     if case.input == "road":
         road = road_input(case, vehicle)
         cases = [dict(preset=case.preset, input="road", road=road.profile, speed=v,
@@ -422,6 +535,6 @@ def run_sweep_chunk(cases, vehicle):
 def sweep_peaks(frame, measure):
     """Peak magnitudes of ``measure`` (display units) of a sweep frame; a failed run -> None
     (drawn as a gap, never as NaN or zero)."""
-    scale = MEASURES[measure][2]
+    scale = _ALL_MEASURES[measure][2]
     return [abs(float(peak)) / scale if status == "ok" else None
             for peak, status in zip(frame[f"peak_{measure}"], frame["status"])]

@@ -5,7 +5,9 @@ writes or reads a file at a path that came from a request). The vehicle file is 
 source text (the packaged default or the file given to ``rollplane explore --vehicle``) with the
 page's dampers added as named ``[dampers.<name>]`` tables and selected by the top-level
 ``damper`` key, so that ``rollplane simulate --vehicle FILE --damper <name> ...`` runs exactly the
-page's case.
+page's case. A full vehicle's file is written anew (:func:`rollplane.vehicle.full_vehicle_to_toml`,
+which reads back to an equal vehicle) with both dampers in each axle's ``dampers``, built on that
+axle's own critical damping, and damper A selected on both axles.
 """
 from __future__ import annotations
 
@@ -13,7 +15,7 @@ import functools
 import re
 import tomllib
 
-from .case import DAMPER_FIELDS, check_case, check_damper
+from .case import DAMPER_FIELDS, build_damper, check_case, check_damper
 
 VEHICLE_FILE = "rollplane_explore_vehicle.toml"
 SCRIPT_FILE = "rollplane_explore_case.sh"
@@ -31,7 +33,11 @@ def _number(value):
 
 @functools.lru_cache(maxsize=8)
 def _existing_dampers(source_text):
-    return frozenset(tomllib.loads(source_text).get("dampers", {}))
+    data = tomllib.loads(source_text)
+    names = set(data.get("dampers", {}))
+    for axle in data.get("axles", {}).values():   # a full vehicle's per-axle dampers
+        names.update(axle.get("dampers", {}))
+    return frozenset(names)
 
 
 def damper_names(source_text, labels=LABELS):
@@ -103,6 +109,53 @@ def vehicle_toml(source_text, dampers, selected="A"):
     return text
 
 
+def full_vehicle_toml(vehicle, source_text, dampers, selected="A"):
+    """The full vehicle's file with the page's dampers on both axles.
+
+    Parameters
+    ----------
+    vehicle : FullVehicle
+        The page's vehicle.
+    source_text : str
+        Its TOML source (for the names already taken).
+    dampers : dict
+        Label -> damper dictionary (:mod:`.case`, SI values).
+    selected : str
+        The label whose damper both axles use.
+
+    Returns
+    -------
+    str
+        A full-vehicle file (:func:`rollplane.vehicle.full_vehicle_to_toml`): each axle's
+        ``dampers`` hold the page's dampers (a bilinear one on that axle's ``C_crit``), its
+        ``damper`` is the selected one; per-corner damper choices are dropped (the page puts one
+        damper on every strut).
+    """
+    from ..vehicle import full_vehicle_to_toml
+
+    names = damper_names(source_text, tuple(dampers))
+    out = vehicle
+    for label in [k for k in dampers if k != selected] + [selected]:   # the selected one last
+        check_damper(dampers[label])
+        for axle in vehicle.axles:
+            damper = build_damper(dampers[label], vehicle, names[label], axle.critical_damping)
+            out = out.with_damper(damper, axle=axle.name)
+    text = full_vehicle_to_toml(out, header=(
+        f"rollplane explore: vehicle {vehicle.name!r} ({vehicle.source}) with dampers "
+        f"{', '.join(f'{k} = {names[k]}' for k in dampers)} on both axles; damper "
+        f"{selected} selected"))
+    tomllib.loads(text)   # a file that does not parse is never offered
+    return text
+
+
+def vehicle_file(vehicle, source_text, dampers, selected="A"):
+    """The exported vehicle file of either model (:func:`vehicle_toml` for a half-car,
+    :func:`full_vehicle_toml` for a full vehicle)."""
+    if vehicle.model == "full":
+        return full_vehicle_toml(vehicle, source_text, dampers, selected)
+    return vehicle_toml(source_text, dampers, selected)
+
+
 def _shell(word):
     return word if re.fullmatch(r"[A-Za-z0-9_.,:/=+-]+", word) else "'" + word.replace(
         "'", "'\\''") + "'"
@@ -111,8 +164,9 @@ def _shell(word):
 def command_line(case, damper_name, vehicle_file=VEHICLE_FILE, out=None):
     """The ``rollplane`` command that runs ``case`` with the named damper of ``vehicle_file``.
 
-    ``simulate`` for bump, pothole and lateral inputs; ``ride`` (same road realisation: class,
-    length, seed) for a random road.
+    ``simulate`` for bump, pothole, lateral and braking inputs; ``ride`` (same road realisation:
+    class, length, seed) for a random road. The vehicle file says its model (a full vehicle's:
+    ``model = "full"``).
     """
     check_case(case)
     out = out or f"run_{damper_name}"
@@ -127,6 +181,8 @@ def command_line(case, damper_name, vehicle_file=VEHICLE_FILE, out=None):
         if case.input in ("bump", "pothole"):
             args += ["--amplitude", _number(case.amplitude), "--x-d", _number(case.x_d),
                      "--wheel", case.wheel]
+        elif case.input == "braking":
+            args += ["--a-x", _number(case.a_x), "--sigma", _number(case.sigma)]
         else:
             args += ["--a-max", _number(case.a_max), "--sigma", _number(case.sigma)]
         args += ["--duration", _number(case.duration)]

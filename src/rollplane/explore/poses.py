@@ -11,6 +11,11 @@ rear view of MODEL.md 2 (``y`` toward the right wheel, ``z`` up, metres).
 An exaggeration factor ``k`` multiplies the motion from the static design pose (``q`` and the
 road heights) before the linkage is assembled: at ``k = 1`` (the default) the drawing is the
 simulated pose itself.
+
+A full vehicle (FULLCAR.md 2) is drawn one axle at a time: each axle is the half-car's axle in its
+own transverse plane, at the heave ``z_a`` of its roll centre (the result's ``z_front`` or
+``z_rear``) and the body roll ``phi_s``, with the corners' columns of that axle (``z_uFL``, ...);
+the CG, projected on the rear view, turns about the roll axis at its own station.
 """
 from __future__ import annotations
 
@@ -27,14 +32,37 @@ ROAD_DEPTH = 0.12          # [m], thickness of the drawn road band below the low
 GROUND_FLAT = 0.25         # [m], flat road drawn on each side of a contact patch
 
 
-def geometries(vehicle):
-    """``{"left": geo, "right": geo, "cg": (y, z)}`` of a vehicle: the corners' geometry arrays
-    (:func:`rollplane.model.side_geometries`) and the sprung-mass CG at design [m]."""
-    left, right = side_geometries(vehicle)
-    return {"left": left, "right": right, "cg": tuple(vehicle.sprung.cg)}
+AXLE_PREFIX = {"front": "F", "rear": "R"}
 
 
-def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
+def geometries(vehicle, axle=None):
+    """``{"left": geo, "right": geo, "cg": (y, z), "cg_pivot": (y, z), ...}`` of a vehicle: the
+    corners' geometry arrays (:func:`rollplane.model.side_geometries`), the sprung-mass CG at
+    design and the point it turns about (the half-car's roll centre; a full vehicle's roll axis
+    at the CG station, :func:`rollplane.fullcar.roll_axis`) [m].
+
+    ``axle`` (``"front"``, ``"rear"``; default front) chooses the axle of a full vehicle; the
+    entry ``"columns"`` names the result columns of the drawn axle.
+    """
+    if vehicle.model == "full":
+        from ..fullcar import roll_axis
+
+        axle = axle or "front"
+        left, right = side_geometries(vehicle.axle(axle))
+        k = AXLE_PREFIX[axle]
+        columns = (f"z_{axle}", "phi_s", f"z_u{k}L", f"z_u{k}R", f"z_0{k}L", f"z_0{k}R")
+        pivot = tuple(float(v) for v in roll_axis(vehicle))
+    else:
+        if axle is not None:
+            raise ValueError(f"axle {axle!r}: a half-car has one axle")
+        left, right = side_geometries(vehicle)
+        columns = ("z_s", "phi_s", "z_uL", "z_uR", "z_0L", "z_0R")
+        pivot = (float(left[kin.GEO_RC0Y]), float(left[kin.GEO_RC0Z]))
+    return {"left": left, "right": right, "cg": tuple(vehicle.sprung.cg), "cg_pivot": pivot,
+            "columns": columns}
+
+
+def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0, z_cg=None):
     """Both corners at one sample.
 
     Parameters
@@ -49,6 +77,9 @@ def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
         Exact (``exact`` preset) or linearized (``paper`` preset) kinematics.
     exaggeration : float
         Factor on the motion from the design pose [-], >= 1.
+    z_cg : float, optional
+        Heave of the CG's pivot [m] where it is not the drawn axle's (a full vehicle's ``z_s``);
+        default ``q[0]``.
 
     Returns
     -------
@@ -70,9 +101,9 @@ def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
     pose = {"left": linkage_points(geos["left"], z_s, phi_s, z_ul, exact),
             "right": linkage_points(geos["right"], z_s, phi_s, z_ur, exact)}
     pose["road"] = tuple(exaggeration * float(z) for z in road_heights)
-    left = geos["left"]
-    rc0 = (left[kin.GEO_RC0Y], left[kin.GEO_RC0Z])
-    pose["cg"] = kin.chassis_point(geos["cg"][0], geos["cg"][1], rc0[0], rc0[1], z_s, phi_s,
+    z_g = z_s if z_cg is None else exaggeration * float(z_cg)
+    pivot = geos.get("cg_pivot") or (geos["left"][kin.GEO_RC0Y], geos["left"][kin.GEO_RC0Z])
+    pose["cg"] = kin.chassis_point(geos["cg"][0], geos["cg"][1], pivot[0], pivot[1], z_g, phi_s,
                                    exact)[:2]
     try:
         pose["roll_centre"] = kin.kinematic_roll_centre(geos["left"], geos["right"], z_s, phi_s,
@@ -84,10 +115,12 @@ def sample_pose(geos, q, road_heights, exact=True, exaggeration=1.0):
 
 def result_pose(result, index, geos, exact=True, exaggeration=1.0):
     """:func:`sample_pose` at sample ``index`` of a
-    :class:`~rollplane.results.SimulationResult`."""
-    q = tuple(result[name][index] for name in ("z_s", "phi_s", "z_uL", "z_uR"))
-    road = (result["z_0L"][index], result["z_0R"][index])
-    return sample_pose(geos, q, road, exact, exaggeration)
+    :class:`~rollplane.results.SimulationResult` (the axle of ``geos``: :func:`geometries`)."""
+    names = geos.get("columns") or ("z_s", "phi_s", "z_uL", "z_uR", "z_0L", "z_0R")
+    q = tuple(result[name][index] for name in names[:4])
+    road = (result[names[4]][index], result[names[5]][index])
+    z_cg = result["z_s"][index] if names[0] != "z_s" else None
+    return sample_pose(geos, q, road, exact, exaggeration, z_cg=z_cg)
 
 
 def _tire_outline(points, width=DRAWN_TIRE_WIDTH):
