@@ -8,6 +8,7 @@ listening socket through the operating system (psutil).
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import shlex
@@ -379,3 +380,137 @@ def test_without_chromium_the_browser_tests_say_how_to_install_it(monkeypatch):
     monkeypatch.setattr(browser.os.path, "isfile", lambda path: False)
     assert browser.find_chromium() is None
     assert "apt-get install chromium" in browser.INSTALL_HINT
+
+
+# --- the full vehicle (FULLCAR.md) ---------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def full():
+    return rollplane.load_vehicle(model="full")
+
+
+def test_full_vehicle_offers_its_wheels_and_braking(full, vehicle):
+    from rollplane import fullcar
+
+    assert tuple(cs.wheel_choices(full)) == fullcar.WHEELS
+    assert tuple(cs.wheel_choices(vehicle)) == ("right", "left", "both")
+    assert "braking" in cs.input_choices(full) and "braking" not in cs.input_choices(vehicle)
+    assert cs.default_case(full).wheel == "FR"
+    # a wheel or input of the other model is refused, naming it
+    with pytest.raises(cs.FieldError, match="wheel must be one of FL, FR"):
+        cs.check_case(cs.Case(wheel="both"), full)
+    with pytest.raises(cs.FieldError, match="input must be one of"):
+        cs.check_case(cs.Case(input="braking"), vehicle)
+    # the measures are the full vehicle's columns
+    columns = set(rollplane.simulate(full, duration=0.01).columns)
+    assert set(cs.measures_of(full)) <= columns
+    assert {"pitch_deg", "camber_FL_deg", "F_tRR", "nlt_front", "nlt_rear", "z_front",
+            "llt"} <= set(cs.measures_of(full))
+    # the first time histories follow the excited wheel and the rear wheel of its track
+    assert cs.default_measures(full, cs.Case(wheel="FL")) == (
+        "z_s_ddot", "pitch_deg", "roll_deg", "camber_FL_deg", "F_tFL", "F_tRL")
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("-13", "between -12 and 6, got -13"), ("6.5", "between -12 and 6"), ("x", "not a number")])
+def test_a_x_bounds_refuse_bad_values(text, fragment):
+    with pytest.raises(cs.FieldError) as info:
+        cs.parse_field(cs.CASE_FIELDS["a_x"], text)
+    assert "longitudinal acceleration A_x [m/s^2]" in str(info.value)
+    assert fragment in str(info.value)
+    assert cs.parse_field(cs.CASE_FIELDS["a_x"], "-8.5") == -8.5
+    with pytest.raises(cs.FieldError, match="A_x"):
+        cs.Case(input="braking").with_(a_x=-20.0)
+
+
+def test_full_braking_case_equals_the_api_on_both_axles(full):
+    values = {"kind": "bilinear", "zeta_c": 0.15, "rho": 3.0}
+    # a rear axle with its own C_crit: the bilinear damper is built on each axle's own
+    rear = dataclasses.replace(full.rear, critical_damping=15000.0)
+    vehicle = dataclasses.replace(full, rear=rear)
+    damped = cs.damped_vehicle(values, vehicle, "explore_A")
+    assert damped.rear.dampers["explore_A"].parameters["C_c"] == pytest.approx(0.15 * 15000.0)
+    assert damped.front.dampers["explore_A"].parameters["C_c"] == pytest.approx(0.15 * 12800.0)
+    case = cs.Case(input="braking", a_x=-8.0, sigma=12.0, duration=2.0, wheel="FR")
+    page = cs.run_case(case, None, damped)
+    api = rollplane.simulate(vehicle, input="braking", a_x=-8.0, sigma=12.0, duration=2.0,
+                             damper="bilinear", zeta_c=0.15, rho=3.0)
+    assert page.ok and api.ok
+    np.testing.assert_array_equal(page.series, api.series)
+    peaks = cs.measure_peaks(page)
+    assert set(peaks) == set(cs.FULL_MEASURES) and peaks["pitch_deg"] > 0.5   # nose down
+    sweep = cs.sweep(case, None, vehicle)
+    assert sweep.variable == "a_x" and sweep.values[0] == -0.5 and min(sweep.values) == -12.0
+    assert all(c["a_x"] == a for c, a in zip(sweep.cases, sweep.values))
+
+
+def test_full_vehicle_export_reproduces_the_page(tmp_path, full, monkeypatch):
+    """The exported full-vehicle file and command lines, run through ``rollplane simulate``,
+    give the page's peaks bit for bit (damper A: braking; B: a pothole under the rear left)."""
+    source = rollplane.vehicle.default_full_vehicle_text()
+    text = export.vehicle_file(full, source, DAMPERS)
+    (tmp_path / export.VEHICLE_FILE).write_text(text)
+    loaded = rollplane.load_vehicle(tmp_path / export.VEHICLE_FILE)
+    assert loaded.model == "full"
+    for axle in loaded.axles:   # both dampers on both axles, A selected
+        assert axle.damper == "explore_A" and axle.dampers["explore_B"].kind == "multistage"
+    monkeypatch.chdir(tmp_path)
+    for label, case in (("A", cs.Case(input="braking", a_x=-7.25, duration=2.0, wheel="FR")),
+                        ("B", cs.Case(input="pothole", wheel="RL", speed=8.0, amplitude=0.04,
+                                      duration=1.5))):
+        script = export.script(case, DAMPERS, source, full.name)
+        command = [line for line in script.splitlines() if line.startswith("rollplane ")][
+            "AB".index(label)]
+        assert "--vehicle rollplane_explore_vehicle.toml" in command
+        args = shlex.split(command)
+        assert cli.main(args[1:]) == 0
+        peaks = json.loads((tmp_path / args[args.index("--out") + 1] / "peaks.json").read_text())
+        page = cs.run_case(case, None, cs.damped_vehicle(DAMPERS[label], full, "x")).peaks()
+        for name in ("z_s_ddot", "pitch_deg", "roll_deg", "camber_FR_deg", "F_tRL", "llt"):
+            assert peaks[name] == page[name], (label, name)
+
+
+def test_rear_axle_pose_matches_the_rear_columns(full):
+    damped = cs.damped_vehicle({"kind": "linear", "coefficient": 3000.0}, full, "x")
+    result = cs.run_case(cs.Case(input="bump", wheel="FR", speed=5.0), None, damped)
+    k = int(np.argmax(result["z_0RR"]))   # the rear right wheel on the bump, L/V later
+    assert result.time[k] > full.wheelbase / 5.0
+    geos = poses.geometries(full, "rear")
+    pose = poses.result_pose(result, k, geos)
+    c0 = full.rear.right.hard_points.wheel_centre
+    assert pose["right"]["C"][0] - c0[0] == pytest.approx(result["y_uRR"][k], abs=1e-12)
+    assert pose["right"]["C"][1] - c0[1] == pytest.approx(result["z_uRR"][k], abs=1e-12)
+    assert abs(math.degrees(pose["right"]["phi"])) == pytest.approx(
+        abs(result["camber_RR_deg"][k]), rel=1e-9)
+    assert pose["road"] == (result["z_0RL"][k], result["z_0RR"][k]) and pose["road"][1] > 0.04
+    # design pose: the CG where the vehicle file puts it
+    design = poses.sample_pose(geos, (0.0, 0.0, 0.0, 0.0), (0.0, 0.0), z_cg=0.0)
+    assert design["cg"] == pytest.approx(full.sprung.cg)
+
+
+def test_full_vehicle_page_session(full):
+    from rollplane.explore.app import AppContext, Explorer
+
+    page = Explorer(AppContext(full, rollplane.vehicle.default_full_vehicle_text()))
+    try:
+        assert tuple(page.wheel.options.values()) == tuple(cs.wheel_choices(full))
+        assert page.axle_view.visible and "pitch" in page.readout.text
+        assert "FR" in page.measures.value[3]
+        page.wheel.value = "RL"   # the default time histories follow the wheel
+        assert page.measures.value == list(cs.default_measures(full, page.case))
+        page.input.value = "braking"
+        assert page.fields["a_x"].panel.visible and not page.fields["amplitude"].panel.visible
+        page.fields["a_x"].text.value = "-15"   # refused, not run
+        assert "A_x" in page.message.text and page.case.a_x == -6.0
+        page.fields["a_x"].text.value = "-9"
+        api = rollplane.simulate(full, input="braking", a_x=-9.0, sigma=10.0, duration=3.0,
+                                 damper="bilinear", zeta_c=0.1, rho=5.0)
+        assert page.results["A"].peaks()["pitch_deg"] == api.peaks()["pitch_deg"]
+        assert "data-peak='pitch_deg'" in page.peaks.text
+        page.axle_view.value = "rear"
+        assert "rear axle" in page.pose_label.text
+        page.command_card.collapsed = False
+        assert "--input braking" in page.command.text and "--a-x -9 " in page.command.text
+        assert 'model = "full"' in page._vehicle_file().read()
+    finally:
+        page.close()
