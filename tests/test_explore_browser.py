@@ -204,3 +204,37 @@ def test_update_latency_is_measured(page):
     times = rb.measure_update_latency(page, changes=20)
     assert len(times) == 20 and all(t > 0 for t in times)
     print(f"explore: slider release to redrawn plot, median {sorted(times)[10]:.0f} ms")
+
+
+def test_full_vehicle_page_braking_pitch_peak_is_the_api(chromium):
+    """``rollplane explore --model full``: the page is the full vehicle's; a braking case shows
+    the pitch peak of ``rollplane.simulate`` for the case read from the page."""
+    server = rb.ServerProcess(("--model", "full"))
+    try:
+        page = _open(chromium, server.url)
+        assert page.locator(".rp-vehicle[data-model='full']").count() == 1
+        runs = rb.run_count(page)
+        page.locator(".rp-input select").first.select_option(
+            label="braking / acceleration step (A_x)")
+        runs = rb.wait_for_run(page, runs)
+        rb.type_value(page, "a_x", "-8")
+        rb.wait_for_run(page, runs)
+        value, text = rb.peak(page, "pitch_deg", "A")
+
+        def field(key):
+            return float(rb.field_text(page, key))
+
+        expected = rollplane.simulate(
+            rollplane.load_vehicle(model="full"), input="braking", a_x=field("a_x"),
+            sigma=field("sigma"), duration=field("duration"), preset="exact",
+            damper="bilinear", zeta_c=field("A-zeta_c"), rho=field("A-rho")).peaks()
+        assert field("a_x") == -8.0
+        assert value == pytest.approx(expected["pitch_deg"], rel=1e-12) and value > 0.5
+        assert text == f"{expected['pitch_deg']:.4g}"
+        # the rear view's readout shows the pitch angle at the animation's time
+        assert page.locator("[data-pitch='A']").count() == 1
+        errors = [m for m in page.messages if m[0] in ("error", "pageerror")]
+        assert errors == []
+        page.close()
+    finally:
+        server.stop()
