@@ -233,6 +233,12 @@ def test_full_vehicle_page_braking_pitch_peak_is_the_api(chromium):
         assert text == f"{expected['pitch_deg']:.4g}"
         # the rear view's readout shows the pitch angle at the animation's time
         assert page.locator("[data-pitch='A']").count() == 1
+        # the built-in vehicles (no --vehicle file): the page switches to the half-car
+        page.locator(".rp-model select").first.select_option(label="half-car (MODEL.md)")
+        page.wait_for_selector(".rp-vehicle[data-model='half']", state="attached",
+                               timeout=60_000)
+        page.wait_for_selector("[data-peak='nlt'][data-damper='A']", state="attached")
+        assert page.locator("[data-peak='pitch_deg']").count() == 0
         errors = [m for m in page.messages if m[0] in ("error", "pageerror")]
         assert errors == []
         page.close()

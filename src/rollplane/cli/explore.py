@@ -49,7 +49,8 @@ def run(args):
         source_text = default_vehicle_text()
     try:
         explore.serve(vehicle, source_text, host=args.host, port=args.port,
-                      show=not args.no_browser, announce=lambda line: print(line, flush=True))
+                      show=not args.no_browser, announce=lambda line: print(line, flush=True),
+                      model_choice=args.vehicle is None)   # built-in: half-car or full vehicle
     except KeyboardInterrupt:
         print("rollplane explore: stopped")
     return 0

@@ -19,7 +19,8 @@ def _free_port(host):
         return sock.getsockname()[1]
 
 
-def make_server(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, show=False):
+def make_server(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, show=False,
+                model_choice=False):
     """Build (not start) the explorer's server.
 
     Parameters
@@ -36,6 +37,9 @@ def make_server(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, sh
         TCP port; 0 picks a free one.
     show : bool
         Open the page in the default browser once the server runs.
+    model_choice : bool
+        Offer a choice on the page between the built-in half-car and full vehicle (for a
+        built-in ``vehicle``; ``rollplane explore`` without ``--vehicle``).
 
     Returns
     -------
@@ -56,7 +60,19 @@ def make_server(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, sh
         source_text = (default_full_vehicle_text() if vehicle.model == "full"
                        else default_vehicle_text())
     context = AppContext(vehicle, source_text)
-    threading.Thread(target=context.warm_up, name="rp-warm-up", daemon=True).start()
+    contexts = [context]
+    if model_choice:
+        other = "half" if vehicle.model == "full" else "full"
+        contexts.append(AppContext(load_vehicle(model=other), default_full_vehicle_text()
+                                   if other == "full" else default_vehicle_text()))
+        for item in contexts:
+            item.alternatives = {c.vehicle.model: c for c in contexts}
+
+    def warm_up():   # the page's model first: its page opens as soon as it is ready
+        for item in contexts:
+            item.warm_up()
+
+    threading.Thread(target=warm_up, name="rp-warm-up", daemon=True).start()
     port = int(port) or _free_port(host)
     if host in ("0.0.0.0", "::", ""):
         # every interface, as asked: pages may come by any of the machine's names
@@ -82,9 +98,10 @@ def _open_browser(url):
 
 
 def serve(vehicle=None, source_text=None, *, host=DEFAULT_HOST, port=0, show=True,
-          announce=print):
+          announce=print, model_choice=False):
     """Run the explorer until interrupted (see :func:`make_server`); ``announce`` gets the URL."""
-    server, _ = make_server(vehicle, source_text, host=host, port=port, show=show)
+    server, _ = make_server(vehicle, source_text, host=host, port=port, show=show,
+                            model_choice=model_choice)
     server.start()
     shown = f"[{host}]" if ":" in host else host
     announce(f"rollplane explore: serving http://{shown}:{server.port}/ (Ctrl-C stops)")

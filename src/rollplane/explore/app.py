@@ -50,6 +50,9 @@ SWEEP_CHUNK = 2               # cases per simulate_many call of a sweep: a stale
 # region at a time, and two tabs may sweep together
 SWEEP_LOCK = threading.Lock()
 AXLE_VIEWS = {"front axle": "front", "rear axle": "rear"}
+# |peak| in display units below which a measure is a numerical zero (the roll of a symmetric
+# input, ~1e-15 deg): no B-vs-A change is computed from rounding noise
+PEAK_FLOOR = 1e-9
 SWEEP_LABELS = {"a_max": "lateral acceleration A_max [m/s^2]",
                 "a_x": "longitudinal acceleration A_x [m/s^2]", "speed": "speed [m/s]"}
 
@@ -59,6 +62,9 @@ class AppContext:
     def __init__(self, vehicle, source_text):
         self.vehicle = vehicle
         self.source_text = source_text
+        # model -> context of the built-in vehicles the page may switch between (only when no
+        # vehicle file was given; see make_server)
+        self.alternatives = {vehicle.model: self}
         # the rear view's geometry per drawn axle (a half-car has one: None)
         self.axle_geos = ({axle: poses.geometries(vehicle, axle) for axle in ("front", "rear")}
                           if vehicle.model == "full" else {None: poses.geometries(vehicle)})
@@ -157,6 +163,15 @@ class Explorer:
         self.axle_view = widget(select, "rear view of", options=AXLE_VIEWS, value="front",
                                 width=140, css_classes=["rp-axle"], visible=self.full)
         self.axle_view.param.watch(lambda e: self._draw_frame(), "value")
+        # the built-in half-car or full vehicle (a vehicle file's page has no choice)
+        models = {"half-car (MODEL.md)": "half", "full vehicle (FULLCAR.md)": "full"}
+        self.model_choice = widget(
+            select, "model (built-in vehicle)", value=v.model, css_classes=["rp-model"],
+            options={k: m for k, m in models.items() if m in self.ctx.alternatives},
+            visible=len(self.ctx.alternatives) > 1, sizing_mode="stretch_width")
+        self.on_switch = None   # set by the page holder: switch(model)
+        self.model_choice.param.watch(
+            lambda e: self.on_switch(e.new) if self.on_switch else None, "value")
         self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
         self.player = widget(pn.widgets.Player, "time", start=0, end=1, value=0,
                               interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
@@ -337,7 +352,7 @@ class Explorer:
         exports = pn.Column(self.download_script, self.download_vehicle, self.command_card,
                             sizing_mode="stretch_width")
         sidebar = pn.Column(
-            head, self.message,
+            head, self.model_choice, self.message,
             pn.Card(case_box, title="Case", sizing_mode="stretch_width"),
             pn.Card(dampers, title="Dampers A and B", sizing_mode="stretch_width"),
             pn.Card(exports, title="Export", sizing_mode="stretch_width", collapsed=False),
@@ -523,7 +538,7 @@ class Explorer:
         peaks = {k: cs.measure_peaks(self.results[k]) for k in "AB"}
         for name in self.measure_table:
             a, b = peaks["A"][name], peaks["B"][name]
-            if abs(a) > 0:
+            if abs(a) > PEAK_FLOOR:
                 change = (abs(b) - abs(a)) / abs(a) * 100.0
                 klass = "rp-lower" if change < 0 else "rp-higher"
                 diff = f"<span class='{klass}'>{change:+.1f}</span>"
@@ -761,6 +776,28 @@ def _explorer_page(context):
         return pn.pane.Alert(f"The model could not start: {context.warm_error}",
                              alert_type="danger")
     explorer = Explorer(context)
-    pn.state.on_session_destroyed(lambda session_context: explorer.close())
     explorer.layout.explorer = explorer   # reachable for tests of a session
-    return explorer.layout
+    if len(context.alternatives) == 1:
+        pn.state.on_session_destroyed(lambda session_context: explorer.close())
+        return explorer.layout
+    # a choice of built-in vehicles: a new page of the other model replaces this one
+    holder = pn.Column(explorer.layout, sizing_mode="stretch_width")
+    holder.explorer = explorer
+
+    def switch(model):
+        other = context.alternatives[model]
+        other.warm.wait(timeout=120.0)   # warmed after the first model's kernel at start
+        if other.warm_error:
+            holder.explorer._show_messages(f"the {model} model could not start: "
+                                           f"{other.warm_error}")
+            return
+        old, new = holder.explorer, Explorer(other)
+        new.on_switch = switch
+        new.layout.explorer = new
+        holder.explorer = new
+        holder.objects = [new.layout]
+        old.close()
+
+    explorer.on_switch = switch
+    pn.state.on_session_destroyed(lambda session_context: holder.explorer.close())
+    return holder
