@@ -10,8 +10,9 @@ def add_parser(subparsers):
         description="Serve the explorer page on this machine and open it: two dampers on the "
                     "same run, time histories, peaks, peak-versus-speed curves and the animated "
                     "rear view of the linkage; the half-car, or the full vehicle with --model "
-                    "full or a full-vehicle --vehicle file. Listens on 127.0.0.1 only unless --host says "
-                    "otherwise. Needs the 'explore' extra (pip install 'rollplane[explore]').")
+                    "full or a full-vehicle --vehicle file. Listens on 127.0.0.1 only unless "
+                    "--host says otherwise. Needs the 'explore' extra (pip install "
+                    "'rollplane[explore]').")
     add_vehicle_option(parser)
     parser.add_argument("--host", default="127.0.0.1", metavar="ADDR",
                         help="address to listen on (default 127.0.0.1, this machine only; "

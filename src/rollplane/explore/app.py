@@ -159,6 +159,7 @@ class Explorer:
         self.sweep_measure = widget(
             select, "peak curve of", value="z_s_ddot", width=300,
             options={cs.measure_title(m): m for m in cs.sweep_measures_of(v)})
+        self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
         # a full vehicle's rear view shows one axle at a time
         self.axle_view = widget(select, "rear view of", options=AXLE_VIEWS, value="front",
                                 width=140, css_classes=["rp-axle"], visible=self.full)
@@ -172,7 +173,6 @@ class Explorer:
         self.on_switch = None   # set by the page holder: switch(model)
         self.model_choice.param.watch(
             lambda e: self.on_switch(e.new) if self.on_switch else None, "value")
-        self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
         self.player = widget(pn.widgets.Player, "time", start=0, end=1, value=0,
                               interval=ANIMATION_INTERVAL_MS, loop_policy="loop",
                               show_value=False, sizing_mode="stretch_width",
@@ -189,9 +189,10 @@ class Explorer:
         self.message.visible = False
         # texts that change with every run are Bokeh Divs (a property change, no pane update)
         self.readout = text_div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
+        # the table of every measure (18 of the half-car, more of a full vehicle), the run
+        # status below it
         rows = len(self.measure_table)
         self.peaks = text_div("rp-peaks", width=480, height=575 + 22 * max(0, rows - 18))
-        # (with the run status below)
         self.sweep_status = text_div("rp-sweep-status", width=360, height=24)
         self.command = text_div("rp-command-box", width=340, height=330)
         self.download_script = widget(
