@@ -118,6 +118,11 @@ def _overload_unowned(array):
 
 # --- the integrator, written once; compiled per model by build() -----------------------
 
+# Bound per model by build(): the model's right-hand side, its input-onset function and its sizes.
+# These module-level placeholders are never used: the functions below run only as build()'s copies.
+evaluate = next_input_change = None
+N_STATE = N_OUTPUTS = SCRATCH_SIZE = 0
+
 def _record(t, y, p, road, lateral, work, scratch, row, series, k, peaks, tail_sum, tail_start):
     """Evaluate every measure at an output sample; keep its signed peak and tail sum."""
     status = evaluate(t, y, p, road, lateral, scratch, work, row)

@@ -12,17 +12,14 @@ the linkages and the statics are :mod:`rollplane.multibody.full_car`'s.
 from __future__ import annotations
 
 import dataclasses
-import math
-import time
 
 import numpy as np
 
 from ..inputs import RoadProfile, RoundedPulse, rounded_pulse
-from .exudyn_model import (_sub, console_output, import_exudyn, lateral_function, quiet_settings,
-                           road_functions)
+from .exudyn_model import _sub, import_exudyn, lateral_function, road_functions
 from .full_car import (AXLES, CORNER_NAMES, Body, axle_corners, build_full_car,
                        longitudinal_function)
-from .run import DEFAULT_STEP, NEWTON_TOLERANCE
+from .run import DEFAULT_STEP, integrate_nodes
 
 NEWTON_ABSOLUTE_TOLERANCE = 1e-10   # [-] of Exudyn's Newton iteration (as the half-car's run)
 
@@ -102,75 +99,20 @@ def run_full_car(vehicle, *, road=None, lateral=None, longitudinal=None, speed=3
         ``"car"``, the inputs, ``"seconds"`` (integration wall time), ``"status"``, ``"message"``.
     """
     exu = import_exudyn()
-    from exudyn.itemInterface import SensorNode
-
     body, axles = vehicle_parts(vehicle)
     corners = {name: axle_corners(axles[name], body.shares[name], body) for name in AXLES}
     roads = road_inputs(road, speed, body.a + body.b)
     a_x = None if longitudinal is None else longitudinal_function(longitudinal)
     car = build_full_car(body, axles, roads=roads, lateral=lateral, longitudinal=a_x,
                          corners=corners)
-    mbs = car.mbs
-    period = 1.0 / output_rate
-    per_sample = period / step
-    if abs(per_sample - round(per_sample)) > 1e-6 or round(per_sample) < 1:
-        raise ValueError(f"step ({step:g} s) must divide the output period ({period:g} s)")
-    n_samples = int(math.floor(duration * output_rate + 1e-9)) + 1
-    end_time = (n_samples - 1) * period
     nodes = [car.body_node] + [n for axle in AXLES
                                for n in (car.frames[axle], *car.axles[axle].spindle_nodes)]
-    kinds = (exu.OutputVariableType.Coordinates, exu.OutputVariableType.Coordinates_t,
-             exu.OutputVariableType.Coordinates_tt)
-    sensors = [[mbs.AddSensor(SensorNode(nodeNumber=node, storeInternal=True, writeToFile=False,
-                                         outputVariableType=kind)) for node in nodes]
-               for kind in kinds]
-    mbs.Assemble()
-    settings = exu.SimulationSettings()
-    integration = settings.timeIntegration
-    integration.numberOfSteps = max(1, int(round(end_time / step)))
-    integration.endTime = max(end_time, step)
-    integration.verboseMode = 0
-    integration.adaptiveStep = False
-    integration.newton.useModifiedNewton = True
-    integration.newton.relativeTolerance = NEWTON_TOLERANCE
-    integration.newton.absoluteTolerance = NEWTON_ABSOLUTE_TOLERANCE
-    integration.generalizedAlpha.spectralRadius = 0.9
-    quiet_settings(settings, sensor_period=period)
-    started = time.perf_counter()
-    console_output(exu, False)
-    try:
-        ok = mbs.SolveDynamic(settings, solverType=exu.DynamicSolverType.GeneralizedAlpha)
-        message = "ok" if ok else "Exudyn's solver did not complete"
-    except Exception as exc:   # Exudyn raises plain errors from C++
-        text = str(exc).strip().splitlines()
-        ok, message = False, f"Exudyn's solver stopped: {text[0] if text else type(exc).__name__}"
-    finally:
-        console_output(exu, True)
-    seconds = time.perf_counter() - started
-    data = [[np.asarray(mbs.GetSensorStoredData(s)) for s in row] for row in sensors]
-    if any(block.ndim != 2 or block.shape[0] == 0 for row in data for block in row):
-        return {"t": np.zeros(0), "q": np.zeros((0, 22)), "qd": np.zeros((0, 22)),
-                "qdd": np.zeros((0, 22)), "car": car, "corners": corners, "seconds": seconds,
-                "status": "failed", "message": f"the run stopped at the start: {message}",
-                "lateral": lateral, "longitudinal": a_x}
-    n = min(min(block.shape[0] for row in data for block in row), n_samples)
-    t = data[0][0][:n, 0]
-    arrays = [np.hstack([block[:n, 1:] for block in row]) for row in data]
-    finite = np.all(np.isfinite(np.hstack(arrays)), axis=1)
-    if not np.all(finite):
-        n = int(np.argmin(finite))
-        ok = False
-        message = f"the state became non-finite at t = {t[n]:.6f} s (the run diverged)"
-    elif n < n_samples and ok:
-        ok = False
-        message = f"Exudyn stopped at t = {t[-1] if n else 0.0:.6f} s"
-    if not ok and "t =" not in message:
-        message = (f"run failed after t = {t[n - 1] if n else 0.0:.6f} s (the last complete "
-                   f"sample): {message}")
-    return {"t": t[:n], "q": arrays[0][:n], "qd": arrays[1][:n], "qdd": arrays[2][:n],
-            "car": car, "corners": corners, "seconds": seconds,
-            "status": "ok" if ok else "failed", "message": message, "lateral": lateral,
-            "longitudinal": a_x}
+    t, q, qd, qdd, seconds, ok, message = integrate_nodes(
+        exu, car.mbs, nodes, duration=duration, output_rate=output_rate, step=step,
+        absolute_tolerance=NEWTON_ABSOLUTE_TOLERANCE)
+    return {"t": t, "q": q, "qd": qd, "qdd": qdd, "car": car, "corners": corners,
+            "seconds": seconds, "status": "ok" if ok else "failed", "message": message,
+            "lateral": lateral, "longitudinal": a_x}
 
 
 def output_series(run):

@@ -48,22 +48,41 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
         spindles (``"q"``, ``"qd"``, ``"qdd"``: arrays (n, 9)), the corners used, the half-car and
         the wall time of the integration [s] (``"seconds"``); ``"status"``/``"message"``.
     """
-    import time
-
     exu = import_exudyn()
-    from exudyn.itemInterface import SensorNode
-
     corners = static_preloads(vehicle, tuple(corner_data(vehicle, side, tire_damping=tire_damping)
                                              for side in SIDES))
     car = build_half_car(vehicle, corners, road=road, lateral=lateral, speed=speed)
-    mbs = car.mbs
+    t, q, qd, qdd, seconds, ok, message = integrate_nodes(
+        exu, car.mbs, (car.chassis_node, *car.axle.spindle_nodes), duration=duration,
+        output_rate=output_rate, step=step, absolute_tolerance=1e-10)
+    return {"t": t, "q": q, "qd": qd, "qdd": qdd,
+            "corners": corners, "car": car, "seconds": seconds, "status": "ok" if ok else "failed",
+            "message": message, "road": road, "lateral": lateral}
+
+
+def integrate_nodes(exu, mbs, nodes, *, duration, output_rate, step, absolute_tolerance):
+    """Integrate an assembled-to-be Exudyn system with generalized-alpha at a fixed ``step`` [s]
+    and read the coordinates, rates and accelerations of ``nodes`` at ``output_rate`` [Hz].
+
+    Shared by the half-car and the full vehicle. ``step`` must divide the output period.
+
+    Returns
+    -------
+    tuple
+        ``(t, q, qd, qdd, seconds, ok, message)``: the sample times [s], the nodes' coordinates,
+        rates and accelerations side by side (arrays (n, ...)), the integration wall time [s],
+        whether the run completed and what happened (a failure names the last complete sample).
+    """
+    import time
+
+    from exudyn.itemInterface import SensorNode
+
     period = 1.0 / output_rate
     per_sample = period / step
     if abs(per_sample - round(per_sample)) > 1e-6 or round(per_sample) < 1:
         raise ValueError(f"step ({step:g} s) must divide the output period ({period:g} s)")
     n_samples = int(math.floor(duration * output_rate + 1e-9)) + 1
     end_time = (n_samples - 1) * period
-    nodes = (car.chassis_node, *car.axle.spindle_nodes)
     kinds = (exu.OutputVariableType.Coordinates, exu.OutputVariableType.Coordinates_t,
              exu.OutputVariableType.Coordinates_tt)
     sensors = [[mbs.AddSensor(SensorNode(nodeNumber=node, storeInternal=True, writeToFile=False,
@@ -79,7 +98,7 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
     integration.adaptiveStep = False
     integration.newton.useModifiedNewton = True
     integration.newton.relativeTolerance = NEWTON_TOLERANCE
-    integration.newton.absoluteTolerance = 1e-10
+    integration.newton.absoluteTolerance = absolute_tolerance
     integration.generalizedAlpha.spectralRadius = 0.9
     quiet_settings(settings, sensor_period=period)
     started = time.perf_counter()
@@ -95,24 +114,26 @@ def run_half_car(vehicle, *, road=None, lateral=None, speed=3.0, duration=3.0,
         console_output(exu, True)
     seconds = time.perf_counter() - started
     data = [[np.asarray(mbs.GetSensorStoredData(s)) for s in row] for row in sensors]
+    if any(block.ndim != 2 or block.shape[0] == 0 for row in data for block in row):
+        width = sum(1 for _ in nodes)
+        empty = np.zeros((0, width))
+        return (np.zeros(0), empty, empty, empty, seconds, False,
+                f"the run stopped at the start: {message}")
     n = min(min(block.shape[0] for row in data for block in row), n_samples)
     t = data[0][0][:n, 0]
-    arrays = [np.hstack([block[:n, 1:4] for block in row]) for row in data]
+    arrays = [np.hstack([block[:n, 1:] for block in row]) for row in data]
     finite = np.all(np.isfinite(np.hstack(arrays)), axis=1)
     if not np.all(finite):
-        first = int(np.argmin(finite))
+        n = int(np.argmin(finite))
         ok = False
-        message = f"the state became non-finite at t = {t[first]:.6f} s (the run diverged)"
-        n = first
+        message = f"the state became non-finite at t = {t[n]:.6f} s (the run diverged)"
     elif n < n_samples and ok:
         ok = False
         message = f"Exudyn stopped at t = {t[-1] if n else 0.0:.6f} s"
     if not ok and "t =" not in message:
         message = (f"run failed after t = {t[n - 1] if n else 0.0:.6f} s (the last complete "
                    f"sample): {message}")
-    return {"t": t[:n], "q": arrays[0][:n], "qd": arrays[1][:n], "qdd": arrays[2][:n],
-            "corners": corners, "car": car, "seconds": seconds, "status": "ok" if ok else "failed",
-            "message": message, "road": road, "lateral": lateral}
+    return t[:n], arrays[0][:n], arrays[1][:n], arrays[2][:n], seconds, ok, message
 
 
 def output_series(run):
