@@ -73,3 +73,32 @@ def test_model_option_must_match_the_vehicle_file(tmp_path):
                     "--out", str(tmp_path / "out"))
     assert proc.returncode == 1
     assert "--model full" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_kinematics_and_damper_curves_per_axle(tmp_path):
+    """A full vehicle's linkage and damper curves are its axles': out/front and out/rear."""
+    out = tmp_path / "kin"
+    assert main(["kinematics", "--model", "full", "--out", str(out)]) == 0
+    for axle in ("front", "rear"):
+        summary = json.loads((out / axle / "summary.json").read_text())
+        assert summary["motion_ratio"] == pytest.approx(0.738, rel=1e-3)   # MODEL.md 3.2
+    out = tmp_path / "damp"
+    assert main(["damper", "--model", "full", "--out", str(out)]) == 0
+    for axle in ("front", "rear"):
+        table = pd.read_csv(out / axle / "damper.csv")
+        v = table["velocity_m_s"].to_numpy()
+        i = int((abs(v - 0.5)).argmin())
+        # FULLCAR.md 4: linear 0.3 C_crit = 3840 N s/m; bilinear 0.1/5 in compression 0.1 C_crit
+        assert table["linear"][i] == pytest.approx(3840.0 * v[i], rel=1e-9)
+        assert table["bilinear_0.1_5"][i] == pytest.approx(1280.0 * v[i], rel=1e-9)
+
+
+@pytest.mark.parametrize("command", ["compare", "calibrate"])
+def test_measured_run_commands_refuse_the_full_vehicle(tmp_path, command):
+    out = tmp_path / "out"
+    extra = ["--params", "zeta_c=0.1:0.5"] if command == "calibrate" else []
+    proc = _run_cli(command, "--model", "full", "--measured", str(tmp_path / "m.csv"), *extra,
+                    "--out", str(out))
+    assert proc.returncode == 1
+    assert "--model full" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert not out.exists()

@@ -5,7 +5,8 @@ the folder writers of :mod:`rollplane.calibration_report`; see docs/calibration.
 """
 from __future__ import annotations
 
-from . import add_damper_options, add_preset_option, add_vehicle_option
+from . import (CommandError, add_damper_options, add_preset_option, add_vehicle_option,
+               vehicle_from_args)
 
 MEASURED_HELP = ("measured run: a CSV like simulate's timeseries.csv (time column t, the input "
                  "z_0L, z_0R and/or a_y, and any model output columns by name, SI units of the "
@@ -72,15 +73,26 @@ def _solver_options(parser, rtol):
                              "(default 1000)")
 
 
+def _half_car(args, command):
+    """The command's vehicle, which must be a half-car: a measured run here is a half-car's
+    (inputs z_0L, z_0R, a_y; MODEL.md columns)."""
+    vehicle = vehicle_from_args(args)
+    if vehicle.model != "half":
+        raise CommandError(f"--model full: rollplane {command} takes a roll-plane half-car's "
+                           "measured run (z_0L, z_0R, a_y); the full vehicle is not supported "
+                           "by it yet (use rollplane validate for the full vehicle)")
+    return vehicle
+
+
 def run_compare(args):
     from ..calibration_report import check_folder, write_comparison
     from ..measured import compare, load_runs
     from ..solve import resolve_damper
-    from ..vehicle import load_vehicle
 
+    vehicle = _half_car(args, "compare")
     check_folder(args.out, "compare")
     runs = load_runs(args.measured)
-    vehicle = resolve_damper(load_vehicle(args.vehicle), args.damper, args.zeta_c, args.rho)
+    vehicle = resolve_damper(vehicle, args.damper, args.zeta_c, args.rho)
     comparison = compare(runs, vehicle, preset=args.preset, rtol=args.rtol,
                          output_rate=args.output_rate)
     out = write_comparison(comparison, args.out)
@@ -95,8 +107,8 @@ def run_calibrate(args):
     from ..calibrate import calibrate, parse_noise
     from ..calibration_report import check_folder, write_calibration
     from ..measured import load_runs
-    from . import CommandError
 
+    _half_car(args, "calibrate")
     if args.max_nfev < 1:
         raise CommandError(f"--max-nfev: must be >= 1, got {args.max_nfev}")
     check_folder(args.out, "calibrate")

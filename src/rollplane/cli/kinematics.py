@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import CommandError, add_damper_options, add_vehicle_option, parse_range
+from . import CommandError, add_damper_options, add_vehicle_option, parse_range, vehicle_from_args
 
 # grid spacing when a range is given as start:stop (a third field start:stop:step overrides)
 TRAVEL_STEP_MM = 1.0
@@ -87,38 +87,54 @@ def _sweep(text, option, step, scale):
     return np.asarray(values, dtype=float)
 
 
+def _axles(vehicle, out):
+    """``(vehicle, folder)`` per roll-plane axle: the half-car itself, or each axle of a full
+    vehicle as a half-car (``vehicle.axle_half_car``) into ``out/front`` and ``out/rear``."""
+    from ..vehicle import axle_half_car
+
+    if vehicle.model != "full":
+        return [(vehicle, out)]
+    return [(axle_half_car(vehicle, name), out / name) for name in ("front", "rear")]
+
+
 def run_kinematics(args):
     from ..studies.kinematic_curves import kinematic_curves, write_kinematic_curves
-    from ..vehicle import load_vehicle
 
-    vehicle = load_vehicle(args.vehicle)
     travel = _sweep(args.travel, "travel", TRAVEL_STEP_MM, 1e-3)
     roll = _sweep(args.roll, "roll", ROLL_STEP_DEG, 1.0)
-    curves = kinematic_curves(vehicle, travel, roll, comparison_travel=args.compare_travel)
-    out = Path(args.out)
-    write_kinematic_curves(curves, out)
-    s = curves.summary
-    diff = s["linear_minus_exact"]
-    print(f"{vehicle.name}: camber gain {s['camber_gain_deg_per_mm']:+.4f} deg/mm, roll camber "
-          f"{s['roll_camber_coefficient_deg_per_deg']:+.3f} deg/deg, motion ratio "
-          f"{s['motion_ratio']:.4f}, roll centre {s['roll_centre_height_m'] * 1e3:.1f} mm, "
-          f"scrub {s['scrub_radius_m'] * 1e3:+.1f} mm, KPI {s['kingpin_inclination_deg']:.2f} deg")
-    print("linearized - exact camber at "
-          + ", ".join(f"{t:+.0f} mm: {d:+.3f} deg" for t, d in zip(diff["travel_mm"],
-                                                                   diff["camber_deg"]))
-          + f"  -> {out}")
+    axles = _axles(vehicle_from_args(args), Path(args.out))
+    results = [(vehicle, out, kinematic_curves(vehicle, travel, roll,
+                                               comparison_travel=args.compare_travel))
+               for vehicle, out in axles]      # every axle computed before anything is written
+    for vehicle, out, curves in results:
+        write_kinematic_curves(curves, out)
+        s = curves.summary
+        diff = s["linear_minus_exact"]
+        print(f"{vehicle.name}: camber gain {s['camber_gain_deg_per_mm']:+.4f} deg/mm, roll "
+              f"camber {s['roll_camber_coefficient_deg_per_deg']:+.3f} deg/deg, motion ratio "
+              f"{s['motion_ratio']:.4f}, roll centre {s['roll_centre_height_m'] * 1e3:.1f} mm, "
+              f"scrub {s['scrub_radius_m'] * 1e3:+.1f} mm, KPI "
+              f"{s['kingpin_inclination_deg']:.2f} deg")
+        print("linearized - exact camber at "
+              + ", ".join(f"{t:+.0f} mm: {d:+.3f} deg" for t, d in zip(diff["travel_mm"],
+                                                                       diff["camber_deg"]))
+              + f"  -> {out}")
 
 
 def run_damper(args):
     from ..studies.damper_curves import select_dampers, write_damper_curves
-    from ..vehicle import load_vehicle
 
-    vehicle = load_vehicle(args.vehicle)
-    dampers = select_dampers(vehicle, args.damper, args.zeta_c, args.rho)
-    out = Path(args.out)
-    _, table = write_damper_curves(vehicle, dampers, out, v_max=args.vmax, n_points=args.points)
-    for row in table:
-        print(f"{row['label']:<20s} {row['kind']:<10s} compression {row['compression_slope_N_s_m']:8.1f}"
-              f" N s/m, rebound {row['rebound_slope_N_s_m']:8.1f} N s/m, equivalent linear "
-              f"{row['equivalent_linear_N_s_m']:8.1f} N s/m")
-    print(f"-> {out}")
+    axles = _axles(vehicle_from_args(args), Path(args.out))
+    chosen = [(vehicle, out, select_dampers(vehicle, args.damper, args.zeta_c, args.rho))
+              for vehicle, out in axles]      # every axle's dampers checked before writing
+    for vehicle, out, dampers in chosen:
+        _, table = write_damper_curves(vehicle, dampers, out, v_max=args.vmax,
+                                       n_points=args.points)
+        if len(chosen) > 1:
+            print(vehicle.name)
+        for row in table:
+            print(f"{row['label']:<20s} {row['kind']:<10s} compression "
+                  f"{row['compression_slope_N_s_m']:8.1f} N s/m, rebound "
+                  f"{row['rebound_slope_N_s_m']:8.1f} N s/m, equivalent linear "
+                  f"{row['equivalent_linear_N_s_m']:8.1f} N s/m")
+        print(f"-> {out}")

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import CommandError, add_vehicle_option
+from . import CommandError, add_vehicle_option, vehicle_from_args
 
 
 def add_parser(subparsers):
@@ -71,9 +71,7 @@ def run(args):
     from .. import plots, ride, roads
     from ..plots import roads as road_plots
     from ..results import write_json
-    from ..vehicle import load_vehicle
-
-    vehicle = load_vehicle(args.vehicle) if args.track_width is None else None
+    vehicle = vehicle_from_args(args) if args.track_width is None else None
     spec = ride.road_spec(args.road_class, gd_n0=args.gd_n0, vehicle=vehicle,
                           length_m=args.length, seed=args.seed,
                           coherence=parse_coherence(args.coherence),
