@@ -372,7 +372,9 @@ class Explorer:
         main = pn.Column(
             pn.Row(rear, peaks, sizing_mode="stretch_width"),
             self.measures, self.history_box,
-            pn.Row(pn.pane.HTML("<b>Peak versus speed</b>", stylesheets=[CSS]),
+            pn.Row(pn.pane.HTML("<b>Peak sweep</b> <span class='rp-note'>the measure's peak "
+                                "against the speed, A_max or A_x (x axis)</span>",
+                                stylesheets=[CSS]),
                    self.sweep_measure, self.sweep_status),
             self.sweep_fig, sizing_mode="stretch_width")
         self._show_case_fields()
