@@ -21,27 +21,6 @@ else:   # an older kernel (the "before" figures of docs/performance.md): plain a
         return array
 
 
-@njit(cache=True)
-def _evaluate_states(times, states, p, road, lateral, repeat):
-    """Evaluate the right-hand side (no output row) at every state, ``repeat`` times; the arrays
-    reach ``model.evaluate`` as the integrator hands them (views without an owner)."""
-    xdot = np.empty(8)
-    work = np.empty(24)
-    p_view = _unowned(p)
-    road_view = _unowned(road)
-    lateral_view = _unowned(lateral)
-    xdot_view = _unowned(xdot)
-    work_view = _unowned(work)
-    states_view = _unowned(states)
-    checksum = 0.0
-    for _ in range(repeat):
-        for k in range(times.shape[0]):
-            model.evaluate(times[k], states_view[k], p_view, road_view, lateral_view, xdot_view,
-                           work_view, work_view[:0])
-            checksum += xdot_view[5]
-    return checksum + xdot[0] + work[0] * 0.0
-
-
 def _probe_template(times, states, p, road, lateral, repeat):
     """:func:`_evaluate_states` for any model: ``evaluate`` and ``N_STATE`` are bound as globals
     by :func:`_make_probe`, as ``rollplane.integrator.build`` binds them for the integrator."""
@@ -65,6 +44,11 @@ def _probe_template(times, states, p, road, lateral, repeat):
 def _make_probe(evaluate, n_state):
     namespace = dict(globals(), evaluate=evaluate, N_STATE=n_state)
     return njit(types.FunctionType(_probe_template.__code__, namespace, "probe"))
+
+
+# the half-car's probe: evaluate the right-hand side (no output row) at every state, ``repeat``
+# times, the arrays reaching ``model.evaluate`` as the integrator hands them (views without owner)
+_evaluate_states = _make_probe(model.evaluate, model.N_STATE)
 
 
 def evaluate_cost_ns(spec, result, repeat=20, rounds=5, model_module=None):

@@ -439,14 +439,9 @@ def energies(t, x, p, road):
                                            exact)
     potential = p[P_M_S] * g * Gz
     for k in range(4):
-        off = CORNER_OFFSET[k]
-        dl = row[FRONT_COLUMNS[5] + k]
-        potential += 0.5 * p[off + half.S_K_S] * dl * dl
-        potential += p[off + half.S_M_U] * g * (p[off + kin.GEO_C0Z] + x[3 + k])
-        d_t = row[FRONT_COLUMNS[14] + k]
-        if d_t > 0.0:
-            s = row[FRONT_COLUMNS[4] + k]
-            potential += 0.5 * p[off + half.S_K_T] * d_t * d_t + 0.5 * p[off + half.S_K_TL] * s * s
+        potential += half.corner_potential(p, CORNER_OFFSET[k], x[3 + k],
+                                           row[FRONT_COLUMNS[5] + k], row[FRONT_COLUMNS[14] + k],
+                                           row[FRONT_COLUMNS[4] + k], g)
     for a in range(2):
         theta_T = row[COL_THETA_T_FRONT + a]
         potential += 0.5 * p[AXLE_OFFSET[a] + half.A_K_TB] * theta_T * theta_T

@@ -620,6 +620,18 @@ def evaluate(t, x, p, road, lateral, xdot, work, row):
     return STATUS_OK
 
 
+@njit(cache=True, inline='always')
+def corner_potential(p, off, z_u, dl, d_t, s, g):
+    """One corner's potential energy [J] (MODEL.md 5): strut spring ``K_s dl^2 / 2``, the unsprung
+    mass's gravity ``m_u g C_z``, and, in contact, the tire's vertical and lateral springs; the
+    side block starts at ``p[off]``; ``z_u`` [m], strut deflection ``dl`` [m], tire deflection
+    ``d_t`` [m], contact-patch displacement ``s`` [m], gravity ``g`` [m/s^2]."""
+    energy = 0.5 * p[off + S_K_S] * dl * dl + p[off + S_M_U] * g * (p[off + kin.GEO_C0Z] + z_u)
+    if d_t > 0.0:
+        energy += 0.5 * p[off + S_K_T] * d_t * d_t + 0.5 * p[off + S_K_TL] * s * s
+    return energy
+
+
 @njit(cache=True)
 def energies(t, x, p, road):
     """Kinetic and potential energy ``(T, U)`` [J] at one state (MODEL.md 5).
@@ -643,14 +655,9 @@ def energies(t, x, p, road):
                                            exact)
     potential = p[P_M_S] * g * Gz
     for side in range(2):
-        off = N_GLOBAL + side * N_SIDE
-        dl = row[COL_DL_L + side]
-        potential += 0.5 * p[off + S_K_S] * dl * dl
-        potential += p[off + S_M_U] * g * (p[off + kin.GEO_C0Z] + x[2 + side])
-        d_t = row[COL_D_TL + side]
-        if d_t > 0.0:
-            s = row[COL_S_L + side]
-            potential += 0.5 * p[off + S_K_T] * d_t * d_t + 0.5 * p[off + S_K_TL] * s * s
+        potential += corner_potential(p, N_GLOBAL + side * N_SIDE, x[2 + side],
+                                      row[COL_DL_L + side], row[COL_D_TL + side],
+                                      row[COL_S_L + side], g)
     theta = row[COL_THETA_T]
     potential += 0.5 * p[P_K_TB] * theta * theta
     return kinetic, potential
