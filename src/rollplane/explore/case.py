@@ -144,11 +144,11 @@ DEFAULT_MEASURES = ("z_s_ddot", "roll_deg", "camber_R_deg", "nlt")
 CORNER_NAMES = {"FL": "front left", "FR": "front right", "RL": "rear left", "RR": "rear right"}
 # the full vehicle's measures (FULLCAR.md 6), same layout as MEASURES
 FULL_MEASURES = {
-    "z_s_ddot": ("sprung-mass vertical acceleration", "m/s^2", 1.0, False),
+    "z_s_ddot": MEASURES["z_s_ddot"],
     "pitch_deg": ("pitch angle (nose down +)", "deg", 1.0, False),
     "pitch_rate_deg_s": ("pitch rate", "deg/s", 1.0, False),
-    "roll_deg": ("roll angle", "deg", 1.0, False),
-    "roll_rate_deg_s": ("roll rate", "deg/s", 1.0, False),
+    "roll_deg": MEASURES["roll_deg"],
+    "roll_rate_deg_s": MEASURES["roll_rate_deg_s"],
     "z_front": ("front roll-centre heave (dive = -)", "mm", 1e-3, False),
     "z_rear": ("rear roll-centre heave", "mm", 1e-3, False),
     **{f"camber_{c}_deg": (f"camber {w}", "deg", 1.0, False) for c, w in CORNER_NAMES.items()},
@@ -158,8 +158,8 @@ FULL_MEASURES = {
     "nlt_front": ("normalized load transfer NLT front", "-", 1.0, False),
     "nlt_rear": ("normalized load transfer NLT rear", "-", 1.0, False),
     "llt": ("longitudinal load transfer (from static)", "-", 1.0, False),
-    "z_G_ddot": ("CG vertical acceleration", "m/s^2", 1.0, False),
-    "y_G_ddot": ("CG lateral acceleration", "m/s^2", 1.0, False),
+    "z_G_ddot": MEASURES["z_G_ddot"],
+    "y_G_ddot": MEASURES["y_G_ddot"],
 }
 _ALL_MEASURES = {**MEASURES, **FULL_MEASURES}
 # the peak curve uses the peaks of simulate_many, which has no series to subtract the static

@@ -36,6 +36,7 @@ import pandas as pd
 
 from ..results import UNITS, write_atomic, write_json
 from ..solve import (DEFAULT_ATOL, DEFAULT_MAX_STEP, DEFAULT_OUTPUT_RATE, DEFAULT_RTOL)
+from .reproduce_report import figure_section
 # the half-car study's module (the package exports its function under the same name)
 base = import_module(".reproduce", __package__)
 
@@ -746,12 +747,7 @@ def _report(reproduction, names, report, folder):
             report.Text("The bounce-pitch modes were not computed (modes=False).")))
     for name in names:
         title, text = descriptions[name]
-        sections.append(report.Section(title, (
-            report.Text(text),
-            report.Figure.from_file(folder / f"{name}.png", caption=title,
-                                    links=(("data, CSV", f"{name}.csv"),
-                                           ("vector image, SVG", f"{name}.svg")))),
-            anchor=name))
+        sections.append(figure_section(report, folder, name, title, text))
     sections.append(report.Section("Vehicle data", _vehicle_blocks(reproduction, report)))
     facts = (("vehicle", s["vehicle"]), ("model", "full vehicle"),
              ("preset", reproduction.preset),

@@ -353,12 +353,7 @@ def _report(reproduction, names, report, folder):
                 (report.Text("The same runs with both presets. Differences below are exact "
                              "minus paper; percentages relative to the paper preset."),
                  report.Table(presets_comparison_table(reproduction), digits=4))))
-        sections.append(report.Section(title, (
-            report.Text(text),
-            report.Figure.from_file(folder / f"{name}.png", caption=title,
-                                    links=(("data, CSV", f"{name}.csv"),
-                                           ("vector image, SVG", f"{name}.svg")))),
-            anchor=name))
+        sections.append(figure_section(report, folder, name, title, text))
     if len(reproduction.presets) > 1:
         for p in list(reproduction.presets)[1:]:
             sections.append(report.Section(f"Headline numbers, {p} preset",
@@ -414,3 +409,14 @@ def _write_markdown(reproduction, folder):
                          subtitle="Full report with figures: report.html; all numbers: "
                                   "summary.json.")
     report.write_markdown(folder / "summary.md", page)
+
+
+def figure_section(report, folder, name, title, text):
+    """A report section of one figure: its text, the PNG of ``folder/name`` embedded, links to
+    its CSV and SVG (every study's report: reproduce, reproduce --model full)."""
+    return report.Section(title, (
+        report.Text(text),
+        report.Figure.from_file(folder / f"{name}.png", caption=title,
+                                links=(("data, CSV", f"{name}.csv"),
+                                       ("vector image, SVG", f"{name}.svg")))),
+        anchor=name)
