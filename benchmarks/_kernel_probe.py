@@ -9,7 +9,9 @@ import types
 import numpy as np
 from numba import njit
 
-from rollplane import model, solve
+from rollplane import solve
+
+from rollplane.models import halfcar as model
 
 STATE_COLUMNS = ("z_s", "phi_s", "z_uL", "z_uR", "z_s_dot", "phi_s_dot", "z_uL_dot", "z_uR_dot")
 
@@ -53,7 +55,7 @@ _evaluate_states = _make_probe(model.evaluate, model.N_STATE)
 
 def evaluate_cost_ns(spec, result, repeat=20, rounds=5, model_module=None):
     """Nanoseconds per ``evaluate`` call at the states of ``result`` (best of ``rounds``); the
-    half-car's ``model.evaluate`` unless ``model_module`` (e.g. ``rollplane.fullcar``) is given."""
+    half-car's ``model.evaluate`` unless ``model_module`` (e.g. ``rollplane.models.fullcar``) is given."""
     if model_module is None:
         probe, names = _evaluate_states, STATE_COLUMNS
     else:

@@ -35,7 +35,8 @@ def _best_interleaved(functions, repeat, rounds):
 
 def run(quick, line=print):
     import rollplane
-    from rollplane import fullcar, solve
+    from rollplane import solve
+    from rollplane.models import fullcar
     from rollplane.vehicle import load_vehicle
 
     from _kernel_probe import evaluate_cost_ns

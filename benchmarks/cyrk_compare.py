@@ -2,7 +2,7 @@
 
 The question (docs/performance.md): should rollplane keep its own compiled DOPRI5
 (``rollplane.solve.integrate``) or call CyRK's njit-safe ``nbsolve_ivp`` (RK45, the same
-Dormand-Prince pair)? Both are run on the same model function (``rollplane.model.evaluate``
+Dormand-Prince pair)? Both are run on the same model function (``rollplane.models.halfcar.evaluate``
 wrapped in the ``diffeq(t, y, *args) -> dy`` form CyRK wants), the same tolerances and largest
 step, producing every measure at 1 kHz; accuracy is judged against a tight-tolerance reference,
 and the batch form (CyRK inside a ``prange`` loop, peaks of every measure) against
@@ -16,7 +16,9 @@ import time
 import numpy as np
 from numba import njit, prange
 
-from rollplane import model, solve
+from rollplane import solve
+
+from rollplane.models import halfcar as model
 
 try:   # optional: the section is skipped without CyRK
     from CyRK import nbsolve_ivp

@@ -286,7 +286,8 @@ def bench_batch(quick, cores):
     import numba
 
     import rollplane
-    from rollplane import model, solve
+    from rollplane import solve
+    from rollplane.models import halfcar as model
 
     from _kernel_probe import kernel_batch_seconds
 

@@ -24,7 +24,8 @@ import numpy as np
 import pytest
 
 import rollplane
-from rollplane import model, solve
+from rollplane import solve
+from rollplane.models import halfcar as model
 
 PRESETS = ("exact", "paper")
 
@@ -83,7 +84,8 @@ _PLAIN_CHILD = textwrap.dedent("""
     import numpy as np
     import numba
     assert numba.config.DISABLE_JIT
-    from rollplane import model, solve
+    from rollplane import solve
+    from rollplane.models import halfcar as model
     job = json.loads(sys.argv[1])
     out = {}
     for preset in job["presets"]:

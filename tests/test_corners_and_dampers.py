@@ -230,7 +230,7 @@ def _travel(run, side):
 
 
 def test_left_geometry_is_the_left_corners_own(soft_left, vehicle):
-    from rollplane import model
+    from rollplane.models import halfcar as model
 
     assert soft_left.left.hard_points.strut_lower_mount_ratio == 0.60
     assert soft_left.left.hard_points.strut_upper_mount == (-0.45, 0.70)

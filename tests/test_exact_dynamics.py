@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from rollplane import kinematics as kin
-from rollplane import model, solve
+from rollplane import solve
+from rollplane.models import halfcar as model
 
 
 @pytest.fixture(scope="module")

@@ -390,7 +390,7 @@ def full():
 
 
 def test_full_vehicle_offers_its_wheels_and_braking(full, vehicle):
-    from rollplane import fullcar
+    from rollplane.models import fullcar
 
     assert tuple(cs.wheel_choices(full)) == fullcar.WHEELS
     assert tuple(cs.wheel_choices(vehicle)) == ("right", "left", "both")

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import rollplane
-from rollplane import fullcar
+from rollplane.models import fullcar
 from rollplane import kinematics as kin
 from rollplane.vehicle import full_from_half, load_vehicle
 

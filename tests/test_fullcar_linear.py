@@ -16,9 +16,10 @@ import pytest
 import scipy.linalg
 
 import rollplane
-from rollplane import fullcar, linear
+from rollplane import linear
+from rollplane.models import fullcar
 from rollplane import kinematics as kin
-from rollplane import model as half_model
+from rollplane.models import halfcar as half_model
 from rollplane.cli import main
 from rollplane.inputs import RoadProfile
 from rollplane.vehicle import AntiRollBar, full_from_half, load_vehicle

@@ -19,7 +19,7 @@ from scipy import optimize
 from reference.sympy_paper import instant_centre_roll_centre, mirror_point
 from rollplane import kinematics as kin
 from rollplane.cli import main
-from rollplane.model import side_geometries
+from rollplane.models.halfcar import side_geometries
 from rollplane.studies import kinematic_curves as kc
 from rollplane.vehicle import default_vehicle_text, load_vehicle
 

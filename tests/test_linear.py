@@ -16,7 +16,8 @@ import pytest
 
 import rollplane
 from rollplane import damper as damper_mod
-from rollplane import linear, model
+from rollplane import linear
+from rollplane.models import halfcar as model
 from rollplane.cli import main
 from rollplane.inputs import RoadProfile, rounded_pulse, rounded_step
 from rollplane.linear import (EXCITATIONS, STATE_NAMES, describing_function_coefficient,

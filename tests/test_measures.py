@@ -10,7 +10,7 @@ import pytest
 import rollplane
 from rollplane import comfort, measures
 from rollplane.kinematics import chassis_point
-from rollplane.model import static_equilibrium
+from rollplane.models.halfcar import static_equilibrium
 from rollplane.results import COLUMNS, SimulationResult
 
 FS = 1000.0  # [Hz]

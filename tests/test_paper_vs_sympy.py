@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rollplane import model
+from rollplane.models import halfcar as model
 from reference.sympy_paper import build_paper_reference, default_data
 
 ZETA_C, RHO = 0.2, 2.0

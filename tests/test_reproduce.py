@@ -128,7 +128,7 @@ def test_report_is_self_contained(written, summary):
     for heading in ("Dampers compared", "Headline numbers", "Vehicle data", "Fig. 7"):
         assert heading in text
     # the vehicle data of model.derived_data is shown
-    derived = rollplane.model.derived_data(rollplane.load_vehicle())
+    derived = rollplane.models.halfcar.derived_data(rollplane.load_vehicle())
     assert "spring_preload" in text and f"{derived['spring_preload_N']:.2f}" in text
 
 

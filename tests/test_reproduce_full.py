@@ -93,7 +93,7 @@ def _numbers(value):
 def _ride_rates(vehicle):
     """Per-wheel ride rate of each axle by hand: spring through its motion ratio squared in
     series with the tire (the lateral tire spring's scrub term left out) [N/m]."""
-    from rollplane.fullcar import derived_data
+    from rollplane.models.fullcar import derived_data
 
     corners = derived_data(vehicle)["corners"]
     rates = {}

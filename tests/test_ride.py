@@ -13,7 +13,7 @@ from figcheck import assert_figure
 
 from rollplane import comfort, linear, measures, ride, roads
 from rollplane.cli import main
-from rollplane.model import static_equilibrium
+from rollplane.models.halfcar import static_equilibrium
 
 HEADLINE = ("a_w_vertical_m_s2", "a_w_lateral_m_s2", "a_w_roll_rad_s2", "vdv_vertical_m_s1_75",
             "crest_factor_vertical", "dlc_L", "dlc_R", "liftoff_fraction_L", "liftoff_fraction_R",

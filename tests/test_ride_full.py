@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 import rollplane
-from rollplane import fullcar, measures, ride
+from rollplane import measures, ride
+from rollplane.models import fullcar
 from rollplane.cli import main
 from rollplane.vehicle import default_full_vehicle_text, full_vehicle_from_dict, load_vehicle
 

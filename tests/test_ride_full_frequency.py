@@ -139,7 +139,7 @@ def test_the_wheelbase_filters_bounce_and_pitch(full):
 
 
 def test_linear_seat_coefficients_of_a_body_point(full):
-    from rollplane.fullcar import roll_axis_at
+    from rollplane.models.fullcar import roll_axis_at
 
     x, y, dz = REAR_SEAT[0], 0.4, 0.1
     coefficients = measures.linear_seat_coefficients(full, (x, y, dz))

@@ -33,7 +33,7 @@ def test_columns_as_specified():
 @pytest.mark.parametrize("preset", ["exact", "paper"])
 def test_mirror_symmetry_of_the_equations(vehicle, preset, rng):
     """Mirrored state (phi -> -phi, left <-> right) gives the mirrored state derivative."""
-    from rollplane import model
+    from rollplane.models import halfcar as model
 
     p = model.parameter_vector(vehicle.with_damper("bilinear_0.1_5"), preset)
     road, lateral = model.input_tables()

@@ -12,7 +12,7 @@ import pytest
 
 import rollplane
 from rollplane import kinematics as kin
-from rollplane import model
+from rollplane.models import halfcar as model
 from rollplane.vehicle import VehicleError, default_vehicle_text, load_vehicle, vehicle_from_dict
 
 

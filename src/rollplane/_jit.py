@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numba
 
-COMPILED_MODULES = ("kinematics", "damper", "tire", "inputs", "integrator", "model", "fullcar",
+COMPILED_MODULES = ("kinematics", "damper", "tire", "inputs", "integrator", "models/corner",
+                    "models/halfcar", "models/fullcar",
                     "solve")
 
 

@@ -153,9 +153,9 @@ def integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, ta
     Parameters
     ----------
     p : ndarray
-        The model's parameter vector (e.g. :func:`rollplane.model.parameter_vector`).
+        The model's parameter vector (e.g. :func:`rollplane.models.halfcar.parameter_vector`).
     road, lateral : ndarray
-        The model's input tables (e.g. :func:`rollplane.model.input_tables`).
+        The model's input tables (e.g. :func:`rollplane.models.halfcar.input_tables`).
     x0 : ndarray (N_STATE,)
         Initial state.
     t_end : float

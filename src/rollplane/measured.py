@@ -3,7 +3,7 @@
 A measured run is a CSV file laid out like the ``timeseries.csv`` of ``rollplane simulate``
 (docs/calibration.md): a time column ``t`` [s], the input the vehicle saw -- the road elevation
 under each wheel ``z_0L``, ``z_0R`` [m] and/or the lateral acceleration ``a_y`` [m/s^2] -- and any
-subset of the model's output columns (:data:`rollplane.model.OUTPUT_COLUMNS`) by their names and
+subset of the model's output columns (:data:`rollplane.models.halfcar.OUTPUT_COLUMNS`) by their names and
 in their units (MODEL.md 8). Samples need not be uniform. An input column that is absent is zero
 (a flat road under that wheel, no lateral acceleration); the run starts at rest in static
 equilibrium at its first sample, which is the model's ``t = 0``.
@@ -224,7 +224,7 @@ def _check_names(names, where):
             close = difflib.get_close_matches(name, COLUMNS, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise MeasuredRunError(f"{where}: column {name!r} is not an output of the model "
-                                   f"(see rollplane.model.OUTPUT_COLUMNS{hint})")
+                                   f"(see rollplane.models.halfcar.OUTPUT_COLUMNS{hint})")
     if not set(INPUT_COLUMNS) & set(names):
         raise MeasuredRunError(f"{where}: no input column: give the input the vehicle saw, "
                                f"{', '.join(INPUT_COLUMNS)} (one or more)")

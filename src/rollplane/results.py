@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .model import OUTPUT_COLUMNS
+from .models.halfcar import OUTPUT_COLUMNS
 
-from .fullcar import OUTPUT_COLUMNS as FULL_OUTPUT_COLUMNS  # noqa: E402
+from .models.fullcar import OUTPUT_COLUMNS as FULL_OUTPUT_COLUMNS  # noqa: E402
 
 COLUMNS = tuple(name for name, _, _ in OUTPUT_COLUMNS)   # the half-car's, the default model
 # units and descriptions of every model's columns (a name means the same thing in each)

@@ -1,7 +1,7 @@
 """Running the model: single runs, parallel batches and the SciPy reference path.
 
-The vehicle's ``model`` (``"half"``: the roll-plane half-car of MODEL.md, :mod:`rollplane.model`;
-``"full"``: the full vehicle of FULLCAR.md, :mod:`rollplane.fullcar`) names the model module
+The vehicle's ``model`` (``"half"``: the roll-plane half-car of MODEL.md, :mod:`rollplane.models.halfcar`;
+``"full"``: the full vehicle of FULLCAR.md, :mod:`rollplane.models.fullcar`) names the model module
 (:mod:`rollplane.models`); each module brings its parameter vector, its inputs and its compiled
 kernel, the one DOPRI5 integrator of :mod:`rollplane.integrator` built for that model. Nothing here
 depends on which model it is: a new model is a new module in :mod:`rollplane.models`' table.
@@ -17,7 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import damper as damper_mod
-from . import model, models
+from . import models
+from .models import halfcar as model
 from .inputs import LongitudinalStep, RoundedPulse, RoundedStep
 from .integrator import (MAX_STEPS, N_STATS, STATUS_MESSAGES, STATUS_NOT_ASSEMBLED,  # noqa: F401
                          STATUS_NOT_FINITE, STATUS_OK, STATUS_STEP_UNDERFLOW,

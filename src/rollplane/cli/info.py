@@ -85,16 +85,16 @@ def run_info(args):
 
 
 def _half_data(vehicle):
-    from ..model import derived_data
+    from ..models.halfcar import derived_data
     return derived_data(vehicle)
 
 
 def _full_data(vehicle):
     """The full vehicle's data from its own model (FULLCAR.md 3, 7.5): the body's; per corner the
-    static equilibrium (:func:`rollplane.fullcar.derived_data`); per axle its geometry, the right
+    static equilibrium (:func:`rollplane.models.fullcar.derived_data`); per axle its geometry, the right
     corner's statics (``left``: the left corner's, as the half-car's ``info``), the static load
     and the ride rate and frequency (:func:`rollplane.linear.ride_rates`)."""
-    from .. import fullcar
+    from ..models import fullcar
     from ..linear import ride_rates
 
     derived = fullcar.derived_data(vehicle)

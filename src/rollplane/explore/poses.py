@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 
 from .. import kinematics as kin
-from ..model import side_geometries
+from ..models.halfcar import side_geometries
 from ..plots.kinematics import DRAWN_TIRE_WIDTH
 from ..studies.kinematic_curves import AssemblyError, linkage_points
 
@@ -37,15 +37,15 @@ AXLE_PREFIX = {"front": "F", "rear": "R"}
 
 def geometries(vehicle, axle=None):
     """``{"left": geo, "right": geo, "cg": (y, z), "cg_pivot": (y, z), ...}`` of a vehicle: the
-    corners' geometry arrays (:func:`rollplane.model.side_geometries`), the sprung-mass CG at
+    corners' geometry arrays (:func:`rollplane.models.halfcar.side_geometries`), the sprung-mass CG at
     design and the point it turns about (the half-car's roll centre; a full vehicle's roll axis
-    at the CG station, :func:`rollplane.fullcar.roll_axis`) [m].
+    at the CG station, :func:`rollplane.models.fullcar.roll_axis`) [m].
 
     ``axle`` (``"front"``, ``"rear"``; default front) chooses the axle of a full vehicle; the
     entry ``"columns"`` names the result columns of the drawn axle.
     """
     if vehicle.model == "full":
-        from ..fullcar import roll_axis
+        from ..models.fullcar import roll_axis
 
         axle = axle or "front"
         left, right = side_geometries(vehicle.axle(axle))

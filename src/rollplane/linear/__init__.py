@@ -3,14 +3,14 @@
 The nonlinear model (MODEL.md 5) is linearized about a steady operating point (static equilibrium
 by default, or the steady state under a constant lateral acceleration and/or steady road
 elevations) by central finite differences of the model's own compiled equations
-(:func:`rollplane.model.evaluate`), with Richardson extrapolation over two step sizes::
+(:func:`rollplane.models.halfcar.evaluate`), with Richardson extrapolation over two step sizes::
 
     x_dot = A dx + B du,        y = y_op + C dx + D du
 
 States ``x = [z_s, phi_s, z_uL, z_uR, z_s_dot, phi_s_dot, z_uL_dot, z_uR_dot]`` (MODEL.md 1);
 inputs ``u = [z_0L, z_0R, z_0L_dot, z_0R_dot, a_y]`` (road elevation under each wheel [m], its rate
 [m/s], lateral acceleration [m/s^2]; MODEL.md 7); outputs are any columns of
-:data:`rollplane.model.OUTPUT_COLUMNS` (SI or the column's own unit, e.g. ``roll_deg`` in degrees).
+:data:`rollplane.models.halfcar.OUTPUT_COLUMNS` (SI or the column's own unit, e.g. ``roll_deg`` in degrees).
 The road rate is a separate input because the tire damper sees it (MODEL.md 5): a road
 *displacement* input ``z_0`` drives the model through ``B_z z_0 + B_zdot z_0_dot`` with
 ``z_0_dot = j omega z_0`` in the frequency domain.

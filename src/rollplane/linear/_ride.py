@@ -90,7 +90,7 @@ def ride_rates(vehicle=None, *, preset="exact"):
     stiffness = stiffness_matrix(linear_model)
     road_forces = linear_model.mass_matrix @ linear_model.B[n_q:]
     if table.name == "full":
-        from ..fullcar import axle_loads
+        from ..models.fullcar import axle_loads
         masses = {name: load / vehicle.gravity / 2.0
                   for name, load in zip(("front", "rear"), axle_loads(vehicle))}
     else:

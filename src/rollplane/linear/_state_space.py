@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import model
+from ..models import halfcar as model
 from ._dampers import linear_damper
 from ._tables import (DEFAULT_SPEED, DISPLACEMENT_STEP, LIFT_OFF_MARGIN, MODEL_TABLES,
                       NEWTON_MAX_ITERATIONS, NEWTON_MAX_UPDATE, NEWTON_TOLERANCE, RATE_STEP,

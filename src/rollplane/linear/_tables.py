@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .. import model
+from ..models import halfcar as model
 
 # --- names and units ---------------------------------------------------------------------------
 

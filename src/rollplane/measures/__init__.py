@@ -1,7 +1,7 @@
 """Ride, handling and structure measures of one run (ROADS.md sections 4 and 5).
 
 Pure functions over a :class:`~rollplane.results.SimulationResult` (its columns are those of
-:data:`rollplane.model.OUTPUT_COLUMNS`) and the :class:`~rollplane.vehicle.Vehicle` it was run
+:data:`rollplane.models.halfcar.OUTPUT_COLUMNS`) and the :class:`~rollplane.vehicle.Vehicle` it was run
 with. Every measure is taken *after the lead-in* (``lead_in_s`` [s], the time the vehicle needs to
 cover the road's fade-in, ROADS.md 3): samples with ``t < lead_in_s`` are dropped (the frequency
 weightings are applied to the whole run first, from rest, as an instrument would).
@@ -21,7 +21,7 @@ Measures
   roll-plane model and counts as 0 there) and 1.0 (vertical); the comfort reaction for the vector
   total.
 * handling and structure (ROADS.md 5): dynamic tire load coefficient
-  ``DLC_k = std(F_tk) / F_tk,static`` (static loads from :func:`rollplane.model.static_equilibrium`),
+  ``DLC_k = std(F_tk) / F_tk,static`` (static loads from :func:`rollplane.models.halfcar.static_equilibrium`),
   lift-off fraction of time per wheel, strut travel (deflection ``dl_k`` relative to its static
   value ``l_free - l_0``, the preload compression; compression positive) RMS and extremes, optionally against a travel limit
   (bump-stop clearance [m]), RMS camber variation per wheel, RMS roll angle, RMS NLT.

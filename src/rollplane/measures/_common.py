@@ -164,7 +164,7 @@ def static_strut_deflection(statics):
     Parameters
     ----------
     statics : StaticEquilibrium
-        From :func:`rollplane.model.static_equilibrium`.
+        From :func:`rollplane.models.halfcar.static_equilibrium`.
 
     Returns
     -------

@@ -25,7 +25,7 @@ Body point of the full vehicle (FULLCAR.md 2, 6)
 ------------------------------------------------
 A body point at station ``x`` (forward of the CG), design ``(y0, z0)`` in the rear view. The roll
 axis runs through the axles' roll centres, so at station ``x`` it lies at
-``Ra(x) = Rc_r0 + (x + b) / L (Rc_f0 - Rc_r0)`` (``Ra(0)`` is :func:`rollplane.fullcar.roll_axis`)
+``Ra(x) = Rc_r0 + (x + b) / L (Rc_f0 - Rc_r0)`` (``Ra(0)`` is :func:`rollplane.models.fullcar.roll_axis`)
 and heaves by ``z_a(x) = z_s - x sin(theta_s)`` (paper preset ``z_s - x theta_s``), exactly as an
 axle's roll centre does; the point rotates about it: ``(y, z) = Ra(x) + (0, z_a) + R(phi_s)(P0 -
 Ra(x))``. That is the half-car's chassis point with ``z_s -> z_a(x)`` and ``Rc0 -> Ra(x)``, so the
@@ -137,7 +137,7 @@ def chassis_point_motion(result, vehicle, point, exact=None):
     if full != ("theta_s" in result.columns):
         raise ValueError("result and vehicle: the run is not of this vehicle's model")
     if full:
-        from ..fullcar import roll_axis_at
+        from ..models.fullcar import roll_axis_at
 
         if len(point) != 3:
             raise ValueError(f"point must be (x, y, z) [m] on a full vehicle, got {point!r}")
@@ -332,7 +332,7 @@ def linear_seat_coefficients(vehicle, seat_offset=None, exact=True):
     point = default_seat_point(vehicle, seat_offset)
     full = _is_full(vehicle)
     if full:
-        from ..fullcar import roll_axis_at
+        from ..models.fullcar import roll_axis_at
 
         station, x0y, x0z = point
         rcy, rcz = roll_axis_at(vehicle, station)

@@ -5,7 +5,7 @@
 and returns a :class:`~rollplane.results.SimulationResult` with the same columns. The full vehicle
 (FULLCAR.md) is built from two axles in :mod:`rollplane.multibody.full_car`; for a
 :class:`~rollplane.vehicle.FullVehicle`, ``simulate_multibody`` runs it
-(:mod:`rollplane.multibody.full_run`) with the columns of :data:`rollplane.fullcar.OUTPUT_COLUMNS`.
+(:mod:`rollplane.multibody.full_run`) with the columns of :data:`rollplane.models.fullcar.OUTPUT_COLUMNS`.
 """
 from .exudyn_model import (Axle, AxleForce, CornerData, HalfCar, add_axle, build_half_car,
                            corner_data, import_exudyn, roll_centre, static_preloads)

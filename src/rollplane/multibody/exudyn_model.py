@@ -26,7 +26,7 @@ equations of motion. Exudyn assembles and integrates the constrained system itse
 - the lateral load ``m_s a_y(t)`` at ``G`` (``LoadForceVector`` with a time user function).
 
 Static equilibrium (spring preloads, static tire loads) is computed by Exudyn too, independently
-of :func:`rollplane.model.static_equilibrium`: the design pose is held by four coordinate
+of :func:`rollplane.models.halfcar.static_equilibrium`: the design pose is held by four coordinate
 constraints and the preloads are chosen so that the chassis constraints carry nothing (virtual
 work through Exudyn's own constraint reactions; :func:`static_preloads`).
 

@@ -4,7 +4,7 @@
 :func:`rollplane.simulate` for it (``wheel`` FL/FR/RL/RR/left/right/front/rear/all with the
 wheelbase delay, the lateral step, the braking step ``a_x``) and returns a
 :class:`~rollplane.results.SimulationResult` with every column of
-:data:`rollplane.fullcar.OUTPUT_COLUMNS`, computed from Exudyn's node coordinates, velocities,
+:data:`rollplane.models.fullcar.OUTPUT_COLUMNS`, computed from Exudyn's node coordinates, velocities,
 accelerations and the axles' force elements (docs/validation.md). Only the vehicle *data* and the
 input definitions (Eq. 19, 20, FULLCAR.md 5) are shared with rollplane; the body, its axle frames,
 the linkages and the statics are :mod:`rollplane.multibody.full_car`'s.
@@ -116,7 +116,7 @@ def run_full_car(vehicle, *, road=None, lateral=None, longitudinal=None, speed=3
 
 
 def output_series(run):
-    """Every signal of :data:`rollplane.fullcar.OUTPUT_COLUMNS` from an Exudyn full-vehicle run,
+    """Every signal of :data:`rollplane.models.fullcar.OUTPUT_COLUMNS` from an Exudyn full-vehicle run,
     with rollplane's names, units and signs (FULLCAR.md 1, 6; Exudyn's angles are minus
     rollplane's roll and spindle angles, its pitch coordinate is rollplane's ``theta_s``).
 
@@ -124,7 +124,7 @@ def output_series(run):
     -------
     ndarray (n_samples, n_columns)
     """
-    from ..fullcar import COLUMN_INDEX, N_OUTPUTS
+    from ..models.fullcar import COLUMN_INDEX, N_OUTPUTS
 
     car = run["car"]
     t = run["t"]
@@ -205,9 +205,9 @@ def simulate_full_vehicle(vehicle, *, input="bump", speed=3.0, amplitude=None, w
     Returns
     -------
     SimulationResult
-        Every column of :data:`rollplane.fullcar.OUTPUT_COLUMNS`.
+        Every column of :data:`rollplane.models.fullcar.OUTPUT_COLUMNS`.
     """
-    from .. import fullcar
+    from ..models import fullcar
     from ..results import SimulationResult
     from ..solve import resolve_damper, resolve_inputs
 

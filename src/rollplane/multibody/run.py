@@ -3,7 +3,7 @@
 The options of :func:`simulate_multibody` mean what they mean for :func:`rollplane.simulate`
 (turned into input objects and dampers by the same resolvers, ``solve.resolve_inputs`` and
 ``solve.resolve_damper``); the result is a :class:`~rollplane.results.SimulationResult` with every
-column of :data:`rollplane.model.OUTPUT_COLUMNS`, computed from the Exudyn solution
+column of :data:`rollplane.models.halfcar.OUTPUT_COLUMNS`, computed from the Exudyn solution
 (docs/validation.md).
 """
 from __future__ import annotations
@@ -137,7 +137,7 @@ def integrate_nodes(exu, mbs, nodes, *, duration, output_rate, step, absolute_to
 
 
 def output_series(run):
-    """Every signal of :data:`rollplane.model.OUTPUT_COLUMNS` from an Exudyn run.
+    """Every signal of :data:`rollplane.models.halfcar.OUTPUT_COLUMNS` from an Exudyn run.
 
     Computed from the node coordinates, velocities and accelerations (Exudyn's) and the force
     elements (:class:`~rollplane.multibody.exudyn_model.AxleForce`) at each sample, with
@@ -147,7 +147,7 @@ def output_series(run):
     -------
     ndarray (n_samples, n_columns)
     """
-    from ..model import COLUMN_INDEX, N_OUTPUTS
+    from ..models.halfcar import COLUMN_INDEX, N_OUTPUTS
 
     car = run["car"]
     t = run["t"]
@@ -209,7 +209,7 @@ def simulate_multibody(vehicle=None, *, input="bump", speed=3.0, amplitude=None,
     vehicle : Vehicle or FullVehicle, optional
         Default: the built-in half-car. A full vehicle runs the multibody full vehicle
         (:mod:`rollplane.multibody.full_car`, :func:`~rollplane.multibody.full_run.
-        simulate_full_vehicle`) and returns the columns of :data:`rollplane.fullcar.
+        simulate_full_vehicle`) and returns the columns of :data:`rollplane.models.fullcar.
         OUTPUT_COLUMNS`.
     input : {"bump", "pothole", "lateral", "braking", "none"}
         ``bump``/``pothole``: the rounded pulse of Eq. 19 (``amplitude`` [m], default 0.05;

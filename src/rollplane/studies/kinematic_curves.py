@@ -2,7 +2,7 @@
 
 Chassis engineers judge a suspension by its kinematic curves before any dynamics. This study
 evaluates them from the same functions the dynamic model uses (:mod:`rollplane.kinematics`,
-MODEL.md 4; :func:`rollplane.model.side_geometries`), with exact and linearized (the ``paper``
+MODEL.md 4; :func:`rollplane.models.halfcar.side_geometries`), with exact and linearized (the ``paper``
 preset, MODEL.md 4.2 Eq. 4) kinematics side by side:
 
 - bump/rebound sweep of one wheel, chassis fixed (``q = [0, 0, 0, z_u]`` for the right wheel):
@@ -39,7 +39,7 @@ import numpy as np
 import pandas as pd
 
 from .. import kinematics as kin
-from ..model import side_geometries
+from ..models.halfcar import side_geometries
 from ..results import write_atomic, write_json
 
 SIDES = ("left", "right")

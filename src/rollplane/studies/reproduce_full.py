@@ -699,11 +699,11 @@ def _headline_blocks(reproduction, report):
 
 
 def _vehicle_blocks(reproduction, report):
-    from ..fullcar import derived_data
+    from ..models.fullcar import derived_data
 
     s = reproduction.summary
     return (report.Text(f"{s['vehicle']} (source: {s['vehicle_source']}): the data derived "
-                        "from its parameters (rollplane.fullcar.derived_data: axle loads, roll "
+                        "from its parameters (rollplane.models.fullcar.derived_data: axle loads, roll "
                         "centres, motion ratios, static equilibrium), SI units."),
             report.Table(report.key_value_table(derived_data(reproduction.vehicle),
                                                 exclude=("name", "source", "model")),

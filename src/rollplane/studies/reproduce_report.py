@@ -11,7 +11,7 @@ import time
 
 import pandas as pd
 
-from ..model import derived_data
+from ..models.halfcar import derived_data
 from .paper_study import COMPARISON_FIGURES, FIGURES, ROAD_INPUTS, STEADY_WINDOW
 
 # --- headline tables (summary.md, report.html, CLI) ------------------------------------------
@@ -360,7 +360,7 @@ def _report(reproduction, names, report, folder):
                                            tuple(_headline_blocks(reproduction, report, p))))
     sections.append(report.Section("Vehicle data", (
         report.Text(f"{s['vehicle']} (source: {s['vehicle_source']}): its parameters and the "
-                    "data derived from them (rollplane.model.derived_data: roll centre, arm "
+                    "data derived from them (rollplane.models.halfcar.derived_data: roll centre, arm "
                     "lengths, motion ratio, static equilibrium), SI units."),
         report.Table(_vehicle_parameters(reproduction.vehicle)[0], digits=6,
                      caption="Vehicle parameters (for the default vehicle: Table 1 of the paper)"),

@@ -23,12 +23,14 @@ import math
 import numpy as np
 from numba import njit
 
-from . import integrator
-from . import kinematics as kin
-from . import model as half
-from .inputs import (AccelerationProfile, LateralProfile, LongitudinalStep, RoadProfile,
+from .. import damper as damper_mod
+from .. import integrator
+from .. import kinematics as kin
+from . import corner
+from . import halfcar as half
+from ..inputs import (AccelerationProfile, LateralProfile, LongitudinalStep, RoadProfile,
                      RoundedPulse, RoundedStep)
-from .model import (LATERAL_NONE, LATERAL_STEADY, LATERAL_STEP, LATERAL_TABLE, PRESETS,
+from .corner import (LATERAL_NONE, LATERAL_STEADY, LATERAL_STEP, LATERAL_TABLE, PRESETS,
                     ROAD_NONE, ROAD_PULSE, ROAD_STEADY, ROAD_TABLE, STATUS_OK)
 
 NAME = "full"
@@ -53,11 +55,11 @@ P_AX = 14             # longitudinal acceleration: kind, A_x [m/s^2], sigma [1/s
 P_LLT0 = 18           # static longitudinal load transfer (F_front - F_rear) / total [-]
 P_WHEELBASE = 19      # L [m]
 N_GLOBAL = 20
-A_X = half.N_AXLE     # the axle's station from the CG, forward positive [m]
-N_AXLE = half.N_AXLE + 1
+A_X = corner.N_AXLE     # the axle's station from the CG, forward positive [m]
+N_AXLE = corner.N_AXLE + 1
 AXLE_OFFSET = (N_GLOBAL, N_GLOBAL + N_AXLE)                   # front, rear
 CORNER_BASE = N_GLOBAL + 2 * N_AXLE
-N_SIDE = half.N_SIDE
+N_SIDE = corner.N_SIDE
 CORNER_OFFSET = tuple(CORNER_BASE + k * N_SIDE for k in range(4))   # FL, FR, RL, RR
 N_PARAMS = CORNER_BASE + 4 * N_SIDE
 FRONT, REAR = 0, 1
@@ -188,7 +190,7 @@ def _dynamics(t, x, p, road, accel, row):
         wL = 3 + 2 * a
         cols = FRONT_COLUMNS if a == FRONT else REAR_COLUMNS
         (s, m_aa, m_pa, m_pp, m_La, m_Lp, m_LL, m_Ra, m_Rp, m_RR, Q_a, Q_p, Q_L, Q_R, hw_a, hw_p,
-         h_L, h_R, F_tL, F_tR, theta_T) = half.axle_dynamics(
+         h_L, h_R, F_tL, F_tR, theta_T) = corner.axle_dynamics(
             t, p, road, row, fill, cols, axle, left, left + N_SIDE, speed, g, z_a, phi_s, x[wL],
             x[wL + 1], z_a_dot, phi_s_dot, x[7 + wL], x[8 + wL], z_a_conv, exact, cos_phi_s,
             sin_phi_s)
@@ -225,9 +227,9 @@ def _dynamics(t, x, p, road, accel, row):
             row[COL_NLT_FRONT + a] = abs(F_tR - F_tL) / total if total > 0.0 else 1.0
 
     # sprung mass: CG rotating about the roll axis at the CG station (FULLCAR.md 2)
-    a_y = half.acceleration_at(t, p, P_AY, accel, 1)
-    a_x = half.acceleration_at(t, p, P_AX, accel, 2)
-    (s_zz, s_pz, s_pp, Q_z, Q_p, hs_z, hs_p, Gy, Gz, Gy_p, Gz_p) = half.sprung_body(
+    a_y = corner.acceleration_at(t, p, P_AY, accel, 1)
+    a_x = corner.acceleration_at(t, p, P_AX, accel, 2)
+    (s_zz, s_pz, s_pp, Q_z, Q_p, hs_z, hs_p, Gy, Gz, Gy_p, Gz_p) = corner.sprung_body(
         p[P_M_S], p[P_I_X], p[P_G0Y], p[P_G0Z], p[P_RA0Y], p[P_RA0Z], z_s, phi_s, phi_s_dot, g,
         a_y, exact, cos_phi_s, sin_phi_s)
     c_zz += s_zz
@@ -439,12 +441,12 @@ def energies(t, x, p, road):
                                            exact)
     potential = p[P_M_S] * g * Gz
     for k in range(4):
-        potential += half.corner_potential(p, CORNER_OFFSET[k], x[3 + k],
+        potential += corner.corner_potential(p, CORNER_OFFSET[k], x[3 + k],
                                            row[FRONT_COLUMNS[5] + k], row[FRONT_COLUMNS[14] + k],
                                            row[FRONT_COLUMNS[4] + k], g)
     for a in range(2):
         theta_T = row[COL_THETA_T_FRONT + a]
-        potential += 0.5 * p[AXLE_OFFSET[a] + half.A_K_TB] * theta_T * theta_T
+        potential += 0.5 * p[AXLE_OFFSET[a] + corner.A_K_TB] * theta_T * theta_T
     return kinetic, potential
 
 
@@ -456,8 +458,8 @@ def next_input_change(t, p):
     best = math.inf
     for k in range(4):
         off = CORNER_OFFSET[k]
-        kind = p[off + half.S_ROAD_KIND]
-        t0 = p[off + half.S_ROAD_T0]
+        kind = p[off + corner.S_ROAD_KIND]
+        t0 = p[off + corner.S_ROAD_T0]
         if (kind == ROAD_PULSE or kind == ROAD_TABLE) and soon < t0 < best:
             best = t0
     for base in (P_AY, P_AX):
@@ -506,7 +508,7 @@ def static_equilibrium(vehicle):
     for axle, load in zip((vehicle.front, vehicle.rear), axle_loads(vehicle)):
         rcy, rcz = axle.roll_centre
         _, _, _, Gz_p = kin.chassis_point(gy, gz, rcy, rcz, 0.0, 0.0, True)
-        statics.append(half.axle_static_equilibrium(axle, load, load * Gz_p, vehicle.gravity,
+        statics.append(corner.axle_static_equilibrium(axle, load, load * Gz_p, vehicle.gravity,
                                                     f"axles.{axle.name}.corners"))
     return tuple(statics)
 
@@ -559,7 +561,7 @@ def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, longit
                         for side in ("left", "right"))
     for a, axle in enumerate((vehicle.front, vehicle.rear)):
         p[AXLE_OFFSET[a] + A_X] = axle.x
-        half.write_axle(p, AXLE_OFFSET[a], CORNER_OFFSET[2 * a:2 * a + 2], axle, statics[a],
+        corner.write_axle(p, AXLE_OFFSET[a], CORNER_OFFSET[2 * a:2 * a + 2], axle, statics[a],
                         dampers[2 * a:2 * a + 2], tire_damping)
     return set_inputs(p, road=road, lateral=lateral, longitudinal=longitudinal, speed=speed)
 
@@ -596,10 +598,10 @@ def set_road(p, road, speed):
     delay = p[P_WHEELBASE] / speed if speed > 0.0 else 0.0
     for k in range(4):
         off = CORNER_OFFSET[k]
-        p[off + half.S_ROAD_KIND] = ROAD_NONE
-        p[off + half.S_ROAD_AMP] = 0.0
-        p[off + half.S_ROAD_LENGTH] = 1.0
-        p[off + half.S_ROAD_T0] = 0.0
+        p[off + corner.S_ROAD_KIND] = ROAD_NONE
+        p[off + corner.S_ROAD_AMP] = 0.0
+        p[off + corner.S_ROAD_LENGTH] = 1.0
+        p[off + corner.S_ROAD_T0] = 0.0
     if isinstance(road, RoundedPulse):
         if road.wheel not in WHEELS:
             raise ValueError(f"wheel {road.wheel!r} is not a wheel of a full vehicle (one of "
@@ -613,15 +615,15 @@ def set_road(p, road, speed):
         for corners, t0 in ((first, 0.0), (later, delay)):
             for c in corners:
                 off = CORNER_OFFSET[CORNERS.index(c)]
-                p[off + half.S_ROAD_KIND] = ROAD_PULSE
-                p[off + half.S_ROAD_AMP] = road.amplitude
-                p[off + half.S_ROAD_LENGTH] = road.length
-                p[off + half.S_ROAD_T0] = t0
+                p[off + corner.S_ROAD_KIND] = ROAD_PULSE
+                p[off + corner.S_ROAD_AMP] = road.amplitude
+                p[off + corner.S_ROAD_LENGTH] = road.length
+                p[off + corner.S_ROAD_T0] = t0
     elif isinstance(road, RoadProfile):
         for k in range(4):
             off = CORNER_OFFSET[k]
-            p[off + half.S_ROAD_KIND] = ROAD_TABLE
-            p[off + half.S_ROAD_T0] = 0.0 if k < 2 else delay
+            p[off + corner.S_ROAD_KIND] = ROAD_TABLE
+            p[off + corner.S_ROAD_T0] = 0.0 if k < 2 else delay
     elif road is not None:
         raise TypeError(f"road must be a RoundedPulse or RoadProfile, got {type(road).__name__}")
 
@@ -688,9 +690,9 @@ def set_steady_inputs(p, z0=(0.0,) * 4, z0_dot=(0.0,) * 4, a_y=0.0, a_x=0.0):
     modifies ``p`` in place and returns it."""
     for k in range(4):
         off = CORNER_OFFSET[k]
-        p[off + half.S_ROAD_KIND] = ROAD_STEADY
-        p[off + half.S_ROAD_Z0] = z0[k]
-        p[off + half.S_ROAD_Z0_DOT] = z0_dot[k]
+        p[off + corner.S_ROAD_KIND] = ROAD_STEADY
+        p[off + corner.S_ROAD_Z0] = z0[k]
+        p[off + corner.S_ROAD_Z0_DOT] = z0_dot[k]
     p[P_AY] = LATERAL_STEADY
     p[P_AY + 1] = a_y
     p[P_AX] = LATERAL_STEADY
@@ -702,8 +704,8 @@ def without_damping(p):
     """A copy of ``p`` with the strut dampers and the tire damping removed (energy checks)."""
     q = p.copy()
     for off in CORNER_OFFSET:
-        q[off + half.S_C_T] = 0.0
-        q[off + half.S_DAMPER_F:off + half.S_DAMPER_F + half.damper_mod.MAX_TABLE_POINTS] = 0.0
+        q[off + corner.S_C_T] = 0.0
+        q[off + corner.S_DAMPER_F:off + corner.S_DAMPER_F + damper_mod.MAX_TABLE_POINTS] = 0.0
     return q
 
 

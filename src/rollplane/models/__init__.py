@@ -13,8 +13,8 @@ from __future__ import annotations
 import importlib
 
 MODEL_MODULES = {
-    "half": "rollplane.model",      # MODEL.md: the roll-plane half-car of the paper
-    "full": "rollplane.fullcar",    # FULLCAR.md: the full vehicle (heave, pitch, roll)
+    "half": "rollplane.models.halfcar",    # MODEL.md: the roll-plane half-car of the paper
+    "full": "rollplane.models.fullcar",  # FULLCAR.md: the full vehicle (heave, pitch, roll)
 }
 
 
