@@ -6,6 +6,11 @@ import pytest
 
 import rollplane
 
+# Hang guards, not deadlines: a ``timeout=`` in a test only ends a test that hangs. A subprocess
+# of the CLI may compile a kernel cold (~20 s here) and then work (the slowest such call here takes
+# ~40 s); 30 min is ~40x that, far beyond a 3x slower machine with both cores loaded.
+SUBPROCESS_HANG_GUARD_S = 1800
+
 
 @pytest.fixture(scope="session")
 def vehicle():

@@ -11,6 +11,7 @@ from figcheck import assert_figure
 
 import rollplane
 from rollplane.cli import main
+from conftest import SUBPROCESS_HANG_GUARD_S
 
 INFO_KEYS = ("roll_centre_height_m", "l_MN_m", "l_OP_m", "motion_ratio", "spring_free_length_m",
              "spring_preload_N", "static_tire_deflection_m")
@@ -54,7 +55,7 @@ def test_init_writes_a_commented_vehicle_that_loads(tmp_path, capsys):
 
 def _run_cli(*args, cwd=None):
     return subprocess.run([sys.executable, "-m", "rollplane", *args], capture_output=True,
-                          text=True, cwd=cwd, timeout=300)
+                          text=True, cwd=cwd, timeout=SUBPROCESS_HANG_GUARD_S)
 
 
 @pytest.mark.parametrize("args, text", [

@@ -12,11 +12,12 @@ import pytest
 import rollplane
 from rollplane.cli import main
 from rollplane.vehicle import load_vehicle
+from conftest import SUBPROCESS_HANG_GUARD_S
 
 
 def _run_cli(*args, cwd=None):
     return subprocess.run([sys.executable, "-m", "rollplane", *args], capture_output=True,
-                          text=True, cwd=cwd, timeout=300)
+                          text=True, cwd=cwd, timeout=SUBPROCESS_HANG_GUARD_S)
 
 
 def test_simulate_full_vehicle_bump_at_one_wheel(tmp_path, capsys):

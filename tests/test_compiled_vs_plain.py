@@ -26,6 +26,7 @@ import pytest
 import rollplane
 from rollplane import solve
 from rollplane.models import halfcar as model
+from conftest import SUBPROCESS_HANG_GUARD_S
 
 PRESETS = ("exact", "paper")
 
@@ -122,7 +123,7 @@ def plain_python(tmp_path_factory):
     job = {"presets": list(PRESETS), "duration": PLAIN_DURATION, "folder": str(folder)}
     env = dict(os.environ, NUMBA_DISABLE_JIT="1")
     proc = subprocess.run([sys.executable, "-c", _PLAIN_CHILD, json.dumps(job)], env=env,
-                          capture_output=True, text=True, timeout=300)
+                          capture_output=True, text=True, timeout=SUBPROCESS_HANG_GUARD_S)
     assert proc.returncode == 0, proc.stderr[-2000:]
     stats = json.loads(proc.stdout.strip().splitlines()[-1])
     return folder, states, times, stats

@@ -22,9 +22,30 @@ from rollplane.explore import browser as rb  # noqa: E402
 CHROMIUM = rb.find_chromium()
 pytestmark = pytest.mark.skipif(CHROMIUM is None, reason=rb.INSTALL_HINT)
 
+# Hang guards, not deadlines (rb.PAGE_READY_GUARD_MS, 10 min; rb.UPDATE_GUARD_MS, 2 min): the
+# kernels are compiled and cached before any server starts (``compiled_kernels``), so a page is
+# ready in seconds on any machine; they only end a test that hangs, far above what a 3x slower
+# machine with both cores loaded needs.
+PAGE_READY_GUARD_MS = rb.PAGE_READY_GUARD_MS
+UPDATE_GUARD_MS = rb.UPDATE_GUARD_MS
+
 
 @pytest.fixture(scope="module")
-def server():
+def compiled_kernels():
+    """Compile (or load) every kernel the explorer's pages call, for both built-in models, in
+    this process before a server starts: the servers then load them from Numba's on-disk cache
+    instead of compiling while a page waits, so no wait below races a cold compile."""
+    from rollplane.explore.app import AppContext
+    from rollplane.vehicle import load_vehicle
+
+    for model in ("half", "full"):
+        context = AppContext(load_vehicle(model=model), "")
+        context.warm_up()
+        assert context.warm_error is None, context.warm_error
+
+
+@pytest.fixture(scope="module")
+def server(compiled_kernels):
     process = rb.ServerProcess()
     yield process
     process.stop()
@@ -45,8 +66,10 @@ def _open(chromium, url):
     page.on("console", lambda m: messages.append((m.type, m.text)))
     page.on("pageerror", lambda e: messages.append(("pageerror", str(e))))
     page.on("request", lambda r: requests.append(r.url))
+    page.set_default_timeout(UPDATE_GUARD_MS)   # every action and locator read: a hang guard
     page.goto(url)
-    page.wait_for_selector("[data-run-count]", timeout=90_000, state="attached")
+    page.wait_for_selector("[data-run-count]", timeout=PAGE_READY_GUARD_MS,
+                           state="attached")
     page.messages, page.requests = messages, requests
     return page
 
@@ -112,7 +135,7 @@ def test_animation_advances(page):
         "() => { const f = (r) => { const e = r.querySelector('[data-time]'); if (e) return e;"
         " for (const x of r.querySelectorAll('*')) if (x.shadowRoot) { const g = f(x.shadowRoot);"
         " if (g) return g; } return null; }; const e = f(document);"
-        " return e && Number(e.dataset.time) > 0.05; }", timeout=20_000)
+        " return e && Number(e.dataset.time) > 0.05; }", timeout=UPDATE_GUARD_MS)
     first = float(readout.get_attribute("data-time"))
     time.sleep(0.6)
     assert float(readout.get_attribute("data-time")) != first
@@ -123,7 +146,7 @@ def test_peak_curve_arrives_in_the_background_and_matches_the_api(page):
     """The sweep of the last run (computed while the test clicked the player) is drawn; its point
     at the page's speed is |peak| of rollplane.simulate for that case."""
     runs = rb.run_count(page)
-    page.wait_for_selector(f"[data-sweep='{runs}']", state="attached", timeout=30_000)
+    page.wait_for_selector(f"[data-sweep='{runs}']", state="attached", timeout=UPDATE_GUARD_MS)
     curve = page.evaluate("() => { const d = Bokeh.documents[0].get_model_by_name('sweep_A')"
                           ".data; return [Array.from(d.x), Array.from(d.y)]; }")
     speed = float(rb.field_text(page, "speed"))
@@ -136,7 +159,7 @@ def test_bad_value_is_refused_with_a_message(page):
     peak = rb.peak(page, "z_s_ddot", "A")
     rb.type_value(page, "speed", "-3")
     message = page.locator(".rp-alert").first
-    message.wait_for(state="visible", timeout=10_000)
+    message.wait_for(state="visible", timeout=UPDATE_GUARD_MS)
     assert "speed [m/s]: must be between 0.5 and 40, got -3" in message.inner_text()
     time.sleep(0.5)
     assert rb.run_count(page) == runs and rb.peak(page, "z_s_ddot", "A") == peak
@@ -155,12 +178,12 @@ def test_failed_run_shows_its_message_and_keeps_the_plots(page):
     runs, peak = rb.run_count(page), rb.peak(page, "z_s_ddot", "A")
     rb.type_value(page, "amplitude", "500")
     message = page.locator(".rp-alert").first
-    message.wait_for(state="visible", timeout=10_000)
+    message.wait_for(state="visible", timeout=UPDATE_GUARD_MS)
     assert "cannot assemble" in message.inner_text()
     assert rb.run_count(page) == runs and rb.peak(page, "z_s_ddot", "A") == peak
     rb.type_value(page, "amplitude", "50")
     rb.wait_for_run(page, runs)
-    message.wait_for(state="hidden", timeout=10_000)
+    message.wait_for(state="hidden", timeout=UPDATE_GUARD_MS)
 
 
 def test_two_tabs_do_not_disturb_each_other(page, chromium, server):
@@ -206,7 +229,7 @@ def test_update_latency_is_measured(page):
     print(f"explore: slider release to redrawn plot, median {sorted(times)[10]:.0f} ms")
 
 
-def test_full_vehicle_page_braking_pitch_peak_is_the_api(chromium):
+def test_full_vehicle_page_braking_pitch_peak_is_the_api(chromium, compiled_kernels):
     """``rollplane explore --model full``: the page is the full vehicle's; a braking case shows
     the pitch peak of ``rollplane.simulate`` for the case read from the page."""
     server = rb.ServerProcess(("--model", "full"))
@@ -236,7 +259,7 @@ def test_full_vehicle_page_braking_pitch_peak_is_the_api(chromium):
         # the built-in vehicles (no --vehicle file): the page switches to the half-car
         page.locator(".rp-model select").first.select_option(label="half-car (MODEL.md)")
         page.wait_for_selector(".rp-vehicle[data-model='half']", state="attached",
-                               timeout=60_000)
+                               timeout=UPDATE_GUARD_MS)
         page.wait_for_selector("[data-peak='nlt'][data-damper='A']", state="attached")
         assert page.locator("[data-peak='pitch_deg']").count() == 0
         errors = [m for m in page.messages if m[0] in ("error", "pageerror")]

@@ -33,6 +33,7 @@ from rollplane.synthesis.search import grid_designs
 from rollplane.synthesis.evaluate import Problem
 from rollplane.synthesis.space import DesignSpace, DesignSpaceError
 from rollplane.vehicle import default_vehicle_text
+from conftest import SUBPROCESS_HANG_GUARD_S
 
 QUICK = CaseSet((pulse_case("bump", 3.0, duration=1.2), pulse_case("pothole", 6.0, duration=1.2),
                  lateral_case(duration=1.5)))
@@ -342,7 +343,7 @@ def _cli(*args):
 
 def _stored(path):
     try:
-        with sqlite3.connect(path, timeout=5) as db:
+        with sqlite3.connect(path, timeout=60) as db:
             return db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
     except sqlite3.Error:
         return 0
@@ -369,10 +370,10 @@ def test_killed_run_resumes_to_the_same_tables(tmp_path):
     assert not (killed / "all.csv").exists()
     # without --resume the store is not silently reused
     refused = _cli(*args, "--out", str(killed))
-    _, err = refused.communicate(timeout=120)
+    _, err = refused.communicate(timeout=SUBPROCESS_HANG_GUARD_S)
     assert refused.returncode == 1 and "--resume" in err and err.count("\n") == 1
     resumed = _cli(*args, "--out", str(killed), "--resume")
-    out, err = resumed.communicate(timeout=300)
+    out, err = resumed.communicate(timeout=SUBPROCESS_HANG_GUARD_S)
     assert resumed.returncode == 0, err
     summary = json.loads((killed / "summary.json").read_text())
     assert summary["n_new_evaluations"] == total - before

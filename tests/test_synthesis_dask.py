@@ -62,6 +62,6 @@ def test_killed_worker_gives_identical_results(tmp_path, executor, reference):
     assert (tmp_path / "all.csv").read_text() == reference[0]
     assert result.summary["n_new_evaluations"] == 16 + 3
     # the nanny restarted the killed worker: a new process
-    client.wait_for_workers(2, timeout=60)
+    client.wait_for_workers(2, timeout=600)   # a hang guard: a nanny restart takes seconds
     assert set(client.run(os.getpid).values()) != set(pids.values())
     assert pd.read_csv(tmp_path / "all.csv")["status"].eq("ok").all()

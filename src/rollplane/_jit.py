@@ -1,7 +1,7 @@
 """Numba compile cache keyed by the compiled sources.
 
 Numba's own cache (``cache=True``) checks only the timestamp of the file that defines a function,
-not of the files it calls into, so after an edit of ``model.py`` a cached ``solve.integrate`` would
+not of the files it calls into, so after an edit of ``models/corner.py`` a cached ``solve.integrate`` would
 keep the old model inlined. The cache therefore lives in a folder named by a hash of every
 compiled module's source (plus the Numba and Python versions): any change gives a fresh cache.
 The folder is ``$ROLLPLANE_CACHE_DIR`` or ``$XDG_CACHE_HOME/rollplane`` (default

@@ -58,6 +58,7 @@ from numbers import Integral, Real
 from pathlib import Path
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 import pandas as pd
 
 from .results import write_atomic
@@ -796,6 +797,17 @@ def _grid_sum(count, dx, k, amp, phase, with_derivative):
     n_blocks = -(-count // block)
     group = max(1, _BLOCK_ELEMENTS // k.size)
     coef = amp * np.exp(1j * phase)
+    # one BLAS thread: a threaded complex matrix product rounds differently with the thread count,
+    # and the road must be the same bit for bit in every process (a Dask worker runs one thread)
+    with threadpool_limits(limits=1, user_api="blas"):
+        _grid_blocks(value, deriv, inner, coef, k, dx, block, n_blocks, group, count,
+                     with_derivative)
+    return value, deriv
+
+
+def _grid_blocks(value, deriv, inner, coef, k, dx, block, n_blocks, group, count,
+                 with_derivative):
+    """The block products of :func:`_grid_sum`, written into ``value`` / ``deriv``."""
     for g0 in range(0, n_blocks, group):
         starts = dx * block * np.arange(g0, min(n_blocks, g0 + group))
         outer = coef[:, None] * np.exp(1j * np.multiply.outer(k, starts))  # (N, nb)
@@ -806,7 +818,6 @@ def _grid_sum(count, dx, k, amp, phase, with_derivative):
         if with_derivative:
             d = (inner @ (outer * (1j * k)[:, None])).T.ravel()[: seg.size]
             deriv[i0:i0 + seg.size] = d.real
-    return value, deriv
 
 
 def generate_road(spec):

@@ -789,7 +789,9 @@ def _explorer_page(context):
 
     def switch(model):
         other = context.alternatives[model]
-        other.warm.wait(timeout=120.0)   # warmed after the first model's kernel at start
+        # warmed after the first model's kernel at start; warm_up always sets the event (an
+        # error included), so no wall-clock limit that a slow cold compile could outlast
+        other.warm.wait()
         if other.warm_error:
             holder.explorer._show_messages(f"the {model} model could not start: "
                                            f"{other.warm_error}")

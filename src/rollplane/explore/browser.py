@@ -14,6 +14,12 @@ import subprocess
 import sys
 import time
 
+# Hang guards (the waits below end a test or benchmark that hangs; they are no deadlines: the
+# callers compile the kernels first, so a page is ready in seconds)
+SERVER_START_GUARD_S = 600.0
+PAGE_READY_GUARD_MS = 600_000
+UPDATE_GUARD_MS = 120_000
+
 INSTALL_HINT = ("no Chromium found: install Debian's package (apt-get install chromium) or set "
                 "ROLLPLANE_CHROMIUM to a Chromium executable; and pip install playwright")
 
@@ -31,7 +37,7 @@ def find_chromium():
 class ServerProcess:
     """``rollplane explore --no-browser --port 0`` in a subprocess; ``url`` once it listens."""
 
-    def __init__(self, extra_args=(), timeout=120.0):
+    def __init__(self, extra_args=(), timeout=SERVER_START_GUARD_S):
         self.process = subprocess.Popen(
             [sys.executable, "-m", "rollplane", "explore", "--no-browser", "--port", "0",
              *extra_args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -75,7 +81,7 @@ def launch(playwright, executable=None):
                                       args=["--no-sandbox"], headless=True)
 
 
-def open_page(browser, url, timeout_ms=90_000):
+def open_page(browser, url, timeout_ms=PAGE_READY_GUARD_MS):
     """Open the explorer and wait for its first run (the loading screen may come first)."""
     page = browser.new_page(viewport={"width": 1600, "height": 1300})
     page.goto(url)
@@ -91,7 +97,7 @@ def run_count(page):
     return int(node.first.get_attribute("data-run-count"))
 
 
-def wait_for_run(page, after, timeout_ms=15_000):
+def wait_for_run(page, after, timeout_ms=UPDATE_GUARD_MS):
     """Wait until the page has drawn a run after run number ``after``; returns its number."""
     page.wait_for_function(
         "(n) => { const probe = (root) => { const el = root.querySelector('[data-run-count]');"
@@ -162,7 +168,7 @@ def measure_update_latency(page, key="A-zeta_c", changes=20):
         drag_slider(page, key, fraction)
         # a cheap condition, polled every 20 ms: the waiting must not load the page it times
         page.wait_for_function("(n) => window.__rpTimer.drawn.length > n", arg=drawn_before,
-                               polling=20, timeout=15_000)
+                               polling=20, timeout=UPDATE_GUARD_MS)
         time.sleep(0.2)   # let the change's other updates (sweep, texts) settle
         up, drawn = page.evaluate("() => [window.__rpTimer.up.at(-1), "
                                   "window.__rpTimer.drawn.at(-1)]")

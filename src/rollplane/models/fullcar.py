@@ -5,7 +5,7 @@ double-wishbone corners, struts, anti-roll bar, tires with lift-off and lateral 
 transverse plane at the station ``x_a`` (forward from the CG: ``+a`` front, ``-b`` rear); the
 axle's roll centre heaves by ``z_a = z_s - x_a sin(theta_s)`` (exact; ``z_s - x_a theta_s`` for the
 paper preset) and rolls with the body (FULLCAR.md 2). The corner physics is the half-car's own,
-:func:`rollplane.model.axle_dynamics`, evaluated in each axle's local coordinates
+:func:`rollplane.models.corner.axle_dynamics`, evaluated in each axle's local coordinates
 ``w = (z_a, phi_s, z_uL, z_uR)`` and mapped to ``q`` by the chain rule ``dz_a/dtheta_s =
 -x_a cos(theta_s)``; ``d2z_a/dt2`` has the convective part ``x_a sin(theta_s) theta_s_dot^2``.
 
@@ -66,7 +66,7 @@ FRONT, REAR = 0, 1
 
 # --- output columns (one row per sample; FULLCAR.md 6) ---------------------------------------
 _PER_CORNER = (
-    # the order of rollplane.model.axle_dynamics' ``cols`` (each quantity: FL, FR, RL, RR)
+    # the order of rollplane.models.corner.axle_dynamics' ``cols`` (each quantity: FL, FR, RL, RR)
     ("z_u{c}", "m", "{w} wheel-centre vertical displacement"),
     ("z_u{c}_dot", "m/s", "{w} wheel vertical velocity"),
     ("camber_{c}_deg", "deg", "{w} camber variation, SAE (top out positive)"),
@@ -494,7 +494,7 @@ def static_equilibrium(vehicle):
     is split between the axles by the lever rule, and each axle carries its share as a half-car
     axle carries its sprung weight: at the CG, with the roll moment of a laterally off-centre CG
     about that axle's own roll centre; its preloads and tire loads then follow from its own corner
-    equations (MODEL.md 6, :func:`rollplane.model.axle_static_equilibrium`, the same rule as
+    equations (MODEL.md 6, :func:`rollplane.models.corner.axle_static_equilibrium`, the same rule as
     :func:`rollplane.vehicle.axle_half_car`). The body's pitch and roll equations balance by
     construction.
 
