@@ -17,7 +17,8 @@ from pathlib import Path
 import numba
 
 COMPILED_MODULES = ("kinematics", "damper", "tire", "inputs", "integrator", "model", "fullcar",
-                    "solve")
+                    "solve", "tires/_layout", "tires/magic_formula", "tires/linear",
+                    "tires/compiled")
 
 
 def cache_root():
