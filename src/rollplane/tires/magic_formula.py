@@ -84,6 +84,19 @@ def _shape(b, c, e, x):
 
 
 @njit(cache=True, inline="always")
+def _cos_atan(x):
+    """``cos(arctan x) = 1 / sqrt(1 + x^2)`` without the two transcendental calls."""
+    return 1.0 / math.sqrt(1.0 + x * x)
+
+
+@njit(cache=True, inline="always")
+def _weight_at_shift(b, c, e, shift):
+    """``cos(C arctan{B S - E(B S - arctan B S)})`` of a combined-slip weight's shift ``S``
+    (4.E52, 4.E60): exactly 1 when ``S`` is 0, as in most files."""
+    return 1.0 if shift == 0.0 else math.cos(_shape(b, c, e, shift))
+
+
+@njit(cache=True, inline="always")
 def _shape_slope(b, c, e, x):
     """Derivative of :func:`_shape` with respect to ``x`` (for the cornering stiffness)."""
     bx = b * x
@@ -125,6 +138,9 @@ def fx_pure(p, o, fz, kappa, dfz, dpi, gx):
     lmux, lmux_p = _composite_mu(p, o, TB_LMUX)
     shx = (p[o + TB_PHX1] + p[o + TB_PHX2] * dfz) * p[o + TB_LHX]                      # 4.E17
     kx = kappa + shx                                                                  # 4.E10
+    svx = fz * (p[o + TB_PVX1] + p[o + TB_PVX2] * dfz) * p[o + TB_LVX] * lmux_p       # 4.E18
+    if kappa == 0.0 and shx == 0.0:   # free rolling: sin(0) = 0, and K_xk only multiplies kappa
+        return svx, 0.0
     cx = p[o + TB_PCX1] * p[o + TB_LCX]                                               # 4.E11
     mux = ((p[o + TB_PDX1] + p[o + TB_PDX2] * dfz)
            * (1.0 + p[o + TB_PPX3] * dpi + p[o + TB_PPX4] * dpi * dpi)
@@ -136,7 +152,6 @@ def fx_pure(p, o, fz, kappa, dfz, dpi, gx):
     kxk = (fz * (p[o + TB_PKX1] + p[o + TB_PKX2] * dfz) * math.exp(p[o + TB_PKX3] * dfz)
            * (1.0 + p[o + TB_PPX1] * dpi + p[o + TB_PPX2] * dpi * dpi) * p[o + TB_LKX])  # 4.E15
     bx = kxk / (cx * dx + EPS)                                                        # 4.E16
-    svx = fz * (p[o + TB_PVX1] + p[o + TB_PVX2] * dfz) * p[o + TB_LVX] * lmux_p       # 4.E18
     return dx * math.sin(_shape(bx, cx, ex, kx)) + svx, kxk                           # 4.E9
 
 
@@ -168,7 +183,8 @@ def fy_pure_coefficients(p, o, fz, alpha_s, fz0p, dfz, dpi, gy):
         shy = ((p[o + TB_PHY1] + p[o + TB_PHY2] * dfz) * p[o + TB_LHY]
                + (kyg0 * gy - svyg) / (kya + EPS))                                    # 4.E27
     else:
-        kya = (p[o + TB_PKY1] * fz0p * math.sin(2.0 * math.atan(fz / (p[o + TB_PKY2] * fz0p)))
+        x = fz / (p[o + TB_PKY2] * fz0p)     # sin(2 arctan x) = 2x / (1 + x^2)
+        kya = (p[o + TB_PKY1] * fz0p * (2.0 * x / (1.0 + x * x))
                * (1.0 - p[o + TB_PKY3] * abs(gy)) * p[o + TB_LKY])
         shy = (p[o + TB_PHY1] + p[o + TB_PHY2] * dfz) * p[o + TB_LHY] + p[o + TB_PHY3] * gy
         svy = fz * ((p[o + TB_PVY1] + p[o + TB_PVY2] * dfz) * p[o + TB_LVY]
@@ -222,25 +238,32 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx_sign, cos_alpha):
     # combined slip, longitudinal (4.E50-4.E57)
     shxa = p[o + TB_RHX1]                                                             # 4.E57
     bxa = ((p[o + TB_RBX1] + p[o + TB_RBX3] * gx * gx)
-           * math.cos(math.atan(p[o + TB_RBX2] * kappa)) * p[o + TB_LXAL])            # 4.E54
+           * _cos_atan(p[o + TB_RBX2] * kappa) * p[o + TB_LXAL])                      # 4.E54
     cxa = p[o + TB_RCX1]                                                              # 4.E55
     exa = min(p[o + TB_REX1] + p[o + TB_REX2] * dfz, 1.0)                             # 4.E56
-    gxa = (math.cos(_shape(bxa, cxa, exa, alpha_s + shxa))                            # 4.E51, 4.E53
-           / math.cos(_shape(bxa, cxa, exa, shxa)))                                   # 4.E52
-    fx = gxa * fx0                                                                    # 4.E50
+    fx = 0.0
+    if fx0 != 0.0:
+        gxa = (math.cos(_shape(bxa, cxa, exa, alpha_s + shxa))                        # 4.E51, 4.E53
+               / _weight_at_shift(bxa, cxa, exa, shxa))                               # 4.E52
+        fx = gxa * fx0                                                                # 4.E50
 
     # combined slip, lateral (4.E58-4.E67)
     shyk = p[o + TB_RHY1] + p[o + TB_RHY2] * dfz                                      # 4.E65
     byk = ((p[o + TB_RBY1] + p[o + TB_RBY4] * gy * gy)
-           * math.cos(math.atan(p[o + TB_RBY2] * (alpha_s - p[o + TB_RBY3])))
+           * _cos_atan(p[o + TB_RBY2] * (alpha_s - p[o + TB_RBY3]))
            * p[o + TB_LYKA])                                                          # 4.E62
     cyk = p[o + TB_RCY1]                                                              # 4.E63
     eyk = min(p[o + TB_REY1] + p[o + TB_REY2] * dfz, 1.0)                             # 4.E64
     dvyk = (muy * fz * (p[o + TB_RVY1] + p[o + TB_RVY2] * dfz + p[o + TB_RVY3] * gy)
-            * math.cos(math.atan(p[o + TB_RVY4] * alpha_s)))                          # 4.E67
-    svyk = dvyk * math.sin(p[o + TB_RVY5] * math.atan(p[o + TB_RVY6] * kappa)) * p[o + TB_LVYKA]  # 4.E66
-    gyk = (math.cos(_shape(byk, cyk, eyk, kappa + shyk))                              # 4.E59, 4.E61
-           / math.cos(_shape(byk, cyk, eyk, shyk)))                                   # 4.E60
+            * _cos_atan(p[o + TB_RVY4] * alpha_s))                                    # 4.E67
+    svyk = 0.0
+    gyk = 1.0            # at kappa = 0 exactly: G_yk = 1 and S_Vyk = 0 (sin 0)
+    if kappa != 0.0:
+        if dvyk != 0.0:
+            svyk = (dvyk * math.sin(p[o + TB_RVY5] * math.atan(p[o + TB_RVY6] * kappa))
+                    * p[o + TB_LVYKA])                                                # 4.E66
+        gyk = (math.cos(_shape(byk, cyk, eyk, kappa + shyk))                          # 4.E59, 4.E61
+               / _weight_at_shift(byk, cyk, eyk, shyk))                               # 4.E60
     fy = gyk * fy0 + svyk                                                             # 4.E58
 
     # aligning moment: pneumatic trail (4.E33-4.E35, 4.E40-4.E44)
@@ -282,7 +305,7 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx_sign, cos_alpha):
     at_eq = math.sqrt(at * at + slip_share) * _sign(at)                               # 4.E77
     ar_eq = math.sqrt(ar * ar + slip_share) * _sign(ar)                               # 4.E78
     t = dt * math.cos(_shape(bt, ct, et, at_eq)) * cos_alpha                          # 4.E73
-    mzr = dr * math.cos(math.atan(br * ar_eq))                                        # 4.E75 (C_r = 1, 4.E46)
+    mzr = dr * _cos_atan(br * ar_eq)                                                  # 4.E75 (C_r = 1, 4.E46)
     s = r0 * (p[o + TB_SSZ1] + p[o + TB_SSZ2] * (fy / fz0p)
               + (p[o + TB_SSZ3] + p[o + TB_SSZ4] * dfz) * gz) * p[o + TB_LS]          # 4.E76
     fy_prime = fy - svyk                                                              # 4.E74
