@@ -110,15 +110,16 @@ def operating_point(p, o, fz, gamma):
 
     Returns ``(fz0p, dfz, dpi, gx, gy, gz)``: the scaled nominal load ``F_z0' = LFZO FNOMIN``
     [N] (4.E1), ``df_z`` (4.E2a), ``dp_i`` (4.E2b; 0 for PAC2002), and the camber variables of
-    the longitudinal, lateral and aligning equations [rad]: MF 6.1 ``gamma* = sin(gamma)``
-    (4.E4) for all three, PAC2002 ``gamma LGAX``, ``gamma LGAY``, ``gamma LGAZ``.
+    the longitudinal, lateral and aligning equations [rad]: MF 6.1 ``gamma`` in the friction
+    of ``Fx`` (4.E13) and ``gamma* = sin(gamma)`` (4.E4) elsewhere, PAC2002 ``gamma LGAX``,
+    ``gamma LGAY``, ``gamma LGAZ``.
     """
     fz0p = p[o + TB_LFZO] * p[o + TB_FNOMIN]
     dfz = (fz - fz0p) / fz0p
     if p[o + TB_KIND] == KIND_MF61:
         dpi = (p[o + TB_PRESSURE] - p[o + TB_NOMPRES]) / p[o + TB_NOMPRES]
         g = math.sin(gamma)
-        return fz0p, dfz, dpi, g, g, g
+        return fz0p, dfz, dpi, gamma, g, g
     return fz0p, dfz, 0.0, gamma * p[o + TB_LGAX], gamma * p[o + TB_LGAY], gamma * p[o + TB_LGAZ]
 
 
@@ -237,7 +238,7 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx_sign, cos_alpha):
 
     # combined slip, longitudinal (4.E50-4.E57)
     shxa = p[o + TB_RHX1]                                                             # 4.E57
-    bxa = ((p[o + TB_RBX1] + p[o + TB_RBX3] * gx * gx)
+    bxa = ((p[o + TB_RBX1] + p[o + TB_RBX3] * gy * gy)      # gamma* (MF 6.1 only has RBX3)
            * _cos_atan(p[o + TB_RBX2] * kappa) * p[o + TB_LXAL])                      # 4.E54
     cxa = p[o + TB_RCX1]                                                              # 4.E55
     exa = min(p[o + TB_REX1] + p[o + TB_REX2] * dfz, 1.0)                             # 4.E56
