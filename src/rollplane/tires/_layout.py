@@ -68,3 +68,7 @@ CLIP_FZ = 1
 CLIP_ALPHA = 2
 CLIP_GAMMA = 4
 CLIP_KAPPA = 8
+
+__all__ = (["KIND_LINEAR", "KIND_PAC2002", "KIND_MF61", "N_TIRE_BLOCK", "BLOCK_NAMES", "INDEX",
+            "CLIP_FZ", "CLIP_ALPHA", "CLIP_GAMMA", "CLIP_KAPPA"]
+           + [f"TB_{name}" for name in BLOCK_NAMES])

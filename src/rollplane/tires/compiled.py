@@ -28,8 +28,6 @@ a run can report it.
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
@@ -39,7 +37,7 @@ from ._layout import (CLIP_ALPHA, CLIP_FZ, CLIP_GAMMA, CLIP_KAPPA, KIND_LINEAR, 
                       TB_ALPMAX, TB_ALPMIN, TB_CAMMAX, TB_CAMMIN, TB_FZMAX, TB_FZMIN, TB_KIND,
                       TB_KPUMAX, TB_KPUMIN, TB_MIRROR)
 from .linear import linear_cornering_stiffness, linear_forces
-from .magic_formula import EPS_V, magic_formula, mf_cornering_stiffness
+from .magic_formula import magic_formula, mf_cornering_stiffness
 
 __all__ = ["N_TIRE_BLOCK", "tire_forces", "cornering_stiffness", "check_side",
            "evaluate_block", "stiffness_block"] + [f"TB_{name}" for name in _layout.BLOCK_NAMES]
@@ -115,15 +113,7 @@ def tire_forces(block, off, fz, kappa, alpha, gamma, vx):
         fx, fy = linear_forces(block, off, fz, kappa, alpha, gamma)
         return fx, fy, 0.0, 0
     fz, kappa, alpha, gamma, scale, flags = _mf_inputs(block, off, fz, kappa, alpha, gamma)
-    if math.isinf(vx):
-        vx_sign = 1.0 if vx > 0.0 else -1.0
-        cos_alpha = vx_sign * math.cos(alpha)
-    else:
-        vx_sign = 1.0 if vx > 0.0 else (-1.0 if vx < 0.0 else 0.0)
-        tan_alpha = math.tan(alpha)
-        # V_cy = |V_cx| tan(alpha): the wheel centre's lateral velocity of this slip angle
-        cos_alpha = vx / math.sqrt(vx * vx * (1.0 + tan_alpha * tan_alpha) + EPS_V)
-    fx, fy, mz = magic_formula(block, off, fz, kappa, alpha, gamma, vx_sign, cos_alpha)
+    fx, fy, mz = magic_formula(block, off, fz, kappa, alpha, gamma, vx)
     if block[off + TB_MIRROR] != 0.0:
         fy = -fy
         mz = -mz

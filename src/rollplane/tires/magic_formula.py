@@ -44,24 +44,8 @@ import math
 
 from numba import njit
 
-from ._layout import (KIND_MF61, TB_ALPMAX, TB_FNOMIN, TB_KIND, TB_LCX, TB_LCY, TB_LEX, TB_LEY,  # noqa: F401
-                      TB_LFZO, TB_LGAX, TB_LGAY, TB_LGAZ, TB_LHX, TB_LHY, TB_LKX, TB_LKY,
-                      TB_LKYC, TB_LKZC, TB_LMUX, TB_LMUY, TB_LRES, TB_LS, TB_LTR, TB_LVX,
-                      TB_LVY, TB_LVYKA, TB_LXAL, TB_LYKA, TB_NOMPRES, TB_PCX1, TB_PCY1,
-                      TB_PDX1, TB_PDX2, TB_PDX3, TB_PDY1, TB_PDY2, TB_PDY3, TB_PEX1, TB_PEX2,
-                      TB_PEX3, TB_PEX4, TB_PEY1, TB_PEY2, TB_PEY3, TB_PEY4, TB_PEY5, TB_PHX1,
-                      TB_PHX2, TB_PHY1, TB_PHY2, TB_PHY3, TB_PKX1, TB_PKX2, TB_PKX3, TB_PKY1,
-                      TB_PKY2, TB_PKY3, TB_PKY4, TB_PKY5, TB_PKY6, TB_PKY7, TB_PPX1, TB_PPX2,
-                      TB_PPX3, TB_PPX4, TB_PPY1, TB_PPY2, TB_PPY3, TB_PPY4, TB_PPY5, TB_PPZ1,
-                      TB_PPZ2, TB_PRESSURE, TB_PVX1, TB_PVX2, TB_PVY1, TB_PVY2, TB_PVY3,
-                      TB_PVY4, TB_QBZ1, TB_QBZ10, TB_QBZ2, TB_QBZ3, TB_QBZ4, TB_QBZ5, TB_QBZ6,
-                      TB_QBZ9, TB_QCZ1, TB_QDZ1, TB_QDZ10, TB_QDZ11, TB_QDZ2, TB_QDZ3, TB_QDZ4,
-                      TB_QDZ6, TB_QDZ7, TB_QDZ8, TB_QDZ9, TB_QEZ1, TB_QEZ2, TB_QEZ3, TB_QEZ4,
-                      TB_QEZ5, TB_QHZ1, TB_QHZ2, TB_QHZ3, TB_QHZ4, TB_RBX1, TB_RBX2, TB_RBX3,
-                      TB_RBY1, TB_RBY2, TB_RBY3, TB_RBY4, TB_RCX1, TB_RCY1, TB_REX1, TB_REX2,
-                      TB_REY1, TB_REY2, TB_RHX1, TB_RHY1, TB_RHY2, TB_RVY1, TB_RVY2, TB_RVY3,
-                      TB_RVY4, TB_RVY5, TB_RVY6, TB_SSZ1, TB_SSZ2, TB_SSZ3, TB_SSZ4,
-                      TB_UNLOADED_RADIUS)
+# the block's positions TB_<KEY> (the .tir keys) and KIND_MF61
+from ._layout import *  # noqa: F401,F403,F405
 
 # Pacejka's small numbers against division by zero (eps_x, eps_y, eps_K of 4.E16, 4.E26, 4.E27)
 EPS = 1e-6
@@ -208,7 +192,7 @@ def fy_pure(p, o, fz, alpha_s, fz0p, dfz, dpi, gy):
 
 
 @njit(cache=True)
-def magic_formula(p, o, fz, kappa, alpha, gamma, vx_sign, cos_alpha):
+def magic_formula(p, o, fz, kappa, alpha, gamma, vx):
     """Combined-slip ``(Fx, Fy, Mz)`` [N, N, N m] of one tire in its file's W-axis frame.
 
     Parameters
@@ -219,13 +203,20 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx_sign, cos_alpha):
         Vertical load [N], > 0 (the caller handles lift-off and the file's range).
     kappa, alpha, gamma : float
         Longitudinal slip [-], slip angle [rad], inclination [rad] (module docstring).
-    vx_sign : float
-        ``sgn(V_cx)`` [-] of the trail and residual moment (4.E42, 4.E47): 1 rolling forward.
-    cos_alpha : float
-        ``cos'(alpha) = V_cx / V_c'`` [-] (4.E6); ``cos(alpha)`` in the limit of speed.
+    vx : float
+        Wheel-centre forward speed ``V_cx`` [m/s]: its sign enters the trail and residual
+        moment (4.E42, 4.E47) and ``cos'(alpha) = V_cx / V_c'`` (4.E6), with the wheel centre's
+        lateral velocity ``V_cy = |V_cx| tan(alpha)``; ``+-inf`` is the limit of speed
+        (``cos'(alpha) = +-cos(alpha)``). At ``V_cx = 0`` trail and residual moment vanish.
     """
     fz0p, dfz, dpi, gx, gy, gz = operating_point(p, o, fz, gamma)
     alpha_s = math.tan(alpha)                                                         # 4.E3
+    if math.isinf(vx):
+        vx_sign = 1.0 if vx > 0.0 else -1.0
+        cos_alpha = vx_sign * math.cos(alpha)
+    else:
+        vx_sign = _sign(vx)
+        cos_alpha = vx / math.sqrt(vx * vx * (1.0 + alpha_s * alpha_s) + EPS_V)       # 4.E6
     mf61 = p[o + TB_KIND] == KIND_MF61
     lmuy = p[o + TB_LMUY]
     r0 = p[o + TB_UNLOADED_RADIUS]
