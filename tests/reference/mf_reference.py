@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-EPS = 1e-6          # eps_x, eps_y, eps_K
+EPS = 1e-6          # eps_x, eps_y, eps_K (4.E16, 4.E26, 4.E39)
 A_MU = 10.0         # 4.E8
 
 
@@ -101,7 +101,7 @@ def mf61(values, Fz, kappa, alpha, gamma, pressure=None):
     Kyg0 = Fz * (q["PKY6"] + q["PKY7"] * dfz) * (1 + q["PPY5"] * dpi) * q["LKYC"]  # (4.E30)
     SVyg = Fz * (q["PVY3"] + q["PVY4"] * dfz) * gamma_s * q["LKYC"] * LMUY_p * zeta  # (4.E28)
     SVy = Fz * (q["PVY1"] + q["PVY2"] * dfz) * q["LVY"] * LMUY_p * zeta + SVyg      # (4.E29)
-    Kya_ = Kya + EPS
+    Kya_ = Kya + EPS * np.where(Kya >= 0, 1.0, -1.0)          # (4.E39)
     SHy = ((q["PHY1"] + q["PHY2"] * dfz) * q["LHY"]
            + (Kyg0 * gamma_s - SVyg) / Kya_ * zeta + zeta - 1)  # (4.E27)
     alpha_y = alpha_s + SHy                                     # (4.E20)
@@ -217,7 +217,7 @@ def pac2002(values, Fz, kappa, alpha, gamma):
     Dt = Fz * (q["QDZ1"] + q["QDZ2"] * dfz) * (1 + q["QDZ3"] * gz + q["QDZ4"] * gz ** 2) * (R0 / Fz0_) * q["LTR"]
     Et = np.minimum((q["QEZ1"] + q["QEZ2"] * dfz + q["QEZ3"] * dfz ** 2)
                     * (1 + (q["QEZ4"] + q["QEZ5"] * gz) * (2 / np.pi) * np.arctan(Bt * Ct * at)), 1.0)
-    Kya_ = Kya + EPS
+    Kya_ = Kya + EPS * np.where(Kya >= 0, 1.0, -1.0)          # (4.E39)
     SHf = SHy + SVy / Kya_
     ar = a + SHf
     Br = q["QBZ9"] * q["LKY"] / q["LMUY"] + q["QBZ10"] * By * Cy

@@ -47,7 +47,7 @@ from numba import njit
 # the block's positions TB_<KEY> (the .tir keys) and KIND_MF61
 from ._layout import *  # noqa: F401,F403,F405
 
-# Pacejka's small numbers against division by zero (eps_x, eps_y, eps_K of 4.E16, 4.E26, 4.E27)
+# Pacejka's small numbers against division by zero (eps_x, eps_y, eps_K of 4.E16, 4.E26, 4.E39)
 EPS = 1e-6
 # eps_V [m^2/s^2] of the cosine of the slip angle cos'(alpha) = V_cx / V_c' (4.E6)
 EPS_V = 1e-6
@@ -58,6 +58,12 @@ A_MU = 10.0
 @njit(cache=True, inline="always")
 def _sign(x):
     return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
+
+
+@njit(cache=True, inline="always")
+def _kya_prime(kya):
+    """``K_ya' = K_ya + eps_K sgn(K_ya)`` (4.E39): kept away from zero with its own sign."""
+    return kya + (EPS if kya >= 0.0 else -EPS)
 
 
 @njit(cache=True, inline="always")
@@ -166,7 +172,7 @@ def fy_pure_coefficients(p, o, fz, alpha_s, fz0p, dfz, dpi, gy):
         svyg = fz * (p[o + TB_PVY3] + p[o + TB_PVY4] * dfz) * gy * p[o + TB_LKYC] * lmuy_p  # 4.E28
         svy = fz * (p[o + TB_PVY1] + p[o + TB_PVY2] * dfz) * p[o + TB_LVY] * lmuy_p + svyg  # 4.E29
         shy = ((p[o + TB_PHY1] + p[o + TB_PHY2] * dfz) * p[o + TB_LHY]
-               + (kyg0 * gy - svyg) / (kya + EPS))                                    # 4.E27
+               + (kyg0 * gy - svyg) / _kya_prime(kya))                                # 4.E27
     else:
         x = fz / (p[o + TB_PKY2] * fz0p)     # sin(2 arctan x) = 2x / (1 + x^2)
         kya = (p[o + TB_PKY1] * fz0p * (2.0 * x / (1.0 + x * x))
@@ -279,7 +285,7 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx):
     et = min(et, 1.0)
 
     # residual moment (4.E36-4.E38, 4.E45-4.E47)
-    kya_p = kya + EPS
+    kya_p = _kya_prime(kya)
     ar = alpha_s + shy + svy / kya_p                                                  # 4.E37, 4.E38
     br = p[o + TB_QBZ9] * p[o + TB_LKY] / lmuy + p[o + TB_QBZ10] * by * cy            # 4.E45
     if mf61:
