@@ -1,6 +1,6 @@
 """Cost of one compiled tire evaluation (``rollplane.tires.compiled.tire_forces``), in ns.
 
-Run: ``python benchmarks/bench_tires.py`` (on an idle machine; best of several rounds). The
+Run: ``python benchmarks/bench_tires.py`` (CPU time of this thread, best of several rounds, so that other processes on the machine inflate it less than wall time). The
 handling model's right-hand side budget is < 2 us for four tires (issue 18). Prints one line per
 case: the packaged PAC2002 file and the MF 6.1 test file in pure cornering (kappa = 0) and
 combined slip, and the linear tire.
@@ -42,9 +42,9 @@ def cost_ns(tire, kappa, rounds=7, rows=2000, repeat=50):
     _four_tires(block, inputs[:2], 1)
     best = np.inf
     for _ in range(rounds):
-        start = time.perf_counter()
+        start = time.thread_time()
         _four_tires(block, inputs, repeat)
-        best = min(best, time.perf_counter() - start)
+        best = min(best, time.thread_time() - start)
     return best / (rows * repeat) * 1e9      # per four tires
 
 

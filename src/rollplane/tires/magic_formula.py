@@ -70,6 +70,8 @@ def _kya_prime(kya):
 def _shape(b, c, e, x):
     """``C arctan{Bx - E(Bx - arctan Bx)}``: the argument of the Magic Formula (4.E9)."""
     bx = b * x
+    if e == 0.0:       # exactly C arctan(Bx): one transcendental call saved
+        return c * math.atan(bx)
     return c * math.atan(bx - e * (bx - math.atan(bx)))
 
 
@@ -279,10 +281,11 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx):
               * p[o + TB_LKY] / lmuy)
         dt = dt0 * (1.0 + p[o + TB_QDZ3] * gz + p[o + TB_QDZ4] * gz * gz)
     ct = p[o + TB_QCZ1]                                                               # 4.E41
-    et = ((p[o + TB_QEZ1] + p[o + TB_QEZ2] * dfz + p[o + TB_QEZ3] * dfz * dfz)
-          * (1.0 + (p[o + TB_QEZ4] + p[o + TB_QEZ5] * gz) * (2.0 / math.pi)
-             * math.atan(bt * ct * at)))                                              # 4.E44
-    et = min(et, 1.0)
+    et = p[o + TB_QEZ1] + p[o + TB_QEZ2] * dfz + p[o + TB_QEZ3] * dfz * dfz
+    et_shape = p[o + TB_QEZ4] + p[o + TB_QEZ5] * gz
+    if et_shape != 0.0:
+        et *= 1.0 + et_shape * (2.0 / math.pi) * math.atan(bt * ct * at)
+    et = min(et, 1.0)                                                                 # 4.E44
 
     # residual moment (4.E36-4.E38, 4.E45-4.E47)
     kya_p = _kya_prime(kya)
