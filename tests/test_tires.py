@@ -371,3 +371,23 @@ def test_cli_writes_curves_and_nothing_on_a_bad_file(tmp_path, capsys):
         err = capsys.readouterr().err.strip()
         assert err.startswith("rollplane tire: error:") and "\n" not in err
         assert not target.exists()
+
+
+def test_curves_of_a_linear_tire_are_its_hand_values():
+    from rollplane.tires import curves
+
+    tire = LinearTire(C_alpha=70000.0, C_gamma=3000.0, mu=1.0, sigma_y=0.5,
+                      load_sensitive=True, fz_nominal=4000.0)
+    result = curves(tire, alpha_max_deg=12.0, points=241)
+    stiffness = result.tables["stiffness"]
+    np.testing.assert_allclose(stiffness["cornering_stiffness_N_per_rad"],
+                               -70000.0 * stiffness["fz_N"] / 4000.0)
+    np.testing.assert_allclose(stiffness["camber_stiffness_N_per_rad"],
+                               -3000.0 * stiffness["fz_N"] / 4000.0, rtol=1e-6)
+    lateral = result.tables["lateral"]
+    assert set(lateral["fz_N"]) == {2000.0, 4000.0, 6000.0}
+    for fz, rows in lateral.groupby("fz_N"):
+        assert rows["fy_N"].abs().max() == pytest.approx(fz)          # mu = 1 friction circle
+    assert result.summary["peak_fx_at_nominal_N"] == 0.0               # no C_kappa
+    assert set(result.to_pandas()) == {"lateral", "longitudinal", "combined_lateral",
+                                       "combined_longitudinal", "stiffness"}

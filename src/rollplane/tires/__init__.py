@@ -32,7 +32,7 @@ _DATA = Path(str(resources.files("rollplane") / "data" / "tires"))
 DEFAULT_TIR = _DATA / f"{DEFAULT_TIRE_NAME}.tir"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)     # compared and hashed by identity (it holds dicts)
 class MagicFormulaTire:
     """A Magic Formula tire read from a .tir file (use :func:`read_tir`).
 

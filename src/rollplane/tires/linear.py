@@ -123,8 +123,8 @@ class LinearTire:
 
         return evaluate_block(self.parameter_block(side or "left"), fz, alpha, kappa, gamma, vx)
 
-    def cornering_stiffness(self, fz, gamma=0.0):
-        """``dFy/dalpha`` [N/rad] at ``alpha = 0`` (NumPy arrays broadcast)."""
+    def cornering_stiffness(self, fz, gamma=0.0, side=None):
+        """``dFy/dalpha`` [N/rad] at ``alpha = 0`` (NumPy arrays broadcast; negative)."""
         from .compiled import stiffness_block
 
-        return stiffness_block(self.parameter_block("left"), fz, gamma)
+        return stiffness_block(self.parameter_block(side or "left"), fz, gamma)
