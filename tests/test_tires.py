@@ -391,3 +391,23 @@ def test_curves_of_a_linear_tire_are_its_hand_values():
     assert result.summary["peak_fx_at_nominal_N"] == 0.0               # no C_kappa
     assert set(result.to_pandas()) == {"lateral", "longitudinal", "combined_lateral",
                                        "combined_longitudinal", "stiffness"}
+
+
+def test_pressure_units_and_the_inertia_section(tmp_path):
+    text = MF61_FILE.read_text()
+    changes = {"TIME": "TIME                     ='second'\nPRESSURE = 'kPa'",
+               "INFLPRES": "INFLPRES = 250.0 $ kPa", "NOMPRES": "NOMPRES = 220.0 $ kPa"}
+    path = tmp_path / "kpa.tir"
+    path.write_text(_rewrite(text, changes) + "[INERTIA]\nMASS = 9.3\n")
+    tire, si = read_tir(path), read_tir(MF61_FILE)
+    assert tire.pressure == pytest.approx(250000.0)
+    assert tire.coefficients["NOMPRES"] == pytest.approx(220000.0)
+    assert tire.values["MASS"] == 9.3                 # [INERTIA] MASS, not [UNITS] MASS = 'kg'
+    fz, alpha, kappa, gamma = _grid()
+    a = si.forces(fz=fz, alpha=alpha, kappa=kappa, gamma=gamma)
+    b = tire.forces(fz=fz, alpha=alpha, kappa=kappa, gamma=gamma)
+    for key in ("fx", "fy", "mz"):
+        np.testing.assert_allclose(b[key], a[key], rtol=1e-11, atol=1e-9, err_msg=key)
+    # without the PRESSURE entry the same numbers would be FORCE/LENGTH^2 = Pa: told apart
+    path.write_text(_rewrite(text, {"INFLPRES": "INFLPRES = 250.0", "NOMPRES": "NOMPRES = 220.0"}))
+    assert read_tir(path).pressure == pytest.approx(250.0)

@@ -8,7 +8,8 @@ not used. Keys are case-insensitive and taken from any section.
 Units: ``[UNITS]`` names LENGTH, FORCE, ANGLE, MASS and TIME (missing: SI, the format's
 default). The dimensional operating data are converted to SI -- lengths (``UNLOADED_RADIUS``,
 ``WIDTH``, ...), forces (``FNOMIN``, ``FZMIN``, ``FZMAX``), angles (``ALPMIN``..``CAMMAX``),
-speeds, pressures (FORCE / LENGTH^2: ``NOMPRES``, ``INFLPRES``), stiffnesses, masses, inertias.
+speeds, pressures (``NOMPRES``, ``INFLPRES``: FORCE / LENGTH^2, or an explicit ``[UNITS]
+PRESSURE`` such as 'kPa' or 'bar'), stiffnesses, masses, inertias.
 The Magic Formula coefficients (``P*``, ``Q*``, ``R*``, ``S*``) and scaling factors (``L*``)
 are dimensionless by the format's definition (referred to N, m, rad) and never converted. The
 unit names are a small explicit table rather than a general unit library, because a .tir file's
@@ -55,6 +56,11 @@ _UNIT_NAMES = {
     "TIME": {"second": 1.0, "sec": 1.0, "s": 1.0, "millisecond": 1e-3, "ms": 1e-3,
              "minute": 60.0, "min": 60.0, "hour": 3600.0, "h": 3600.0},
 }
+_UNIT_KEYS = ("LENGTH", "FORCE", "ANGLE", "MASS", "TIME")
+_PRESSURE = (-2, 1, 0, 0, 0)
+# an explicit [UNITS] PRESSURE entry, which some files add, overrides FORCE / LENGTH^2
+_PRESSURE_NAMES = {"pascal": 1.0, "pa": 1.0, "kpa": 1e3, "kilopascal": 1e3, "bar": 1e5,
+                   "mpa": 1e6, "psi": 6894.757293168}
 # dimensional keys -> exponents of (LENGTH, FORCE, ANGLE, MASS, TIME)
 _DIMENSIONS = {
     **{k: (1, 0, 0, 0, 0) for k in ("UNLOADED_RADIUS", "WIDTH", "RIM_RADIUS", "RIM_WIDTH",
@@ -62,14 +68,13 @@ _DIMENSIONS = {
     **{k: (0, 1, 0, 0, 0) for k in ("FNOMIN", "FZMIN", "FZMAX")},
     **{k: (0, 0, 1, 0, 0) for k in ("ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX")},
     **{k: (1, 0, 0, 0, -1) for k in ("LONGVL", "VXLOW")},
-    **{k: (-2, 1, 0, 0, 0) for k in ("NOMPRES", "INFLPRES", "PRESMIN", "PRESMAX")},
+    **{k: _PRESSURE for k in ("NOMPRES", "INFLPRES", "PRESMIN", "PRESMAX")},
     **{k: (-1, 1, 0, 0, 0) for k in ("VERTICAL_STIFFNESS", "LONGITUDINAL_STIFFNESS",
                                       "LATERAL_STIFFNESS", "BOTTOM_STIFF")},
     "VERTICAL_DAMPING": (-1, 1, 0, 0, 1),
     "MASS": (0, 0, 0, 1, 0),
     **{k: (2, 0, 0, 1, 0) for k in ("IXX", "IYY", "IZZ")},
 }
-_UNIT_KEYS = ("LENGTH", "FORCE", "ANGLE", "MASS", "TIME")
 
 FORMATS = {KIND_PAC2002: "PAC2002", KIND_MF61: "MF6.1"}
 _FITTYP = {6: KIND_PAC2002, 21: KIND_PAC2002, 61: KIND_MF61, 62: KIND_MF61}
@@ -150,6 +155,18 @@ def _unit_factors(units, where):
     return factors
 
 
+def _pressure_factor(units, where):
+    """Factor of an explicit ``[UNITS] PRESSURE`` entry (None: FORCE / LENGTH^2)."""
+    name = units.get("PRESSURE")
+    if name is None:
+        return None
+    unit = str(name).strip().lower()
+    if unit not in _PRESSURE_NAMES:
+        raise TireFileError(f"{where}: [UNITS] PRESSURE = {name!r} is not a known pressure unit "
+                            f"(expected one of {', '.join(sorted(_PRESSURE_NAMES))})")
+    return _PRESSURE_NAMES[unit]
+
+
 def _format(values, where):
     fittyp = values.get("FITTYP")
     if fittyp is not None:
@@ -207,13 +224,19 @@ def read_tir_data(path):
         raise TireFileError(f"tire file {where}: cannot read it ({exc.strerror})") from None
     sections, _ = parse_tir(text, where)
     values = {}
-    for section in sections.values():
-        for key, value in section.items():
-            values.setdefault(key, value)
-    factors = _unit_factors(sections.get("UNITS", {}), where)
+    for name, section in sections.items():
+        if name != "UNITS":       # [UNITS] MASS = 'kg' is not [INERTIA] MASS
+            for key, value in section.items():
+                values.setdefault(key, value)
+    units = sections.get("UNITS", {})
+    factors = _unit_factors(units, where)
+    pressure_factor = _pressure_factor(units, where)
     for key, exponents in _DIMENSIONS.items():
         if key in values and not isinstance(values[key], str):
-            values[key] = values[key] * math.prod(f ** e for f, e in zip(factors, exponents))
+            if exponents == _PRESSURE and pressure_factor is not None:
+                values[key] = values[key] * pressure_factor
+            else:
+                values[key] = values[key] * math.prod(f ** e for f, e in zip(factors, exponents))
 
     kind = _format(values, where)
     for key in REQUIRED + (REQUIRED_MF61 if kind == KIND_MF61 else ()):
