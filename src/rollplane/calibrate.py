@@ -24,19 +24,19 @@ bilinear damper becomes the damper ``calibrated`` of both struts. See docs/calib
 from __future__ import annotations
 
 import math
-import os
-import re
-import tomllib
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .measured import (DEFAULT_RTOL, channel_metrics, load_runs, predictions_at, run_summary,
+from .calibration_params import (CALIBRATED_DAMPER, CalibrationError,  # noqa: F401
+                                 FitParameter, damper_starts, fitted_vehicle_data,
+                                 held_damper_values, load_vehicle_data, parse_parameters,
+                                 vehicle_from_data, vehicle_toml)
+from .measured import (DEFAULT_RTOL, MeasuredRunError, channel_metrics, check_model,
+                       estimate_delay, load_runs, predictions_at, run_delay, run_summary,
                        simulate_runs)
-from .results import UNITS, SimulationError
-from .synthesis.space import (BILINEAR, MULTISTAGE, DesignSpaceError, _lookup,
-                              apply_vehicle_values, parse_variables)
-from .vehicle import VehicleError, default_vehicle_text, quantity_si, read_toml, vehicle_from_dict
+from .results import SimulationError
+from .vehicle import VehicleError
 
 CONFIDENCE = 0.95             # level of the reported intervals
 CORRELATION_LIMIT = 0.95      # |correlation| above this: the data cannot separate the two
@@ -46,45 +46,10 @@ DIFF_STEP = 1e-4              # finite-difference step, as a fraction of the bou
 DEFAULT_MAX_NFEV = 200        # model evaluations of the least-squares search
 START_INSET = 1e-3            # a start on a bound begins the search this fraction inside
 RANK_TOLERANCE = 1e-9         # singular values of J below this x the largest: no information
-CALIBRATED_DAMPER = "calibrated"
-_SHORT_ARRAY = re.compile(r"\[\n((?:[ \t]+[-+0-9.eE]+,\n){1,4})\]")
 WEIGHTINGS = ("range", "noise")
-
-# units of vehicle-file fields by their key (the fit works in SI)
-_FIELD_UNITS = {
-    "mass": "kg", "unsprung_mass": "kg", "roll_inertia": "kg m^2",
-    "unsprung_roll_inertia": "kg m^2", "spring_rate": "N/m", "vertical_stiffness": "N/m",
-    "lateral_stiffness": "N/m", "vertical_damping": "N s/m", "coefficient": "N s/m",
-    "critical_damping": "N s/m", "stiffness": "N m/rad", "lever_length": "m", "radius": "m",
-    "y": "m", "z": "m", "bump_stop_clearance": "m", "gravity": "m/s^2", "zeta_c": "-",
-    "rho": "-", "compression_low": "N s/m", "compression_high": "N s/m", "rebound_low": "N s/m",
-    "rebound_high": "N s/m", "compression_knee": "m/s", "rebound_knee": "m/s",
-    "strut_lower_mount_ratio": "-", "arb_link_ratio": "-",
-}
-
-
-class CalibrationError(ValueError):
-    """An invalid calibration set-up or a model that cannot be evaluated; one line."""
-
-
-@dataclass(frozen=True)
-class FitParameter:
-    """One fitted parameter.
-
-    Attributes
-    ----------
-    name : str
-        ``zeta_c``, ``rho`` or a vehicle-file path (``sprung.roll_inertia``).
-    lower, upper, start : float
-        Bounds and start value (SI, see :attr:`unit`).
-    unit : str
-    """
-
-    name: str
-    lower: float
-    upper: float
-    start: float
-    unit: str
+LOSSES = ("linear", "soft_l1", "huber", "cauchy", "arctan")   # scipy.optimize.least_squares
+DELAY = "delay"               # the fitted time offset of the outputs [s] (--fit-delay)
+DEFAULT_DELAY_BOUND = 0.1     # [s]: --fit-delay searches -0.1 s to 0.1 s unless told
 
 
 @dataclass(frozen=True)
@@ -111,139 +76,6 @@ class ParameterEstimate:
     note: str
 
 
-# --- parameters --------------------------------------------------------------------------------
-
-def parse_parameters(spec, vehicle_data, vehicle):
-    """The fitted and fixed parameters of a ``--params`` text (or dict).
-
-    Syntax of ``synthesize --vars`` (:func:`rollplane.synthesis.space.parse_variables`):
-    ``path=lower:upper`` (fitted, starting from the vehicle file's value),
-    ``path=lower:upper:start`` or ``path=value`` (held at a value), comma-separated; SI units.
-
-    Parameters
-    ----------
-    spec : str or dict
-    vehicle_data : dict
-        The parsed vehicle file.
-    vehicle : Vehicle
-        The vehicle built from it (start values of ``zeta_c`` and ``rho``: the compression
-        slope at the origin of the right strut's damper over ``C_crit``, and the rebound over
-        compression slope ratio).
-
-    Returns
-    -------
-    parameters : tuple of FitParameter
-    fixed : dict
-        ``{name: value}`` of the parameters held at a value.
-    """
-    try:
-        parsed = parse_variables(spec, third="start", option="--params")
-    except DesignSpaceError as exc:
-        raise CalibrationError(_params_message(exc)) from None
-    damper_start = _damper_start(vehicle)
-    used_dampers = {vehicle.damper} | {c.damper for c in (vehicle.left, vehicle.right)
-                                       if c.damper is not None}
-    fits_damper = bool(set(parsed) & set(BILINEAR))
-    parameters, fixed = [], {}
-    for name, value in parsed.items():
-        if name in MULTISTAGE:
-            raise CalibrationError(
-                f"--params: parameter {name!r} is a synthesis variable; calibrate a multi-stage "
-                f"damper by its vehicle-file fields, e.g. dampers.NAME.compression_low")
-        if name in BILINEAR:
-            current, unit = damper_start[name], "-"
-        elif "." in name:
-            try:
-                current = quantity_si(_lookup(vehicle_data, name), name)
-            except DesignSpaceError as exc:
-                raise CalibrationError(_params_message(exc)) from None
-            except VehicleError as exc:
-                raise CalibrationError(f"--params: parameter {exc}") from None
-            unit = _FIELD_UNITS.get(name.rsplit(".", 1)[-1], "SI")
-            if name.startswith("dampers."):
-                damper_name = name.split(".")[1]
-                if fits_damper:
-                    raise CalibrationError(f"--params: parameter {name!r}: the struts get the "
-                                           "fitted bilinear damper (zeta_c, rho); its damper "
-                                           f"{damper_name!r} is not used")
-                if damper_name not in used_dampers:
-                    raise CalibrationError(f"--params: parameter {name!r}: damper "
-                                           f"{damper_name!r} is not on the struts (they use "
-                                           f"{', '.join(sorted(used_dampers))})")
-        else:
-            raise CalibrationError(
-                f"--params: parameter {name!r} does not exist (zeta_c, rho, or a vehicle-file "
-                "path such as sprung.roll_inertia or corners.right.tire.vertical_damping)")
-        if isinstance(value, float):
-            fixed[name] = value
-            continue
-        lower, upper, start = value
-        if start is None:
-            start = current
-            if not lower <= start <= upper:
-                raise CalibrationError(
-                    f"--params: parameter {name!r}: the start value {start:.6g} (from the "
-                    f"vehicle) lies outside the bounds {lower:g}:{upper:g}; widen them or give a "
-                    f"start as {name}=lower:upper:start")
-        parameters.append(FitParameter(name, lower, upper, float(start), unit))
-    if not parameters:
-        raise CalibrationError("--params: at least one parameter must be fitted "
-                               "(path=lower:upper)")
-    return tuple(parameters), fixed
-
-
-def _params_message(exc):
-    text = str(exc)
-    text = text.replace("variable ", "parameter ", 1)
-    return text if text.startswith("--params") else f"--params: {text}"
-
-
-def _damper_start(vehicle):
-    c_comp, c_reb = vehicle.corner_damper("right").origin_slopes()
-    if not c_comp > 0:
-        return {"zeta_c": math.nan, "rho": math.nan}
-    return {"zeta_c": c_comp / vehicle.critical_damping, "rho": c_reb / c_comp}
-
-
-def fitted_vehicle_data(vehicle_data, values):
-    """The vehicle file data with parameter values written in (SI numbers).
-
-    ``zeta_c`` and ``rho`` (both present) become the bilinear damper :data:`CALIBRATED_DAMPER`
-    of both struts (corner overrides removed); other names are vehicle-file paths
-    (:func:`rollplane.synthesis.space.apply_vehicle_values`).
-
-    Parameters
-    ----------
-    vehicle_data : dict
-    values : dict
-        ``{name: value}``.
-    """
-    paths = {k: v for k, v in values.items() if k not in BILINEAR}
-    data = apply_vehicle_values(vehicle_data, paths)
-    if set(BILINEAR) & set(values):
-        data["dampers"][CALIBRATED_DAMPER] = {"type": "bilinear",
-                                              "zeta_c": float(values["zeta_c"]),
-                                              "rho": float(values["rho"])}
-        data["damper"] = CALIBRATED_DAMPER
-        for corner in data["corners"].values():
-            corner.pop("damper", None)
-    return data
-
-
-def vehicle_toml(data, header=""):
-    """The TOML text of vehicle file data (tomli-w), with ``header`` as leading comments."""
-    import tomli_w
-
-    comments = "".join(f"# {line}\n".replace("# \n", "#\n") for line in header.splitlines())
-    # points [y, z] and short number lists on one line, as in the hand-written files
-    body = _SHORT_ARRAY.sub(lambda m: "[" + ", ".join(x.rstrip(",") for x in m.group(1).split())
-                            + "]", tomli_w.dumps(data))
-    text = comments + body
-    if tomllib.loads(text) != data:   # what we write must read back as the same data
-        raise RuntimeError("vehicle_toml: the TOML text does not read back as the data")
-    return text
-
-
 # --- the model of the measured runs ------------------------------------------------------------
 
 class RunModel:
@@ -265,8 +97,10 @@ class RunModel:
         Model output rate [Hz], interpolated onto the measured times.
     """
 
-    def __init__(self, runs, vehicle_data, source, base_values, preset, rtol, output_rate):
+    def __init__(self, runs, vehicle_data, source, base_values, preset, rtol, output_rate,
+                 delay=0.0):
         self.runs = tuple(runs)
+        self.delay = delay
         self.vehicle_data = vehicle_data
         self.source = source
         self.base_values = dict(base_values)
@@ -277,13 +111,13 @@ class RunModel:
 
     def vehicle(self, values):
         """The :class:`Vehicle` for parameter values ``{name: value}``."""
-        merged = {**self.base_values, **values}
-        return vehicle_from_dict(fitted_vehicle_data(self.vehicle_data, merged), self.source)
+        merged = {k: v for k, v in {**self.base_values, **values}.items() if k != DELAY}
+        return vehicle_from_data(fitted_vehicle_data(self.vehicle_data, merged), self.source)
 
     def simulate(self, values):
-        """One :class:`SimulationResult` per run for parameter values (CalibrationError if the
-        vehicle is invalid or a run fails)."""
-        key = tuple(sorted(values.items()))
+        """``(vehicle, results)``: the vehicle and one :class:`SimulationResult` per run for
+        parameter values (CalibrationError if the vehicle is invalid or a run fails)."""
+        key = tuple(sorted((k, v) for k, v in values.items() if k != DELAY))
         if key in self._cache:
             return self._cache[key]
         try:
@@ -298,23 +132,16 @@ class RunModel:
             raise CalibrationError(f"the model failed at {_describe(values)}: {exc}") from None
         if len(self._cache) > 64:
             self._cache.clear()
-        self._cache[key] = results
-        return results
+        self._cache[key] = (vehicle, results)
+        return vehicle, results
 
     def predictions(self, values):
-        """``[{channel: model output at the measured times}]`` per run."""
-        return [predictions_at(run, result)
-                for run, result in zip(self.runs, self.simulate(values))]
-
-
-def load_vehicle_data(vehicle=None):
-    """``(data, source)`` of a vehicle file path (None: the built-in vehicle)."""
-    if vehicle is None:
-        return tomllib.loads(default_vehicle_text()), "default"
-    if not isinstance(vehicle, (str, os.PathLike)):
-        raise TypeError("vehicle: give the vehicle file's path (the fitted vehicle file is "
-                        f"written from it), got {type(vehicle).__name__}")
-    return read_toml(vehicle, "vehicle file", VehicleError), str(vehicle)
+        """``[{channel: model output at the measured times}]`` per run (the model at
+        ``t - delay``, the fitted ``delay`` or the one given)."""
+        vehicle, results = self.simulate(values)
+        delay = values.get(DELAY, self.delay)
+        return [predictions_at(run, result, vehicle, delay)
+                for run, result in zip(self.runs, results)]
 
 
 def _describe(values):
@@ -426,6 +253,9 @@ class CalibrationResult:
     message: str
     nfev: int
     settings: dict = field(default_factory=dict)
+    start_vehicle: object = None
+    start_delay: float = 0.0
+    delay: float = 0.0
 
     @property
     def names(self):
@@ -446,7 +276,7 @@ class CalibrationResult:
     @property
     def vehicle(self):
         """The fitted :class:`Vehicle`."""
-        return vehicle_from_dict(self.vehicle_data, "calibrated")
+        return vehicle_from_data(self.vehicle_data, "calibrated")
 
     @property
     def identifiable(self):
@@ -467,9 +297,17 @@ class CalibrationResult:
 
     def metrics(self, which="fitted"):
         """Per-channel error metrics (:func:`channel_metrics`) at ``start`` or ``fitted``."""
-        results = self.fitted_results if which == "fitted" else self.start_results
-        return [row for run, result in zip(self.runs, results)
-                for row in channel_metrics(run, predictions_at(run, result))]
+        return [row for run, predicted in zip(self.runs, self.predictions(which))
+                for row in channel_metrics(run, predicted)]
+
+    def predictions(self, which="fitted"):
+        """``[{channel: model at the measured times}]`` per run, at ``start`` or ``fitted``."""
+        if which == "fitted":
+            results, vehicle, delay = self.fitted_results, self.vehicle, self.delay
+        else:
+            results, vehicle, delay = self.start_results, self.start_vehicle, self.start_delay
+        return [predictions_at(run, result, vehicle, delay)
+                for run, result in zip(self.runs, results)]
 
     def residuals_frame(self):
         """Long table of the fitted channels: run, t, channel, measured, model at the start and
@@ -477,8 +315,8 @@ class CalibrationResult:
         import pandas as pd
 
         frames = []
-        for run, start, fitted in zip(self.runs, self.start_results, self.fitted_results):
-            before, after = predictions_at(run, start), predictions_at(run, fitted)
+        for run, before, after in zip(self.runs, self.predictions("start"),
+                                      self.predictions("fitted")):
             for name, measured in run.channels.items():
                 if (run.name, name) not in self.sigmas:
                     continue   # left out of the fit
@@ -496,6 +334,7 @@ class CalibrationResult:
             return None if value is None or not math.isfinite(value) else float(value)
 
         corr = [[num(v) for v in row] for row in self.correlation]
+        units = {(run.name, c): run.unit(c) for run in self.runs for c in run.channel_names}
         return {
             "parameters": {p.name: {"value": p.value, "start": p.start, "ci_low": num(p.ci_low),
                                     "ci_high": num(p.ci_high), "std": num(p.std),
@@ -508,7 +347,7 @@ class CalibrationResult:
             "confidence": CONFIDENCE, "converged": self.converged, "message": self.message,
             "nfev": self.nfev, "identifiable": self.identifiable,
             "limits": {"correlation": CORRELATION_LIMIT, "relative_ci_width": RELATIVE_CI_LIMIT},
-            "weights": [{"run": r, "channel": c, "sigma": s, "unit": UNITS[c]}
+            "weights": [{"run": r, "channel": c, "sigma": s, "unit": units[(r, c)]}
                         for (r, c), s in self.sigmas.items()],
             "excluded_channels": [{"run": r, "channel": c, "reason": why}
                                   for (r, c), why in self.excluded.items()],
@@ -518,18 +357,21 @@ class CalibrationResult:
 
 
 def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="range", noise=None,
-              rtol=DEFAULT_RTOL, output_rate=1000.0, max_nfev=DEFAULT_MAX_NFEV):
+              rtol=DEFAULT_RTOL, output_rate=1000.0, max_nfev=DEFAULT_MAX_NFEV, loss="linear",
+              delay=0.0, fit_delay=None):
     """Fit vehicle parameters to measured runs by bounded nonlinear least squares.
 
     Parameters
     ----------
     measured : MeasuredRun, path, or a sequence of them
-        The runs fitted together (:mod:`rollplane.measured`).
+        The runs fitted together (:mod:`rollplane.measured`), all of one model.
     params : str or dict
-        Fitted parameters, ``"zeta_c=0.05:0.6,rho=1:6,sprung.roll_inertia=150:400"``
+        Fitted parameters, ``"zeta_c=0.05:0.6,rho=1:6,sprung.roll_inertia=150:400"``;
+        on a full vehicle also per axle, ``"front.zeta_c=0.05:0.6,rear.zeta_c=0.05:0.6"``
         (:func:`parse_parameters`; SI units).
     vehicle : str or Path, optional
-        Vehicle file (default: the built-in vehicle): the start values and everything not fitted.
+        Vehicle file (default: the built-in vehicle of the runs' model): the start values and
+        everything not fitted.
     preset : {"exact", "paper"}
     weighting : {"range", "noise"}
         Channel weights without a ``noise`` entry (:func:`channel_sigmas`).
@@ -541,6 +383,14 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
         Model output rate [Hz].
     max_nfev : int
         Largest number of model evaluations of the search.
+    loss : {"linear", "soft_l1", "huber", "cauchy", "arctan"}
+        The loss of :func:`scipy.optimize.least_squares` (``f_scale`` 1: a weighted residual
+        beyond one sigma counts less than its square); the intervals assume ``linear``.
+    delay : float
+        Time by which the measured outputs lag the inputs [s] (held unless fitted).
+    fit_delay : None, True or (lower, upper)
+        Fit the delay too (the parameter ``delay`` [s]), within +-:data:`DEFAULT_DELAY_BOUND`
+        or the bounds given, starting from the delay estimated at the start values.
 
     Returns
     -------
@@ -548,26 +398,33 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
     """
     from scipy import optimize, stats
 
+    if loss not in LOSSES:
+        raise CalibrationError(f"--loss: must be one of {', '.join(LOSSES)}, got {loss!r}")
     runs = load_runs(measured)
-    data, source = load_vehicle_data(vehicle)
+    model_name = runs[0].model
+    data, source = load_vehicle_data(vehicle, model_name)
     try:
-        base_vehicle = vehicle_from_dict(data, source)
+        base_vehicle = vehicle_from_data(data, source)
     except VehicleError as exc:
         raise VehicleError(f"vehicle file {source}: {exc}") from None
+    try:
+        check_model(runs, base_vehicle)
+    except MeasuredRunError as exc:
+        raise CalibrationError(str(exc)) from None
     parameters, fixed = parse_parameters(params, data, base_vehicle)
     sigmas, excluded = channel_sigmas(runs, weighting, noise)
     base = dict(fixed)
-    if set(BILINEAR) & ({p.name for p in parameters} | set(fixed)):
-        start_damper = _damper_start(base_vehicle)
-        for name in BILINEAR:
-            base.setdefault(name, start_damper[name])
-    model = RunModel(runs, data, source, base, preset, rtol, output_rate)
+    base.update(held_damper_values([p.name for p in parameters] + list(fixed), base_vehicle))
+    model = RunModel(runs, data, source, base, preset, rtol, output_rate, delay)
+    _check_bounds_valid(model, parameters)
+    estimated = _estimated_delays(model, {p.name: p.start for p in parameters})
+    if fit_delay is not None and fit_delay is not False:
+        parameters = parameters + (_delay_parameter(fit_delay, estimated, delay),)
     names = [p.name for p in parameters]
     lower = np.array([p.lower for p in parameters])
     upper = np.array([p.upper for p in parameters])
     span = upper - lower
     start = np.array([p.start for p in parameters])
-    _check_bounds_valid(model, parameters)
 
     def values_of(u):
         return dict(zip(names, (lower + u * span).tolist()))
@@ -590,7 +447,8 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
     # there): begin the search a little inside; the start cost stays that of the given start
     u_search = np.clip(u0, START_INSET, 1.0 - START_INSET)
     solution = optimize.least_squares(residuals, u_search, bounds=(0.0, 1.0), method="trf",
-                                      diff_step=DIFF_STEP, x_scale=1.0, max_nfev=max_nfev)
+                                      diff_step=DIFF_STEP, x_scale=1.0, max_nfev=max_nfev,
+                                      loss=loss)
     u = solution.x
     r = residuals(u)
     jac = _central_jacobian(residuals, u, r)
@@ -610,20 +468,54 @@ def calibrate(measured, params, vehicle=None, *, preset="exact", weighting="rang
     for j, p in enumerate(parameters):
         estimates.append(_estimate(p, value[j], std[j], t_value, corr[j], names, u[j]))
     fitted_values = dict(zip(names, value.tolist()))
+    fitted_delay = fitted_values.pop(DELAY, delay)
+    start_values = values_of(u0)
+    start_delay = start_values.pop(DELAY, delay)
     fitted_data = fitted_vehicle_data(data, {**base, **fitted_values})
     fitted_data["name"] = f"{data['name']} (calibrated)"
-    settings = {"vehicle": source, "preset": preset, "rtol": rtol, "output_rate_Hz": output_rate,
-                "weighting": weighting, "noise": dict(noise or {}), "max_nfev": max_nfev,
+    start_vehicle, start_results = model.simulate(start_values)
+    _, fitted_results = model.simulate(fitted_values)
+    settings = {"vehicle": source, "model": model_name, "preset": preset, "rtol": rtol,
+                "output_rate_Hz": output_rate, "weighting": weighting,
+                "noise": dict(noise or {}), "max_nfev": max_nfev, "loss": loss,
                 "diff_step_fraction_of_range": DIFF_STEP, "fixed": fixed,
                 "held": {k: v for k, v in base.items() if k not in fixed},
+                "delay_s": {"fitted": fit_delay is not None and fit_delay is not False,
+                            "value": fitted_delay, "estimated_at_start": estimated},
                 "runs": [run_summary(run) for run in runs], "n_residuals": m}
     return CalibrationResult(
         parameters=tuple(estimates), correlation=corr, cost=0.5 * float(r @ r),
         start_cost=0.5 * float(r0 @ r0), residual_std=math.sqrt(s2), dof=dof, runs=runs,
-        start_results=tuple(model.simulate(values_of(u0))),
-        fitted_results=tuple(model.simulate(fitted_values)), sigmas=sigmas, excluded=excluded,
-        vehicle_data=fitted_data, converged=bool(solution.status > 0),
-        message=str(solution.message), nfev=int(solution.nfev), settings=settings)
+        start_results=tuple(start_results), fitted_results=tuple(fitted_results), sigmas=sigmas,
+        excluded=excluded, vehicle_data=fitted_data, converged=bool(solution.status > 0),
+        message=str(solution.message), nfev=int(solution.nfev), settings=settings,
+        start_vehicle=start_vehicle, start_delay=start_delay, delay=fitted_delay)
+
+
+def _estimated_delays(model, start_values):
+    """``{run: delay [s]}`` estimated at the start values (:func:`run_delay`)."""
+    out = {}
+    for run, predicted in zip(model.runs, model.predictions(start_values)):
+        out[run.name] = run_delay(channel_metrics(run, predicted))
+    return out
+
+
+def _delay_parameter(fit_delay, estimated, delay):
+    if fit_delay is True:
+        lower, upper = -DEFAULT_DELAY_BOUND, DEFAULT_DELAY_BOUND
+    else:
+        try:
+            lower, upper = (float(v) for v in fit_delay)
+        except (TypeError, ValueError):
+            raise CalibrationError(f"--fit-delay: expected lower:upper [s], got "
+                                   f"{fit_delay!r}") from None
+    if not (math.isfinite(lower) and math.isfinite(upper) and lower < upper):
+        raise CalibrationError(f"--fit-delay: bounds must be finite with lower < upper, got "
+                               f"{lower:g}:{upper:g}")
+    known = [d for d in estimated.values() if d is not None]
+    start = float(np.median(known)) + delay if known else delay
+    start = min(max(start, lower), upper)
+    return FitParameter(DELAY, lower, upper, start, "s")
 
 
 def _check_bounds_valid(model, parameters):

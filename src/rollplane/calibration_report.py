@@ -103,9 +103,13 @@ def _run_bullets(settings):
     items = []
     for run in settings["runs"]:
         inputs = ", ".join(f"{k}: {v}" for k, v in run["inputs"].items())
-        items.append(f"{run['name']} ({run['source']}): {run['samples']} samples over "
-                     f"{run['duration_s']:.4g} s; inputs {inputs}; measured "
-                     f"{', '.join(run['channels'])}")
+        ignored = run.get("ignored_channels") or []
+        items.append(f"{run['name']} ({run['source']}, {run.get('kind', 'road')} run): "
+                     f"{run['samples']} samples over {run['duration_s']:.4g} s; inputs "
+                     f"{inputs}; measured {', '.join(run['channels'])}"
+                     + (f"; {len(ignored)} channel(s) of the file not mapped, ignored: "
+                        f"{', '.join(ignored[:20])}{' ...' if len(ignored) > 20 else ''}"
+                        if ignored else ""))
     return rep.Bullets(tuple(items))
 
 
@@ -187,11 +191,9 @@ def write_calibration(result, out):
         _write_csv(folder / "metrics.csv", metrics)
         save_figure(correlation_figure(result.names, result.correlation, CORRELATION_LIMIT),
                     folder / "correlation")
-        from .measured import predictions_at
-
-        curves = [{"start": predictions_at(run, start), "fitted": predictions_at(run, fitted)}
-                  for run, start, fitted in zip(result.runs, result.start_results,
-                                                result.fitted_results)]
+        curves = [{"start": start, "fitted": fitted}
+                  for start, fitted in zip(result.predictions("start"),
+                                           result.predictions("fitted"))]
         titles = [f"run {run.name}: measured, model at the start and fitted values"
                   for run in result.runs]
         figures = _overlays(result.runs, curves, folder, titles)

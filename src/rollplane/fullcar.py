@@ -27,7 +27,7 @@ from . import integrator
 from . import kinematics as kin
 from . import model as half
 from .inputs import (AccelerationProfile, LateralProfile, LongitudinalStep, RoadProfile,
-                     RoundedPulse, RoundedStep)
+                     RoundedPulse, RoundedStep, WheelProfiles)
 from .model import (LATERAL_NONE, LATERAL_STEADY, LATERAL_STEP, LATERAL_TABLE, PRESETS,
                     ROAD_NONE, ROAD_PULSE, ROAD_STEADY, ROAD_TABLE, STATUS_OK)
 
@@ -61,6 +61,7 @@ N_SIDE = half.N_SIDE
 CORNER_OFFSET = tuple(CORNER_BASE + k * N_SIDE for k in range(4))   # FL, FR, RL, RR
 N_PARAMS = CORNER_BASE + 4 * N_SIDE
 FRONT, REAR = 0, 1
+RIG_TABLE_SPEED = 1.0   # [m/s]: a four-post rig's records are read in time (x = t at 1 m/s)
 
 # --- output columns (one row per sample; FULLCAR.md 6) ---------------------------------------
 _PER_CORNER = (
@@ -565,7 +566,14 @@ def parameter_vector(vehicle, preset="exact", *, road=None, lateral=None, longit
 
 
 def set_inputs(p, *, road=None, lateral=None, longitudinal=None, speed=0.0):
-    """Write a run's inputs and speed [m/s] into ``p`` (in place; returns it)."""
+    """Write a run's inputs and speed [m/s] into ``p`` (in place; returns it).
+
+    On a four-post rig (:class:`~rollplane.inputs.WheelProfiles`) the vehicle stands still and
+    the posts' records are tables in time, read at :data:`RIG_TABLE_SPEED`; ``speed`` then does
+    not apply (it only reads roads in this model).
+    """
+    if isinstance(road, WheelProfiles):
+        speed = RIG_TABLE_SPEED
     p[P_SPEED] = speed
     set_road(p, road, speed)
     set_accelerations(p, lateral, longitudinal)
@@ -590,7 +598,10 @@ def set_road(p, road, speed):
     with ``wheelbase_delay`` (default) the feature lies on the road, so the front wheel(s) of the
     named track(s) meet it at ``t = 0`` and the rear wheel(s) of the same track(s) ``L / V``
     later; a rear wheel's pulse is met by that wheel only. Without it, only the named wheels see
-    the pulse, all at ``t = 0``. A :class:`RoadProfile`: the front wheels start on it at
+    the pulse, all at ``t = 0``. :class:`WheelProfiles` (a four-post rig, read at ``speed`` =
+    :data:`RIG_TABLE_SPEED`): every wheel on its own post's record from ``t = 0``; the rear
+    wheels start down their track by the rear record's offset
+    (:meth:`WheelProfiles.rear_offset`). A :class:`RoadProfile`: the front wheels start on it at
     ``t = 0``, the rear wheels run on the same two tracks ``L / V`` later.
     """
     delay = p[P_WHEELBASE] / speed if speed > 0.0 else 0.0
@@ -617,13 +628,20 @@ def set_road(p, road, speed):
                 p[off + half.S_ROAD_AMP] = road.amplitude
                 p[off + half.S_ROAD_LENGTH] = road.length
                 p[off + half.S_ROAD_T0] = t0
+    elif isinstance(road, WheelProfiles):
+        rear_start = -road.rear_offset() / speed
+        for k in range(4):
+            off = CORNER_OFFSET[k]
+            p[off + half.S_ROAD_KIND] = ROAD_TABLE
+            p[off + half.S_ROAD_T0] = 0.0 if k < 2 else rear_start
     elif isinstance(road, RoadProfile):
         for k in range(4):
             off = CORNER_OFFSET[k]
             p[off + half.S_ROAD_KIND] = ROAD_TABLE
             p[off + half.S_ROAD_T0] = 0.0 if k < 2 else delay
     elif road is not None:
-        raise TypeError(f"road must be a RoundedPulse or RoadProfile, got {type(road).__name__}")
+        raise TypeError(f"road must be a RoundedPulse, RoadProfile or WheelProfiles, got "
+                        f"{type(road).__name__}")
 
 
 def _acceleration_profile(lateral, longitudinal):
@@ -670,8 +688,9 @@ def set_accelerations(p, lateral, longitudinal):
 
 def input_tables(road=None, lateral=None, longitudinal=None):
     """The road (5 x n) and acceleration (3 x n: ``[t, a_y, a_x]``) tables (dummies if unused)."""
-    road_table = road.table() if isinstance(road, RoadProfile) else np.zeros((5, 2))
-    if not isinstance(road, RoadProfile):
+    tabled = isinstance(road, (RoadProfile, WheelProfiles))
+    road_table = road.table() if tabled else np.zeros((5, 2))
+    if not tabled:
         road_table[0, 1] = 1.0
     profile = _acceleration_profile(lateral, longitudinal)
     if profile is None:
@@ -813,3 +832,66 @@ def roll_axis_at(vehicle, x):
     front, rear = vehicle.front.roll_centre, vehicle.rear.roll_centre
     u = (float(x) + b) / (a + b)
     return (rear[0] + u * (front[0] - rear[0]), rear[1] + u * (front[1] - rear[1]))
+
+
+# --- measured runs (rollplane.measured) ------------------------------------------------------------
+
+MEASURED_INPUTS = ("z_0FL", "z_0FR", "z_0RL", "z_0RR", "a_y", "a_x")   # FULLCAR.md 5
+RUN_KINDS = {
+    "rig": "a four-post rig: each wheel on its own post's record z_0FL, z_0FR, z_0RL, z_0RR "
+           "(no wheelbase delay; the vehicle stands still)",
+    "road": "a road run at constant speed: the road measured under the front wheels (z_0FL, "
+            "z_0FR), the rear wheels on the same tracks L / V later",
+}
+
+
+def measured_inputs(kind, t, signals, speed=None):
+    """Keyword arguments of :func:`rollplane.simulate` that drive the model with measured inputs.
+
+    ``rig``: a :class:`~rollplane.inputs.WheelProfiles` of the four posts (a post not given
+    stays at zero). ``road``: a :class:`~rollplane.inputs.RoadProfile` over ``x = V t`` under the
+    front wheels, read at ``V``, so that the rear wheels meet it ``L / V`` later (FULLCAR.md 5).
+    Either with the accelerations ``a_y``, ``a_x`` as an
+    :class:`~rollplane.inputs.AccelerationProfile` when given.
+
+    Parameters
+    ----------
+    kind : str
+        A key of :data:`RUN_KINDS`.
+    t : ndarray
+        Uniform times from 0 [s].
+    signals : dict of str to ndarray
+        Some of :data:`MEASURED_INPUTS` on ``t`` ([m], [m/s^2]).
+    speed : float, optional
+        Forward speed of a road run [m/s] (required there; not used on a rig).
+    """
+    if kind not in RUN_KINDS:
+        raise ValueError(f"run kind {kind!r}: a full-vehicle run is one of "
+                         f"{', '.join(RUN_KINDS)}")
+    zero = np.zeros_like(t)
+    road = accel = None
+    if "a_y" in signals or "a_x" in signals:
+        accel = AccelerationProfile(t, a_y=signals.get("a_y"), a_x=signals.get("a_x"))
+    if kind == "rig":
+        if any(f"z_0{c}" in signals for c in CORNERS):
+            road = WheelProfiles(t, *(signals.get(f"z_0{c}", zero) for c in CORNERS))
+        speed = RIG_TABLE_SPEED
+    else:
+        rear = [f"z_0{c}" for c in ("RL", "RR") if f"z_0{c}" in signals]
+        if rear:
+            raise ValueError(f"a road run's rear wheels follow the front wheels' road L / V "
+                             f"later: {', '.join(rear)} is measured, not an input (a run with "
+                             "each wheel's own input is kind 'rig')")
+        if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
+            raise ValueError(f"a road run needs its forward speed > 0 [m/s], got {speed!r}")
+        if {"z_0FL", "z_0FR"} & set(signals):
+            road = RoadProfile(x=speed * t, z_left=signals.get("z_0FL", zero),
+                               z_right=signals.get("z_0FR", zero))
+    if road is None and accel is None:
+        raise ValueError(f"no input measured: give one of {', '.join(MEASURED_INPUTS)}")
+    if road is not None:
+        name = "road"
+    else:
+        name = "lateral" if accel is not None and accel.a_y is not None else "braking"
+    return {"input": name, "road": road, "lateral": accel, "longitudinal": accel,
+            "speed": float(speed)}

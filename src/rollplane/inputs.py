@@ -229,6 +229,84 @@ class RoadProfile:
 
 
 @dataclass(frozen=True)
+class WheelProfiles:
+    """Road elevations under each of the four wheels over time: a four-post rig (full vehicle).
+
+    Each wheel stands on its own post, so every wheel sees its own record at the same time (no
+    wheelbase delay) and the vehicle does not move: the records are read in time, and the run's
+    speed does not apply. Samples need not be uniform (resampled to a uniform step, the median
+    one, and interpolated by cubic Hermite with slopes by central differences).
+
+    Attributes
+    ----------
+    t : array
+        Times [s], strictly increasing, starting at the run's ``t = 0``.
+    z_FL, z_FR, z_RL, z_RR : array
+        Post (road) elevations under the front-left, front-right, rear-left and rear-right
+        wheels [m].
+    """
+
+    t: np.ndarray
+    z_FL: np.ndarray
+    z_FR: np.ndarray
+    z_RL: np.ndarray
+    z_RR: np.ndarray
+
+    WHEEL_NAMES = ("FL", "FR", "RL", "RR")
+    # a gap of held samples between the front and the rear record of a track (below)
+    GAP_SAMPLES = 16
+
+    def __post_init__(self):
+        t = np.asarray(self.t, dtype=float)
+        if t.ndim != 1 or t.size < 2:
+            raise ValueError("wheel profiles t must be 1-D with at least 2 samples [s]")
+        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+            raise ValueError("wheel profiles t must be finite and strictly increasing [s]")
+        for wheel in self.WHEEL_NAMES:
+            arr = np.asarray(getattr(self, f"z_{wheel}"), dtype=float)
+            if arr.shape != t.shape:
+                raise ValueError(f"wheel profiles z_{wheel} must have the shape of t {t.shape}")
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"wheel profiles z_{wheel} must be finite")
+
+    def uniform(self):
+        """``(grid, {wheel: z})``: the records on a uniform time grid [s] (the median step)."""
+        t = np.asarray(self.t, dtype=float)
+        step = float(np.median(np.diff(t)))
+        n = max(int(round((t[-1] - t[0]) / step)), 1) + 1
+        grid = np.linspace(t[0], t[-1], n)
+        return grid, {w: np.interp(grid, t, np.asarray(getattr(self, f"z_{w}"), dtype=float))
+                      for w in self.WHEEL_NAMES}
+
+    def rear_offset(self):
+        """Where the rear record of each track starts in :meth:`table`, as a time [s]."""
+        grid, _ = self.uniform()
+        return (grid.size + self.GAP_SAMPLES) * (grid[1] - grid[0])
+
+    def table(self):
+        """The road table ``[x, z_L, z_R, dz_L/dx, dz_R/dx]`` (5 x n) of the compiled model.
+
+        The model's road table has two tracks (left, right). Each track holds its front post's
+        record, a gap of :data:`GAP_SAMPLES` samples holding the front record's last value, then
+        its rear post's record; positions are times read at 1 m/s, and the rear wheels start
+        :meth:`rear_offset` down the track (the full vehicle's ``set_road``). Slopes are taken
+        within each record, so nothing of one post's record leaks into the other's.
+        """
+        grid, z = self.uniform()
+        dt = grid[1] - grid[0]
+        n = grid.size
+        x = grid[0] + dt * np.arange(2 * n + self.GAP_SAMPLES)
+        rows, slopes = [x], []
+        for front, rear in (("FL", "RL"), ("FR", "RR")):
+            gap = np.full(self.GAP_SAMPLES, z[front][-1])
+            rows.append(np.concatenate([z[front], gap, z[rear]]))
+            slopes.append(np.concatenate([np.gradient(z[front], grid),
+                                          np.zeros(self.GAP_SAMPLES),
+                                          np.gradient(z[rear], grid)]))
+        return np.ascontiguousarray(np.vstack(rows + slopes))
+
+
+@dataclass(frozen=True)
 class RoundedStep:
     """Rounded step lateral acceleration of Eq. 20.
 

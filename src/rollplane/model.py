@@ -1057,3 +1057,42 @@ def apply_damper(vehicle, make):
 def damper_names(vehicle):
     """The run metadata's description of the dampers: the struts' damper name."""
     return vehicle.damper
+
+
+# --- measured runs (rollplane.measured) ------------------------------------------------------------
+
+MEASURED_INPUTS = ("z_0L", "z_0R", "a_y")   # the inputs a measured run gives (MODEL.md 7)
+RUN_KINDS = {"road": "the road under each wheel (z_0L, z_0R) over time and/or the lateral "
+                     "acceleration a_y"}
+MEASURED_TIME_SPEED = 1.0   # [m/s]: a road measured in time is a table over x = t at 1 m/s
+
+
+def measured_inputs(kind, t, signals, speed=None):
+    """Keyword arguments of :func:`rollplane.simulate` that drive the model with measured inputs.
+
+    A road elevation measured in time is a :class:`RoadProfile` over ``x = t`` read at
+    :data:`MEASURED_TIME_SPEED`, so the tire damper sees the measured rate ``dz_0/dt``; the
+    lateral acceleration a :class:`LateralProfile`. An input not given is zero.
+
+    Parameters
+    ----------
+    kind : str
+        A key of :data:`RUN_KINDS` (``road``).
+    t : ndarray
+        Uniform times from 0 [s].
+    signals : dict of str to ndarray
+        Some of :data:`MEASURED_INPUTS` on ``t`` (``z_0L``, ``z_0R`` [m], ``a_y`` [m/s^2]).
+    speed : float, optional
+        Not used: one axle sees the road as it is measured, whatever the speed.
+    """
+    if kind not in RUN_KINDS:
+        raise ValueError(f"run kind {kind!r}: a half-car run is one of {', '.join(RUN_KINDS)}")
+    zero = np.zeros_like(t)
+    road = lateral = None
+    if {"z_0L", "z_0R"} & set(signals):
+        road = RoadProfile(x=t, z_left=signals.get("z_0L", zero),
+                           z_right=signals.get("z_0R", zero))
+    if "a_y" in signals:
+        lateral = LateralProfile(t=t, a_y=signals["a_y"])
+    return {"input": "road" if road is not None else "lateral", "road": road,
+            "lateral": lateral, "speed": MEASURED_TIME_SPEED}
