@@ -21,6 +21,8 @@ sizes, under a minute). In one process and one run it measures:
    of an evaluation, a batch;
 6. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
    with ``--no-cyrk``, and in the quick run);
+   and measured data (``benchmarks/bench_measured.py``): reading a 10-minute, 100-channel MDF4
+   file through a channel map, a three-parameter full-vehicle calibration;
 7. the multibody cross-check (``benchmarks/bench_multibody.py``: one 3-s Exudyn run per case;
    skipped without Exudyn or with ``--no-multibody``);
 8. the explorer (``rollplane explore``) in a headless Chromium: slider release to redrawn plot
@@ -66,6 +68,8 @@ TARGETS = (
     ("fullcar_runs_per_min_all_cores", ">=", 15000.0, "full-vehicle runs per minute, all cores"),
     ("fullcar_reproduce_warm_s", "<", 5.0, "reproduce --model full, warm [s]"),
     ("explore_update_ms_median", "<", 300.0, "explorer: slider release to redrawn plot [ms]"),
+    ("measured_mdf_read_s", "<", 5.0, "read a 10-min, 100-channel, 1 kHz MDF4, map 8 [s]"),
+    ("calibrate_fullcar_s", "<", 60.0, "3-parameter full-vehicle calibration, 3.5-s rig [s]"),
 )
 
 
@@ -448,6 +452,9 @@ def run(quick=False, cyrk=True, synthesis=True, multibody=True):
     from bench_fullcar import run as bench_fullcar
 
     results.update(bench_fullcar(quick, _line))
+    from bench_measured import run as bench_measured
+
+    results.update(bench_measured(quick, _line))
     results.update(bench_explore())
     if cyrk and quick:   # its compile alone is ~10 s of the minute
         _line("CyRK comparison: in the full run only (python benchmarks/run.py)")

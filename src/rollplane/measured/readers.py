@@ -127,12 +127,16 @@ class MdfRecording(Recording):
         if not magic.startswith(b"MDF"):
             raise MeasuredRunError(f"{where}: not an MDF file (its first bytes are "
                                    f"{magic[:8]!r}, an MDF file starts with 'MDF')")
+        error = None
         with _QuietUnraisable():
             try:
                 self.mdf = MDF(str(path))
             except Exception as exc:   # asammdf raises many kinds on a damaged file
-                raise MeasuredRunError(f"{where}: not a readable MDF file (truncated or "
-                                       f"damaged: {_first_line(exc)})") from None
+                error = _first_line(exc)
+            # the exception is gone here: its half-built file object is collected quietly
+        if error is not None:
+            raise MeasuredRunError(f"{where}: not a readable MDF file (truncated or damaged: "
+                                   f"{error})")
         masters = set()
         names = []
         for name, entries in self.mdf.channels_db.items():
@@ -148,15 +152,17 @@ class MdfRecording(Recording):
     def _signal(self, name):
         if name not in self._signals:
             group, index = self.mdf.channels_db[name][0]
+            error = None
             with _QuietUnraisable():
                 try:
                     signal = self.mdf.get(group=group, index=index, raw=False)
                     time = np.asarray(signal.timestamps, dtype=float)
                     values = np.asarray(signal.samples, dtype=float)
                 except Exception as exc:
-                    raise MeasuredRunError(f"{self.where}: channel {name!r} cannot be read "
-                                           f"(the file is truncated or damaged: "
-                                           f"{_first_line(exc)})") from None
+                    error = _first_line(exc)
+            if error is not None:
+                raise MeasuredRunError(f"{self.where}: channel {name!r} cannot be read (the "
+                                       f"file is truncated or damaged: {error})")
             if values.ndim != 1 or values.shape != time.shape:
                 raise MeasuredRunError(f"{self.where}: channel {name!r} is not a scalar "
                                        "signal over time")
