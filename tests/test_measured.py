@@ -7,6 +7,7 @@ the body channels in two channel groups at different rates, and a channel nobody
 """
 from __future__ import annotations
 
+import json
 import math
 import tomllib
 
@@ -351,3 +352,97 @@ def test_truncated_and_foreign_mdf_files_are_refused(files, tmp_path, capsys):
     foreign = tmp_path / "foreign.mf4"
     foreign.write_text("Time,Post_FL_Disp\n0,0\n")
     _cli_fails(tmp_path, capsys, foreign, files["map"], "not an MDF file")
+
+
+# --- start trim, robust loss, compare on the command line -------------------------------------
+
+def _truth_vehicle_file(folder):
+    from rollplane.calibrate import vehicle_toml
+
+    data, _ = load_vehicle_data(model="full")
+    path = folder / "truth.toml"
+    path.write_text(vehicle_toml(fitted_vehicle_data(data, {**TRUTH, "front.rho": 1.0})))
+    return path
+
+
+def test_start_auto_trims_a_logger_preroll_to_rest(truth_run, tmp_path, capsys):
+    """A logger starts 1 s early, on its own clock (t = 10 s), with the posts at a 5 mm offset:
+    ``start = auto`` finds the rest before the posts move and takes the inputs from there."""
+    t, posts, result = truth_run
+    rest = np.arange(1000) / POST_RATE
+    clock = 10.0 + np.concatenate([rest, 1.0 + t])
+    columns = {"t": clock}
+    for name, z in posts.items():
+        columns[name] = 0.005 + np.concatenate([np.zeros(rest.size), z])
+    for name in ("pitch_deg", "roll_deg"):
+        values = np.interp(t, result.time, result[name])
+        columns[name] = np.concatenate([np.full(rest.size, values[0]), values])
+    path = tmp_path / "preroll.csv"
+    pd.DataFrame(columns).to_csv(path, index=False, float_format="%.17g")
+    run = read_measured(path, model="full", start="auto")
+    first_move = 11.2   # the first pulse starts at 0.2 s of the run, 1 s after the logger
+    assert first_move - 0.1 - 1e-9 <= run.info["start_s"] <= first_move + 0.05 - 0.1
+    assert run.inputs["z_0FL"][0] == 0.0 and run.inputs["z_0RR"][0] == 0.0
+    vehicle_file = _truth_vehicle_file(tmp_path)
+    comparison = compare(run, rollplane.load_vehicle(vehicle_file), rtol=1e-10)
+    assert max(row["nrms_error"] for row in comparison.metrics) < 2e-3
+    # the command: the same trim, and without it the offset posts are a step at t = 0
+    out = tmp_path / "cmp"
+    assert main(["compare", "--vehicle", str(vehicle_file), "--measured", str(path),
+                 "--start", "auto", "--out", str(out)]) == 0
+    metrics = pd.read_csv(out / "metrics.csv")
+    assert metrics["nrms_error"].max() < 2e-3
+    assert main(["compare", "--vehicle", str(vehicle_file), "--measured", str(path),
+                 "--out", str(out)]) == 0
+    assert pd.read_csv(out / "metrics.csv")["nrms_error"].max() > 1e-2
+    capsys.readouterr()
+
+
+def test_soft_l1_loss_resists_spikes(truth_run, tmp_path):
+    t, posts, result = truth_run
+    rng = np.random.default_rng(7)
+    pitch = np.interp(t, result.time, result["pitch_deg"])
+    sigma = 0.002 * np.ptp(pitch)
+    measured = pitch + sigma * rng.standard_normal(t.size)
+    spikes = rng.choice(t.size, size=t.size // 50, replace=False)
+    measured[spikes] += 0.3 * np.ptp(pitch) * rng.choice([-1.0, 1.0], size=spikes.size)
+    run = measured_run(t, posts, {"pitch_deg": measured}, model="full")
+    vehicle_file = _truth_vehicle_file(tmp_path)
+    fits = {loss: calibrate(run, "sprung.pitch_inertia=1500:4500:2500", vehicle_file,
+                            noise={"pitch_deg": sigma}, loss=loss)
+            for loss in ("linear", "soft_l1")}
+    errors = {k: abs(f["sprung.pitch_inertia"].value - 3000.0) for k, f in fits.items()}
+    assert errors["soft_l1"] < 0.2 * errors["linear"]
+    assert errors["soft_l1"] < 0.002 * 3000.0
+    assert fits["soft_l1"].settings["loss"] == "soft_l1"
+
+
+def test_cli_compare_of_a_road_run_needs_its_speed(tmp_path, capsys):
+    vehicle = rollplane.load_vehicle(model="full")
+    speed = 12.0
+    t = np.arange(0, 1.2, 0.001)
+    z = _pulse(t, 0.05, 0.02, rate=25.0)
+    road = rollplane.inputs.RoadProfile(x=speed * t, z_left=z, z_right=0.5 * z)
+    result = rollplane.simulate(vehicle, input="road", road=road, speed=speed, duration=1.2,
+                                rtol=1e-10)
+    frame = pd.DataFrame({"Zeit [ms]": 1e3 * t, "Road_L [mm]": 1e3 * z,
+                          "Road_R [mm]": 500.0 * z,
+                          "Pitch [rad]": np.radians(np.interp(t, result.time,
+                                                              result["pitch_deg"])),
+                          "Fz_RL [kN]": 1e-3 * np.interp(t, result.time, result["F_tRL"])})
+    path = tmp_path / "road.csv"
+    frame.to_csv(path, index=False, float_format="%.17g")
+    cmap = tmp_path / "map.toml"
+    cmap.write_text('[run]\nkind = "road"\ntime = "Zeit"\n[inputs]\nz_0FL = "Road_L"\n'
+                    'z_0FR = "Road_R"\n[outputs]\npitch_deg = "Pitch"\nF_tRL = "Fz_RL"\n')
+    out = tmp_path / "cmp"
+    argv = ["compare", "--model", "full", "--measured", str(path), "--channels", str(cmap),
+            "--out", str(out)]
+    assert main(argv) == 1
+    assert "a road run needs its forward speed" in capsys.readouterr().err
+    assert not out.exists()
+    assert main([*argv, "--speed", str(speed)]) == 0
+    metrics = pd.read_csv(out / "metrics.csv")
+    assert metrics["nrms_error"].max() < 1e-3
+    summary = json.loads((out / "metrics.json").read_text())["settings"]["runs"][0]
+    assert summary["kind"] == "road" and summary["speed_m_s"] == speed

@@ -264,11 +264,7 @@ def fitted_vehicle_data(vehicle_data, values):
         for corner in data["corners"].values():
             corner.pop("damper", None)
         return data
-    data = resolved_data(data) if data is vehicle_data else data
-    if data is vehicle_data:   # resolved_data returns its input when nothing is inherited
-        import copy
-
-        data = copy.deepcopy(vehicle_data)
+    data = resolved_data(data)   # each axle its own table (a copy: data is ours already)
     for axle in AXLES:
         own = {}
         for key, value in dampers.items():
