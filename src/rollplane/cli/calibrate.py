@@ -124,8 +124,10 @@ def read_runs(args, vehicle):
             start = float(start)
         except ValueError:
             raise CommandError(f"--start: expected a time [s] or auto, got {start!r}") from None
+    # channels at different rates are resampled onto the model's output times
     return load_runs(args.measured, channels=args.channels, model=vehicle.model, kind=args.kind,
-                     speed=args.speed, filters=filters or None, start=start)
+                     speed=args.speed, filters=filters or None, start=start,
+                     rate=args.output_rate)
 
 
 def _solver_options(parser, rtol):

@@ -85,6 +85,9 @@ def read_measured(path, name=None, *, channels=None, model="half", kind=None, sp
     """
     path = Path(path)
     where = f"measured run {path}"
+    if not (isinstance(rate, (int, float)) and rate > 0 and rate < float("inf")):
+        raise MeasuredRunError(f"{where}: the resampling rate must be a number > 0 [Hz], got "
+                               f"{rate!r}")
     cmap = _as_map(channels, model)
     recording = open_recording(path, cmap.time if cmap is not None else None)
     try:
