@@ -446,3 +446,17 @@ def test_cli_compare_of_a_road_run_needs_its_speed(tmp_path, capsys):
     assert metrics["nrms_error"].max() < 1e-3
     summary = json.loads((out / "metrics.json").read_text())["settings"]["runs"][0]
     assert summary["kind"] == "road" and summary["speed_m_s"] == speed
+
+
+def test_half_car_csv_with_unit_headers_is_converted(tmp_path):
+    t = np.arange(40) * 0.002
+    rows = {"t [ms]": 1e3 * t, "z_0R [mm]": 10.0 * np.sin(t), "roll_deg [rad]": 0.01 * t,
+            "F_tR [kN]": 3.0 + t}
+    path = tmp_path / "half.csv"
+    pd.DataFrame(rows).to_csv(path, index=False, float_format="%.17g")
+    run = read_measured(path)
+    assert np.allclose(run.time, t)
+    assert np.allclose(run.inputs["z_0R"], 0.01 * np.sin(t))
+    assert np.allclose(run.channels["roll_deg"], np.degrees(0.01 * t))
+    assert np.allclose(run.channels["F_tR"], 3000.0 + 1000.0 * t)
+    assert run.info["channels_read"]["F_tR"] == {"channel": "F_tR", "unit": "kN"}
