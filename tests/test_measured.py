@@ -460,3 +460,16 @@ def test_half_car_csv_with_unit_headers_is_converted(tmp_path):
     assert np.allclose(run.channels["roll_deg"], np.degrees(0.01 * t))
     assert np.allclose(run.channels["F_tR"], 3000.0 + 1000.0 * t)
     assert run.info["channels_read"]["F_tR"] == {"channel": "F_tR", "unit": "kN"}
+
+
+def test_mdf_master_that_does_not_increase_is_refused(logger_data, files, tmp_path, capsys):
+    channels = dict(logger_data)
+    t, values, unit = channels["WFT_RR_Fz"]
+    for name in ("Body_Pitch", "AccZ_CG", "WFT_RR_Fz", "Oil_Temp"):
+        tb, v, u = channels[name]
+        tb = tb.copy()
+        tb[11] = tb[9]          # the body group's master repeats an earlier time
+        channels[name] = (tb, v, u)
+    path = _write_mdf(tmp_path / "clock.mf4", channels)
+    _cli_fails(tmp_path, capsys, path, files["map"],
+               "master (time) of channel group 1, row 12: time 0.045 s does not increase")
