@@ -4,8 +4,10 @@
 (:mod:`rollplane.measured`) and reports, per measured channel, the RMS and peak error and the
 correlation of model and measurement. :func:`calibrate` fits chosen parameters of the vehicle --
 any numeric vehicle-file field by its TOML path, or ``zeta_c`` and ``rho`` of a bilinear damper on
-both struts (MODEL.md 3.3) -- to the runs by bounded nonlinear least squares
-(:func:`scipy.optimize.least_squares`), and reports what the data can and cannot determine:
+both struts (MODEL.md 3.3), per axle on the full vehicle (``front.zeta_c``;
+:mod:`rollplane.calibration_params`), and optionally the time offset ``delay`` of the measured
+outputs -- to the runs by bounded nonlinear least squares (:func:`scipy.optimize.least_squares`,
+a robust ``loss`` if asked), and reports what the data can and cannot determine:
 
 * residual of run ``r``, channel ``c``, sample ``i``: ``(y_model - y_measured) / sigma_rc``, the
   model output interpolated linearly onto the measured sample times; ``sigma_rc`` the channel's
@@ -19,7 +21,8 @@ both struts (MODEL.md 3.3) -- to the runs by bounded nonlinear least squares
   of its value, or the data carry no information on it (a zero direction of ``J``).
 
 The fitted vehicle is the vehicle file with the fitted values written in (SI numbers); a fitted
-bilinear damper becomes the damper ``calibrated`` of both struts. See docs/calibration.md.
+bilinear damper becomes the damper ``calibrated`` of both struts (of its axle on a full vehicle).
+See docs/calibration.md.
 """
 from __future__ import annotations
 
