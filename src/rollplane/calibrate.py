@@ -31,13 +31,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+# the parameters' names, the fitted file and its writer, under their historical module
 from .calibration_params import (CALIBRATED_DAMPER, CalibrationError,  # noqa: F401
-                                 FitParameter, damper_starts, fitted_vehicle_data,
-                                 held_damper_values, load_vehicle_data, parse_parameters,
-                                 vehicle_from_data, vehicle_toml)
-from .measured import (DEFAULT_RTOL, MeasuredRunError, channel_metrics, check_model,
-                       estimate_delay, load_runs, predictions_at, run_delay, run_summary,
-                       simulate_runs)
+                                 FitParameter, fitted_vehicle_data, held_damper_values,
+                                 load_vehicle_data, parse_parameters, vehicle_from_data,
+                                 vehicle_toml)
+from .measured import (DEFAULT_RTOL, MeasuredRunError, channel_metrics, check_model, load_runs,
+                       predictions_at, run_delay, run_summary, simulate_runs)
 from .results import SimulationError
 from .vehicle import VehicleError
 
