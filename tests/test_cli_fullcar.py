@@ -95,11 +95,13 @@ def test_kinematics_and_damper_curves_per_axle(tmp_path):
 
 
 @pytest.mark.parametrize("command", ["compare", "calibrate"])
-def test_measured_run_commands_refuse_the_full_vehicle(tmp_path, command):
+def test_measured_run_commands_take_the_full_vehicle_and_name_a_missing_file(tmp_path, command):
+    """Issue 19 made compare and calibrate run the full vehicle (they refused it before): a
+    missing measured file is a one-line error naming it, exit 1, nothing written."""
     out = tmp_path / "out"
-    extra = ["--params", "zeta_c=0.1:0.5"] if command == "calibrate" else []
+    extra = ["--params", "front.zeta_c=0.1:0.5"] if command == "calibrate" else []
     proc = _run_cli(command, "--model", "full", "--measured", str(tmp_path / "m.csv"), *extra,
                     "--out", str(out))
     assert proc.returncode == 1
-    assert "--model full" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert "m.csv" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert not out.exists()
