@@ -133,6 +133,6 @@ def test_data_layer_names_are_not_faces(tmp_path):
     folder = tmp_path / "rollplane" / "studies"
     folder.mkdir(parents=True)
     probe = folder / "probe.py"
-    probe.write_text("from ..damper import damper_label\nfrom ..results import write_result\n"
+    probe.write_text("from ..labels import damper_label\nfrom ..results import write_result\n"
                      "from . import paper_study\nimport rollplane.plotsmith\n")
     assert violations([probe], root=tmp_path / "rollplane") == []

@@ -12,32 +12,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from ..labels import DAMPER_LABELS, damper_label  # noqa: E402,F401  (shared with the studies)
 from ..results import UNITS, write_atomic  # noqa: E402
 
 # the same colour for the same damper in every figure
 DAMPER_COLOURS = {"linear": "#1f77b4", "bilinear_0.2_2": "#d62728", "bilinear_0.1_5": "#2ca02c"}
 _FALLBACK = ("#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
-
-
-DAMPER_LABELS = {"linear": "linear (equivalent)", "bilinear_0.2_2": "bilinear 0.2/2",
-                 "bilinear_0.1_5": "bilinear 0.1/5"}
-
-
-def damper_label(name, damper=None):
-    """Legend label of a damper: the STUDIES.md label, else one built from its parameters.
-
-    Parameters
-    ----------
-    name : str
-        Damper name in the vehicle file.
-    damper : rollplane.damper.Damper, optional
-        The damper (for a label like ``bilinear 0.3/1.5`` of a bilinear damper not in STUDIES.md).
-    """
-    if name in DAMPER_LABELS:
-        return DAMPER_LABELS[name]
-    if damper is not None and damper.kind == "bilinear":
-        return f"bilinear {damper.parameters['zeta_c']:g}/{damper.parameters['rho']:g}"
-    return name
 
 
 def damper_colour(label, index=0):

@@ -16,6 +16,7 @@ from types import MappingProxyType
 
 import pandas as pd
 
+from ..labels import damper_label
 from ..results import SimulationError
 from ..solve import JACKING_WINDOW, simulate_many
 
@@ -188,8 +189,6 @@ def _check_dampers(dampers, vehicle, available=None):
 
 
 def _damper_labels(vehicle, names, dampers=None):
-    from ..plots import damper_label
-
     dampers = vehicle.dampers if dampers is None else dampers
     return {name: damper_label(name, dampers[name]) for name in names}
 
