@@ -2,7 +2,8 @@
 (force-velocity curves).
 
 Thin layer over :mod:`rollplane.studies.kinematic_curves` and
-:mod:`rollplane.studies.damper_curves`: parse the options, call the study, print a summary.
+:mod:`rollplane.studies.damper_curves`: parse the options, call the study, write its folder
+(:mod:`rollplane.writers.kinematics`), print a summary.
 """
 from __future__ import annotations
 
@@ -98,7 +99,8 @@ def _axles(vehicle, out):
 
 
 def run_kinematics(args):
-    from ..studies.kinematic_curves import kinematic_curves, write_kinematic_curves
+    from ..studies.kinematic_curves import kinematic_curves
+    from ..writers.kinematics import write_kinematic_curves
 
     travel = _sweep(args.travel, "travel", TRAVEL_STEP_MM, 1e-3)
     roll = _sweep(args.roll, "roll", ROLL_STEP_DEG, 1.0)
@@ -122,14 +124,17 @@ def run_kinematics(args):
 
 
 def run_damper(args):
-    from ..studies.damper_curves import select_dampers, write_damper_curves
+    from ..studies.damper_curves import damper_characteristics, select_dampers
+    from ..writers.kinematics import write_damper_curves
 
     axles = _axles(vehicle_from_args(args), Path(args.out))
     chosen = [(vehicle, out, select_dampers(vehicle, args.damper, args.zeta_c, args.rho))
               for vehicle, out in axles]      # every axle's dampers checked before writing
     for vehicle, out, dampers in chosen:
-        _, table = write_damper_curves(vehicle, dampers, out, v_max=args.vmax,
-                                       n_points=args.points)
+        result = damper_characteristics(vehicle, dampers, v_max=args.vmax,
+                                        n_points=args.points)
+        write_damper_curves(result, out)
+        table = result.table
         if len(chosen) > 1:
             print(vehicle.name)
         for row in table:

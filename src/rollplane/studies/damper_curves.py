@@ -9,17 +9,19 @@ vehicle, for reference lines.
 
 Sign convention (MODEL.md 2): velocity is the strut deflection rate ``dl_dot`` [m/s], positive in
 compression (bump); force is along the strut [N], positive resisting compression.
+
+The study returns data (:func:`damper_characteristics` -> :class:`DamperCurves`); the folder of
+``rollplane damper`` is written by :func:`rollplane.writers.write_damper_curves`.
 """
 from __future__ import annotations
 
 import math
-from pathlib import Path
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
 from .. import damper as damper_mod
-from ..results import write_atomic, write_json
 from ..vehicle import VehicleError
 
 # keywords that build a bilinear damper (or its equivalent linear one) from --zeta-c / --rho,
@@ -183,15 +185,62 @@ def damper_table(dampers, critical_damping, v_max=1.0):
     return rows
 
 
-def write_damper_curves(vehicle, dampers, out_dir, v_max=1.0, n_points=401):
-    """Write ``damper.csv``, ``damper_summary.json`` and ``damper.png``/``.svg`` to ``out_dir``.
+@dataclass(frozen=True)
+class DamperCurves:
+    """Everything ``rollplane damper`` writes: the curves, each damper's numbers, the references.
+
+    Attributes
+    ----------
+    curves : pandas.DataFrame
+        :func:`damper_curves`: ``velocity_m_s`` [m/s] (compression positive) and one force column
+        [N] per damper, named by its label.
+    table : list of dict
+        :func:`damper_table`, one row per damper.
+    critical_damping : float
+        ``C_crit`` [N s/m] of the vehicle (the critical-damping reference line).
+    v_max : float
+        Largest strut speed of the curves [m/s].
+    vehicle : str
+        The vehicle's name.
+    source : str
+        Where the vehicle came from (its file, or the built-in data).
+    """
+
+    curves: pd.DataFrame
+    table: list
+    critical_damping: float
+    v_max: float
+    vehicle: str
+    source: str
+
+    def summary(self):
+        """The content of ``damper_summary.json``."""
+        return {"vehicle": self.vehicle, "source": self.source,
+                "critical_damping_N_s_m": self.critical_damping, "v_max_m_s": self.v_max,
+                "convention": CONVENTION, "dampers": self.table}
+
+    def to_pandas(self):
+        """The curves (:attr:`curves`, a copy), units in ``attrs['units']``."""
+        frame = self.curves.copy()
+        frame.attrs["units"] = {name: "m/s" if name == "velocity_m_s" else "N"
+                                for name in frame.columns}
+        return frame
+
+
+CONVENTION = ("velocity = strut deflection rate, + compression; force along the strut, "
+              "+ resisting compression (MODEL.md 2)")
+
+
+def damper_characteristics(vehicle, dampers, v_max=1.0, n_points=401):
+    """The curves and numbers of ``rollplane damper``: :func:`damper_curves` and
+    :func:`damper_table` of ``dampers`` with the vehicle's critical damping.
 
     Parameters
     ----------
     vehicle : Vehicle
-        Supplies ``C_crit`` (the critical-damping reference line).
+        Supplies ``C_crit`` (the critical-damping reference line) and its name.
     dampers : sequence of Damper
-    out_dir : str or Path
+        E.g. :func:`select_dampers`.
     v_max : float
         Largest strut speed [m/s].
     n_points : int
@@ -199,25 +248,10 @@ def write_damper_curves(vehicle, dampers, out_dir, v_max=1.0, n_points=401):
 
     Returns
     -------
-    curves : pandas.DataFrame
-        :func:`damper_curves`.
-    table : list of dict
-        :func:`damper_table`.
+    DamperCurves
+        Written to a folder by :func:`rollplane.writers.write_damper_curves`.
     """
-    from ..plots import kinematics as kplots
-    from ..plots import save_figure
-
     curves = damper_curves(dampers, v_max, n_points)
     table = damper_table(dampers, vehicle.critical_damping, v_max)
-    out = Path(out_dir)
-    write_atomic(out / "damper.csv",
-                 lambda handle: curves.to_csv(handle, index=False, float_format="%.10g"))
-    write_json(out / "damper_summary.json", {
-        "vehicle": vehicle.name, "source": vehicle.source,
-        "critical_damping_N_s_m": vehicle.critical_damping, "v_max_m_s": v_max,
-        "convention": "velocity = strut deflection rate, + compression; force along the strut, "
-                      "+ resisting compression (MODEL.md 2)",
-        "dampers": table})
-    save_figure(kplots.damper_curves_figure(curves, table, vehicle.critical_damping),
-                out / "damper")
-    return curves, table
+    return DamperCurves(curves, table, vehicle.critical_damping, v_max, vehicle.name,
+                        vehicle.source)

@@ -33,14 +33,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from .. import kinematics as kin
 from ..model import side_geometries
-from ..results import write_atomic, write_json
 
 SIDES = ("left", "right")
 SIDE_SUFFIX = {"left": "L", "right": "R"}
@@ -79,6 +77,22 @@ class KinematicCurves:
     roll: pd.DataFrame
     summary: dict
     poses: dict = field(repr=False)
+
+    def to_pandas(self):
+        """The two sweeps, ``{"bump": DataFrame, "roll": DataFrame}`` (copies; units in each
+        column name and in ``attrs['units']``)."""
+        return {"bump": _with_units(self.bump), "roll": _with_units(self.roll)}
+
+
+# the unit of a sweep column, by the end of its name
+_UNIT_SUFFIXES = (("_mm", "mm"), ("_deg", "deg"), ("_m", "m"), ("_rad", "rad"))
+
+
+def _with_units(frame):
+    frame = frame.copy()
+    frame.attrs["units"] = {name: next((unit for end, unit in _UNIT_SUFFIXES
+                                        if name.endswith(end)), "-") for name in frame.columns}
+    return frame
 
 
 # --- poses ------------------------------------------------------------------------------------
@@ -630,37 +644,3 @@ def kinematic_curves(vehicle=None, travel=None, roll_deg=None, comparison_travel
     rolled = float(roll_deg.max() if roll_deg.max() >= -roll_deg.min() else roll_deg.min())
     axle = {"design": axle_pose(vehicle), "rolled": axle_pose(vehicle, phi_s=math.radians(rolled))}
     return KinematicCurves(bump, roll, summary, {"corner": corner, "axle": axle})
-
-
-def write_kinematic_curves(curves, out_dir):
-    """Write ``kinematics.csv``, ``roll.csv``, ``summary.json`` and the figures to ``out_dir``.
-
-    Figures (PNG and SVG): ``bump_curves``, ``roll_curves``, ``linkage_bump`` (the right corner at
-    rebound, design and bump) and ``linkage_roll`` (the axle at design and rolled).
-
-    Returns
-    -------
-    list of Path
-        The files written.
-    """
-    from ..plots import kinematics as kplots
-    from ..plots import save_figure
-
-    out = Path(out_dir)
-    written = []
-    for name, frame in (("kinematics.csv", curves.bump), ("roll.csv", curves.roll)):
-        write_atomic(out / name, lambda handle, frame=frame: frame.to_csv(handle, index=False,
-                                                                        float_format="%.10g"))
-        written.append(out / name)
-    write_json(out / "summary.json", curves.summary)
-    written.append(out / "summary.json")
-    figures = {
-        "bump_curves": kplots.bump_curves_figure(curves.bump, curves.summary),
-        "roll_curves": kplots.roll_curves_figure(curves.roll, curves.summary),
-        "linkage_bump": kplots.corner_drawing_figure(curves.poses["corner"], curves.summary),
-        "linkage_roll": kplots.axle_drawing_figure(curves.poses["axle"], curves.summary),
-    }
-    for stem, fig in figures.items():
-        save_figure(fig, out / stem)
-        written += [out / f"{stem}.png", out / f"{stem}.svg"]
-    return written
