@@ -180,3 +180,34 @@ def _jsonable(value):
     if isinstance(value, np.bool_):
         return bool(value)
     return value
+
+
+# the faces that write a study's result object into a folder (docs/architecture.md)
+WRITERS_MODULE = "rollplane.writers"
+
+
+def write_result(result, out, **options):
+    """Write a study's result object into folder ``out`` with its writer from the faces.
+
+    A study's result has a ``write(out)`` method for convenience; it comes here, and the writer is
+    found by name in :mod:`rollplane.writers` when called (as pandas' ``DataFrame.plot`` finds
+    its plotting backend), so that no study imports the figures and a user of the data alone
+    never loads matplotlib.
+
+    Parameters
+    ----------
+    result : object
+        A result object with a writer (:func:`rollplane.writers.write`).
+    out : str or Path
+        The folder.
+    **options
+        The writer's options (e.g. ``progress``).
+
+    Returns
+    -------
+    Path or list of Path
+        What the writer returns.
+    """
+    import importlib
+
+    return importlib.import_module(WRITERS_MODULE).write(result, out, **options)

@@ -5,10 +5,10 @@ and ``report.html`` (with ``--preset both`` also ``presets_sweep`` and ``presets
 docs/studies.md. The folder is replaced as a whole, atomically. With ``--model full`` (or a full
 vehicle file) the full-vehicle study of :mod:`rollplane.studies.reproduce_full`: the same
 analyses with the pulse under the front right wheel, plus braking and the bounce-pitch modes.
+The study computes; the folder is written by :mod:`rollplane.writers`.
 """
 from __future__ import annotations
 
-import importlib
 import sys
 import time
 
@@ -48,8 +48,10 @@ def add_parser(subparsers):
 
 
 def run(args):
-    from ..studies.reproduce import (DEFAULT_DAMPERS, check_output_folder, headline_tables,
-                                     reproduce)
+    from ..studies.reproduce import DEFAULT_DAMPERS, reproduce
+    from ..studies.reproduce_full import reproduce_full
+    from ..writers import reproduce_full as full_writer
+    from ..writers.reproduce import check_output_folder, headline_tables, write_reproduction
 
     speeds = parse_range(args.speeds, "speeds")
     dampers = DEFAULT_DAMPERS if args.dampers is None else tuple(
@@ -59,8 +61,6 @@ def run(args):
     check_output_folder(args.out)
     vehicle = vehicle_from_args(args)
     full = vehicle.model == "full"
-    # the module (the package exports its function under the same name)
-    full_study = importlib.import_module("rollplane.studies.reproduce_full")
     if full and args.preset == "both":
         raise CommandError("--preset both: the full-vehicle study runs one preset (paper or "
                            "exact)")
@@ -69,18 +69,19 @@ def run(args):
                            "(--model full)")
     start = time.perf_counter()
     if full:
-        reproduction = full_study.reproduce_full(
+        reproduction = reproduce_full(
             vehicle, preset=args.preset, speeds=speeds, dampers=dampers,
-            amplitude=args.amplitude, a_max=args.a_max, a_x=args.a_x, progress=not args.quiet,
-            out=args.out)
+            amplitude=args.amplitude, a_max=args.a_max, a_x=args.a_x, progress=not args.quiet)
+        full_writer.write_full_reproduction(reproduction, args.out, progress=not args.quiet)
     else:
         reproduction = reproduce(vehicle, preset=args.preset, speeds=speeds, dampers=dampers,
                                  amplitude=args.amplitude, a_max=args.a_max,
-                                 progress=not args.quiet, out=args.out)
+                                 progress=not args.quiet)
+        write_reproduction(reproduction, args.out, progress=not args.quiet)
     elapsed = time.perf_counter() - start
     if args.quiet:
         return
-    tables = (full_study.headline_tables if full else headline_tables)(reproduction)
+    tables = (full_writer.headline_tables if full else headline_tables)(reproduction)
     tables.pop("_captions")
     presets = [reproduction.preset] if full else list(reproduction.presets)
     print(f"rollplane reproduce: {reproduction.summary['vehicle']}, "
@@ -94,6 +95,6 @@ def run(args):
         if key in tables:
             print(f"\n{title}:")
             print(tables[key].to_string(index=False, float_format=lambda x: f"{x:.4g}"))
-    names = ", ".join(full_study.figure_names(reproduction)) if full else "fig3..fig9"
+    names = ", ".join(full_writer.figure_names(reproduction)) if full else "fig3..fig9"
     print(f"\nwritten: {args.out}/report.html (figures {names} .png/.svg/.csv, "
           "summary.json, summary.md)", file=sys.stdout)

@@ -1,9 +1,10 @@
 """The paper's analyses in one call: Figs. 3-9, their data, the headline numbers and a report.
 
 STUDIES.md ("Figures of the paper") lists what the paper shows; :func:`reproduce` runs all of it
-on one vehicle and returns the data (:class:`Reproduction`); :func:`write_reproduction` (or
-``Reproduction.write``) writes the figures, their CSV tables, ``summary.json``, ``summary.md`` and a
-self-contained ``report.html`` into one folder, replacing an earlier result atomically.
+on one vehicle and returns the data (:class:`Reproduction`: the figures' tables, the summary);
+the folder of ``rollplane reproduce`` (figures, their CSV tables, ``summary.json``, ``summary.md``,
+a self-contained ``report.html``) is written by :func:`rollplane.writers.write_reproduction` (or
+``Reproduction.write``), which draws the figures from these data.
 
 The runs (STUDIES.md):
 
@@ -21,10 +22,10 @@ vertical displacement ``z_s`` over the last 0.5 s of a run (STUDIES.md); the ste
 lateral run is the mean roll angle over the same window.
 
 The module's parts: :mod:`rollplane.studies.paper_study` (the runs and numbers, shared with the
-full vehicle's study), :mod:`rollplane.studies.reproduce_report` (headline tables, figure texts,
-report pages) and :mod:`rollplane.outputs` (the atomic output folder); this module holds the
-half-car's study (:func:`reproduce`, :class:`Reproduction`, its summary and figure tables) and
-the writing of its folder, and every name of those parts is importable from here.
+full vehicle's study, every name of it importable from here) and this module, the half-car's
+study (:func:`reproduce`, :class:`Reproduction`, its summary and figure tables). The words and
+pages (headline tables, figure texts, the report) are the writer's,
+:mod:`rollplane.writers.reproduce_report`.
 """
 from __future__ import annotations
 
@@ -34,11 +35,7 @@ from types import MappingProxyType
 
 import pandas as pd
 
-from .. import outputs
-# looked up in this module when called (write_folder, _write_figure; reproduce_full calls
-# base.write_table_and_figure), so that replacing them here takes effect
-from ..outputs import _exchange, write_table_and_figure  # noqa: F401
-from ..results import UNITS, write_atomic, write_json
+from ..results import UNITS, write_result
 from ..solve import DEFAULT_ATOL, DEFAULT_MAX_STEP, DEFAULT_OUTPUT_RATE, DEFAULT_RTOL
 from ..vehicle import Vehicle, load_vehicle
 from .paper_study import (COMPARISON_FIGURES, DEFAULT_DAMPERS, DEFAULT_SPEEDS,  # noqa: F401
@@ -49,13 +46,6 @@ from .paper_study import (COMPARISON_FIGURES, DEFAULT_DAMPERS, DEFAULT_SPEEDS,  
                           _damper_labels, _damper_row, _history_frame, _liftoff, _positive,
                           _preset_summary, _raise_for_failures, _sweep_frame, damper_row,
                           liftoff_speed, run_study)
-from .reproduce_report import (_by_damper, _dampers_table, _fmt,  # noqa: F401
-                               _headline_blocks, _inner_wheel, _input_titles, _lateral_a_max,
-                               _report, _settings_text, _vehicle_parameters, _write_html,
-                               _write_markdown, figure_descriptions, findings, headline_tables,
-                               presets_comparison_table)
-
-MARKER_FILE = ".rollplane-reproduce"   # marks a folder this module may replace
 
 
 @dataclass(frozen=True)
@@ -88,9 +78,15 @@ class Reproduction:
     summary: dict
     settings: dict = field(default_factory=dict)
 
+    def to_pandas(self):
+        """The road sweep of the main preset: one row per (input, damper, speed) run,
+        ``peak_<signal>`` and ``jacking_m`` columns (a copy)."""
+        return self.presets[self.preset].sweep.copy()
+
     def write(self, out, *, progress=False):
-        """Write the files into folder ``out`` (see :func:`write_reproduction`)."""
-        return write_reproduction(self, out, progress=progress)
+        """Write the folder of ``rollplane reproduce`` into ``out``
+        (:func:`rollplane.writers.write_reproduction`)."""
+        return write_result(self, out, progress=progress)
 
 
 # --- running ---------------------------------------------------------------------------------
@@ -99,7 +95,7 @@ def reproduce(vehicle=None, *, preset="paper", speeds=DEFAULT_SPEEDS, dampers=DE
               history_speed=HISTORY_SPEED, amplitude=None, x_d=None, a_max=None, sigma=None,
               road_duration=ROAD_DURATION, lateral_duration=LATERAL_DURATION,
               output_rate=DEFAULT_OUTPUT_RATE, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL,
-              max_step=DEFAULT_MAX_STEP, progress=False, out=None):
+              max_step=DEFAULT_MAX_STEP, progress=False):
     """Run the paper's analyses (STUDIES.md, Figs. 3-9) and return their data.
 
     Parameters
@@ -131,13 +127,13 @@ def reproduce(vehicle=None, *, preset="paper", speeds=DEFAULT_SPEEDS, dampers=DE
     rtol, atol, max_step : float
         Integrator tolerances and largest step [s] (see :func:`rollplane.simulate`).
     progress : bool
-        Show progress bars (the sweep, and the files when writing).
-    out : str or Path, optional
-        Also write the files into this folder (:func:`write_reproduction`).
+        Show progress bars of the sweep.
 
     Returns
     -------
     Reproduction
+        Its folder is written by :func:`rollplane.writers.write_reproduction`
+        (``Reproduction.write``).
 
     Raises
     ------
@@ -162,8 +158,6 @@ def reproduce(vehicle=None, *, preset="paper", speeds=DEFAULT_SPEEDS, dampers=DE
         if value <= STEADY_WINDOW:
             raise ValueError(f"{name} must exceed the {STEADY_WINDOW:g} s averaging window of "
                              f"jacking and steady roll, got {value!r} s")
-    if out is not None:
-        check_output_folder(out)   # fail before the runs, not after
     presets = PRESETS if preset == "both" else (preset,)
     main = presets[0]
     pulse = {"amplitude": amplitude, "x_d": x_d}
@@ -189,8 +183,6 @@ def reproduce(vehicle=None, *, preset="paper", speeds=DEFAULT_SPEEDS, dampers=DE
     reproduction = Reproduction(vehicle, main, MappingProxyType(results),
                                 MappingProxyType(labels), MappingProxyType(tables), summary,
                                 settings)
-    if out is not None:
-        write_reproduction(reproduction, out, progress=progress)
     return reproduction
 
 
@@ -252,117 +244,3 @@ def _tables(results, main, dampers):
                                          "camber_R_deg", "z_s")) for r in results.values()],
             ignore_index=True).drop(columns="input")
     return tables
-
-
-# --- writing ---------------------------------------------------------------------------------
-
-def write_reproduction(reproduction, out, *, progress=False):
-    """Write the figures, tables, summaries and report of ``reproduction`` into folder ``out``.
-
-    Files: ``fig3.png|svg|csv`` ... ``fig9``, (two presets) ``presets_sweep`` and
-    ``presets_lateral``, ``summary.json``, ``summary.md``, ``report.html``. Everything is built
-    in a hidden temporary folder next to ``out`` and then swapped into place, so ``out`` always
-    holds either the complete earlier result or the complete new one; a failure or interruption
-    removes the temporary folder and leaves ``out`` as it was.
-
-    Parameters
-    ----------
-    reproduction : Reproduction
-    out : str or Path
-        Output folder (created; an earlier result there is replaced, other content refused, see
-        :func:`check_output_folder`).
-    progress : bool
-        Show a progress bar over the files.
-
-    Returns
-    -------
-    Path
-        ``out``.
-    """
-    return write_folder(out, lambda folder: _write_files(reproduction, folder, progress))
-
-
-def check_output_folder(out, marker=MARKER_FILE, command="reproduce"):
-    """Refuse an output folder that would lose someone's files when replaced.
-
-    ``out`` may be missing, empty, or an earlier result of ``rollplane command`` (it holds the
-    file ``marker``, default :data:`MARKER_FILE`); anything else raises ValueError naming it
-    (:func:`rollplane.outputs.check_output_folder`).
-    """
-    outputs.check_output_folder(out, marker, command)
-
-
-def write_folder(out, write_files, marker=MARKER_FILE, command="reproduce"):
-    """Build a command's output folder with ``write_files(folder)`` and swap it into ``out``.
-
-    :func:`rollplane.outputs.write_folder` with this module's defaults (the marker
-    :data:`MARKER_FILE` of ``rollplane reproduce``); the atomic swap is this module's
-    :func:`_exchange`, looked up when the folder is swapped in (so that replacing it here, e.g.
-    by a test of the two-rename fallback, takes effect).
-
-    Returns
-    -------
-    Path
-        ``out`` (absolute).
-    """
-    return outputs.write_folder(out, write_files, marker, command,
-                                exchange=lambda a, b: _exchange(a, b))
-
-
-def _swap_into_place(staging, out):
-    """Put the finished folder ``staging`` at ``out``, replacing an earlier one atomically
-    (:func:`rollplane.outputs._swap_into_place` with this module's :func:`_exchange`)."""
-    outputs._swap_into_place(staging, out, lambda a, b: _exchange(a, b))
-
-
-def _write_files(reproduction, folder, progress):
-    from tqdm.auto import tqdm
-
-    from ..plots import reproduce as figures
-    from ..plots import save_figure
-
-    names = list(FIGURES) + [n for n in COMPARISON_FIGURES if n in reproduction.tables]
-    steps = [(name, lambda name=name: _write_figure(reproduction, name, folder, figures,
-                                                    save_figure)) for name in names]
-    steps += [("summary.json", lambda: write_json(folder / "summary.json", reproduction.summary)),
-              ("summary.md", lambda: _write_markdown(reproduction, folder)),
-              ("report.html", lambda: _write_html(reproduction, folder, names)),
-              (MARKER_FILE, lambda: write_atomic(folder / MARKER_FILE, lambda h: h.write(
-                  f"{reproduction.summary['generator']}\n")))]
-    with tqdm(steps, desc="writing", unit="file", disable=not progress, leave=False) as bar:
-        for name, step in bar:
-            bar.set_postfix_str(name)
-            step()
-
-
-def build_figure(reproduction, name):
-    """The matplotlib Figure ``name`` (``fig3`` ... ``fig9``, ``presets_sweep``, ...)."""
-    from ..plots import reproduce as figures
-
-    return _figure(reproduction, name, figures)
-
-
-def _figure(reproduction, name, figures):
-    table = reproduction.tables[name]
-    dampers = dict(reproduction.dampers)
-    inputs = _input_titles(reproduction)
-    speed = reproduction.settings["history_speed_m_s"]
-    a_max = _lateral_a_max(reproduction)
-    liftoff = reproduction.summary["liftoff_speed"]
-    builders = {
-        "fig3": lambda: figures.figure_3(table, dampers, inputs, speed),
-        "fig4": lambda: figures.figure_4(table, dampers, inputs, speed),
-        "fig5": lambda: figures.figure_5(table, dampers, inputs),
-        "fig6": lambda: figures.figure_6(table, dampers, inputs),
-        "fig7": lambda: figures.figure_7(table, dampers, inputs, liftoff),
-        "fig8": lambda: figures.figure_8(table, dampers, a_max),
-        "fig9": lambda: figures.figure_9(table, dampers, a_max, _inner_wheel(reproduction)),
-        "presets_sweep": lambda: figures.presets_sweep_figure(table, dampers, inputs),
-        "presets_lateral": lambda: figures.presets_lateral_figure(table, dampers, a_max),
-    }
-    return builders[name]()
-
-
-def _write_figure(reproduction, name, folder, figures, save_figure):
-    write_table_and_figure(reproduction.tables[name], lambda: _figure(reproduction, name, figures),
-                           folder / name, save_figure)

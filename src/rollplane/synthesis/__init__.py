@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..results import write_result
 from ..vehicle import (VehicleError, any_vehicle_from_dict, default_full_vehicle_text,
                        default_vehicle_text, file_model)
 from . import pareto as pareto_mod
@@ -72,6 +73,15 @@ class SynthesisResult:
     summary: dict
     out: Path | None
     problem: Problem
+
+    def to_pandas(self):
+        """Every design of the run (:attr:`all`, a copy)."""
+        return self.all.copy()
+
+    def write(self, out=None, *, figures=True):
+        """Write the tables, summary, figures and report into ``out`` (default :attr:`out`)
+        (:func:`rollplane.writers.write_synthesis`)."""
+        return write_result(self, self.out if out is None else out, figures=figures)
 
 
 def _vehicle_data(vehicle, model=None):
@@ -372,9 +382,8 @@ def synthesize(out=None, *, vehicle=None, variables=DEFAULT_VARIABLES,
                        time.perf_counter() - started, info)
     result = SynthesisResult(table, front, paper, summary, out, problem)
     if out is not None:
-        from .outputs import write_outputs
-
-        write_outputs(result, figures=figures)
+        # the tables, figures and report: the writer in the faces (rollplane.writers.synthesis)
+        write_result(result, out, figures=figures)
     return result
 
 

@@ -3,7 +3,9 @@
 :func:`headline_tables` and :func:`presets_comparison_table` (``summary.md``, ``report.html``,
 the CLI), :func:`figure_descriptions` and :func:`findings` (what each figure shows with its key
 numbers, each damper against the first), and the self-contained ``report.html`` and
-``summary.md`` of :func:`rollplane.studies.reproduce.write_reproduction` (:mod:`rollplane.report`).
+``summary.md`` of :func:`rollplane.writers.reproduce.write_reproduction` (:mod:`rollplane.report`).
+A face: it reads the study's result (:class:`rollplane.studies.reproduce.Reproduction`) and
+computes nothing of the physics.
 """
 from __future__ import annotations
 
@@ -12,7 +14,7 @@ import time
 import pandas as pd
 
 from ..model import derived_data
-from .paper_study import COMPARISON_FIGURES, FIGURES, ROAD_INPUTS, STEADY_WINDOW
+from ..studies.paper_study import COMPARISON_FIGURES, FIGURES, ROAD_INPUTS, STEADY_WINDOW
 
 # --- headline tables (summary.md, report.html, CLI) ------------------------------------------
 

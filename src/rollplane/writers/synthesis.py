@@ -1,4 +1,4 @@
-"""Files of a synthesis (SYNTHESIS.md 5): tables, summary, figures and the HTML report.
+"""The folder of a synthesis (SYNTHESIS.md 5): tables, summary, figures and the HTML report.
 
 ``DIR/all.csv``          every design of the run (variables, objectives, constraint values,
                          feasibility, rank, status), in evaluation order
@@ -8,91 +8,51 @@
 ``DIR/figures/``         ``pareto_matrix``, ``design_space``, ``knee_responses`` (PNG and SVG)
                          and ``knee_responses.csv``
 ``DIR/report.html``      one self-contained page (:mod:`rollplane.report`)
-``DIR/store.sqlite``     the results store (:mod:`rollplane.synthesis.store`)
 
-Every file is written atomically (:func:`rollplane.results.write_atomic`).
+The results store ``DIR/store.sqlite`` is the study's own (:mod:`rollplane.synthesis.store`);
+this face writes the rest from a :class:`~rollplane.synthesis.SynthesisResult`, the figures drawn
+by :mod:`rollplane.plots.synthesis`, the knee's runs computed by
+:func:`rollplane.synthesis.responses.knee_responses`. Every file is written atomically
+(:func:`rollplane.results.write_atomic`).
 """
 from __future__ import annotations
 
+from pathlib import Path
+
 import pandas as pd
 
-from .. import solve
+from .. import plots, report
+from ..plots import synthesis as splots
 from ..results import write_atomic, write_json
-from .cases import lateral_case, pulse_case
-from .evaluate import PAPER_DAMPERS, design_setup, paper_coordinates
-from .objectives import OBJECTIVES
-
-KNEE_LABEL = "knee"
+from ..synthesis.evaluate import paper_coordinates
+from ..synthesis.responses import KNEE_LABEL, axis_labels, knee_responses, responses_table
 
 
 def _write_csv(path, frame):
     write_atomic(path, lambda handle: frame.to_csv(handle, index=False))
 
 
-def response_cases(case_set):
-    """The runs shown beside the knee: the slowest bump and pothole, the lateral step (and a
-    full vehicle's braking step, when the case set has one).
+def write_synthesis(result, out=None, *, figures=True):
+    """Write the files of a synthesis into its folder.
 
-    Taken from the case set when it has them, otherwise the defaults of SYNTHESIS.md 2 at 3 m/s.
-    """
-    cases = []
-    for kind in ("bump", "pothole"):
-        of_kind = case_set.by_input(kind)
-        cases.append(min(of_kind, key=lambda c: c.speed) if of_kind else pulse_case(kind, 3.0))
-    lateral = case_set.by_input("lateral")
-    cases.append(lateral[0] if lateral else lateral_case())
-    cases.extend(case_set.by_input("braking")[:1])   # full vehicle: the brake dive
-    return cases
-
-
-def knee_responses(problem, knee_design):
-    """Full runs of the knee design and of the paper's dampers on :func:`response_cases`.
+    Parameters
+    ----------
+    result : rollplane.synthesis.SynthesisResult
+    out : str or Path, optional
+        The folder; default the result's own (``result.out``, where its results store is).
+    figures : bool
+        Also the figures (``figures/``) and ``report.html``; False: the tables and the summary
+        only.
 
     Returns
     -------
-    dict
-        ``{label: {case label: SimulationResult}}`` (paper dampers first, then ``knee``).
+    Path
+        The folder.
     """
-    cases = response_cases(problem.case_set)
-    setups = {label: design_setup(problem, {}, label) for label in PAPER_DAMPERS}
-    if knee_design is not None:
-        setups[KNEE_LABEL] = design_setup(problem, knee_design)
-    out = {}
-    for label, (vehicle, damper) in setups.items():
-        out[label] = {}
-        for case in cases:
-            result = solve.simulate(vehicle, preset=problem.case_set.preset, damper=damper,
-                                    **case.simulate_kwargs(vehicle.model), **problem.solver)
-            result.raise_for_status()
-            speed = f" {case.speed:g} m/s" if case.speed is not None else ""
-            out[label][f"{case.input}{speed}"] = result
-    return out
-
-
-def _responses_table(responses):
-    frames = []
-    for label, runs in responses.items():
-        for case_label, result in runs.items():
-            full = "pitch_deg" in result.columns
-            frame = result.to_pandas()[
-                ["t", "z_s_ddot", "roll_deg", "pitch_deg", "camber_FL_deg", "camber_FR_deg",
-                 "camber_RL_deg", "camber_RR_deg", "nlt_front", "nlt_rear"] if full else
-                ["t", "z_s_ddot", "roll_deg", "camber_L_deg", "camber_R_deg", "nlt"]]
-            frame.insert(0, "case", case_label)
-            frame.insert(0, "design", label)
-            frames.append(frame)
-    return pd.concat(frames, ignore_index=True)
-
-
-def _labels(problem, objectives):
-    labels = {n: OBJECTIVES[n].axis_label for n in objectives}
-    labels.update({v.name: f"{v.name} [{v.unit}]" for v in problem.space.variables})
-    return labels
-
-
-def write_outputs(result, figures=True):
-    """Write every file of a :class:`~rollplane.synthesis.SynthesisResult` into its folder."""
-    out = result.out
+    out = result.out if out is None else out
+    if out is None:
+        raise ValueError("out: the synthesis has no folder (it ran without out); give one")
+    out = Path(out)
     problem = result.problem
     objectives = list(result.summary["objectives"])
     _write_csv(out / "all.csv", result.all)
@@ -100,11 +60,8 @@ def write_outputs(result, figures=True):
     _write_csv(out / "paper_dampers.csv", result.paper)
     write_json(out / "summary.json", result.summary)
     if not figures:
-        return
-    from .. import plots
-    from ..plots import synthesis as splots
-
-    labels = _labels(problem, objectives)
+        return out
+    labels = axis_labels(problem, objectives)
     knee = result.summary["knee"]
     knee_id = None if knee is None else knee["design_id"]
     fig_dir = out / "figures"
@@ -114,14 +71,15 @@ def write_outputs(result, figures=True):
     plots.save_figure(splots.design_space_figure(result.all, problem.space.names, labels, coords,
                                                  knee_id), fig_dir / "design_space")
     responses = knee_responses(problem, None if knee is None else knee["variables"])
-    _write_csv(fig_dir / "knee_responses.csv", _responses_table(responses))
+    _write_csv(fig_dir / "knee_responses.csv", responses_table(responses))
     legend = {}
     if knee is not None:
         legend[KNEE_LABEL] = "knee (" + ", ".join(f"{k} {v:.3g}" for k, v in
                                                    knee["variables"].items()) + ")"
     plots.save_figure(splots.responses_figure(responses, legend_labels=legend),
                       fig_dir / "knee_responses")
-    write_report(result, fig_dir)
+    write_report(result, fig_dir, out)
+    return out
 
 
 def _objective_frame(summary):
@@ -163,10 +121,8 @@ def _improvement_frame(summary):
     return pd.DataFrame(rows)
 
 
-def write_report(result, fig_dir):
-    """The HTML report (:mod:`rollplane.report`) next to the tables."""
-    from .. import report
-
+def write_report(result, fig_dir, out):
+    """The HTML report ``out/report.html`` (:mod:`rollplane.report`) next to the tables."""
     summary = result.summary
     problem = result.problem
     knee = summary["knee"]
@@ -216,4 +172,4 @@ def write_report(result, fig_dir):
     page = report.Report("Damper synthesis", sections=tuple(sections),
                          subtitle="Pareto trade-off of the asymmetric damper (SYNTHESIS.md)",
                          facts=facts)
-    report.write_html(result.out / "report.html", page)
+    report.write_html(Path(out) / "report.html", page)
