@@ -9,6 +9,9 @@ and a figure's look never reaches into a study.
 from __future__ import annotations
 
 import ast
+import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -103,6 +106,21 @@ def test_no_computing_module_imports_a_face():
     found = violations(computing_modules())
     assert not found, "studies compute data, the faces draw it (docs/architecture.md):\n" + \
         "\n".join(found)
+
+
+def test_importing_the_studies_loads_no_face():
+    # what a notebook that wants the data only gets: no matplotlib, no writer, no server
+    modules = ["rollplane"] + [f"rollplane.{p.relative_to(SOURCE).with_suffix('').as_posix()}"
+                               .replace("/", ".").removesuffix(".__init__")
+                               for p in computing_modules()]
+    code = ("import json, sys\n" + "".join(f"import {m}\n" for m in modules)
+            + "print(json.dumps(sorted(sys.modules)))")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=600)   # a hang guard only
+    assert run.returncode == 0, run.stderr
+    loaded = json.loads(run.stdout.strip().splitlines()[-1])
+    faces = [m for m in loaded if _is_face(m) or m.split(".")[0] in ("panel", "bokeh")]
+    assert faces == [], faces
 
 
 @pytest.mark.parametrize("source, expected", [

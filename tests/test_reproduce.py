@@ -24,9 +24,9 @@ from figcheck import assert_figure
 import rollplane
 from rollplane import report
 from rollplane.cli import main
-from rollplane.studies import reproduce, write_reproduction
+from rollplane.writers.reproduce import reproduce, write_reproduction
 
-study = importlib.import_module("rollplane.studies.reproduce")   # the module, not the function
+study = importlib.import_module("rollplane.writers.reproduce")   # the module, not the function
 figures = importlib.import_module("rollplane.plots.reproduce")
 
 SPEEDS = (3.0, 9.0, 15.0)          # the reduced sweep 3:15:6 [m/s]

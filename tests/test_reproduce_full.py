@@ -24,7 +24,7 @@ from rollplane import linear
 from rollplane.cli import main
 
 full = importlib.import_module("rollplane.studies.reproduce_full")
-half = importlib.import_module("rollplane.studies.reproduce")
+half = importlib.import_module("rollplane.writers.reproduce")
 
 SPEEDS = (3.0, 9.0, 15.0)          # the reduced sweep 3:15:6 [m/s]
 DAMPERS = ("linear", "bilinear_0.2_2", "bilinear_0.1_5")
