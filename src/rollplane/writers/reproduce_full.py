@@ -3,7 +3,8 @@
 The face of :mod:`rollplane.studies.reproduce_full`: :func:`write_full_reproduction` turns a
 :class:`~rollplane.studies.reproduce_full.FullReproduction` into ``<figure>.png|svg|csv`` for
 each figure of the study, ``summary.json``, ``summary.md`` and ``report.html``, the folder
-replaced as a whole, atomically, as the half-car's (:func:`rollplane.writers.reproduce.write_folder`);
+replaced as a whole, atomically, as the half-car's
+(:func:`rollplane.writers.reproduce.write_folder`);
 :func:`headline_tables` and :func:`figure_descriptions` put its numbers into tables and words
 (the report, the command line). The figures are drawn by :mod:`rollplane.plots.reproduce_full`.
 """
