@@ -22,6 +22,8 @@ from importlib import resources
 from types import MappingProxyType
 from typing import ClassVar
 
+from .handling import (Aero, Longitudinal, Steering, TireForces, read_aero, read_longitudinal,
+                       read_steering, read_tire_forces, validate_handling)
 from .halfcar import (AntiRollBar, Corner, Sprung, Vehicle, _RunningGear, _anti_roll_bar, _corners,
                       _dampers, _validate_cg, _validate_roll_centre, _validate_running_gear,
                       kinematic_roll_centre)
@@ -32,11 +34,13 @@ AXLE_NAMES = ("front", "rear")
 WHEELBASE_TOLERANCE = 1e-6   # a + b must equal a given wheelbase to this [m]
 
 _TOP = ("model", "name", "gravity", "sprung", "axles")
+_TOP_OPTIONAL = ("steering", "longitudinal", "aero")   # handling data (HANDLING.md)
 _SPRUNG = ("mass", "roll_inertia", "pitch_inertia", "cg")
+_SPRUNG_OPTIONAL = ("yaw_inertia", "roll_yaw_product")
 _STATIONS = ("x_to_front_axle", "x_to_rear_axle", "wheelbase")
 # an axle table: the half-car's top-level keys without name/gravity/sprung, plus these
 _AXLE = ("critical_damping", "damper", "anti_roll_bar", "corners", "dampers")
-_AXLE_OPTIONAL = ("roll_centre", "same_as")
+_AXLE_OPTIONAL = ("roll_centre", "same_as", "tire_forces")
 
 
 @dataclass(frozen=True)
@@ -51,6 +55,9 @@ class FullSprung:
     cg : tuple              ``G0 = (y, z)`` in the rear view [m] (z: CG height)
     a : float               CG to front axle [m] (> 0)
     b : float               CG to rear axle [m] (> 0)
+    yaw_inertia : float or None     ``I_z`` about the CG [kg m^2] (handling data; None: not
+                                    given, and the handling model refuses the vehicle)
+    roll_yaw_product : float        ``I_xz`` about the CG [kg m^2] (default 0, HANDLING.md 1)
     """
 
     mass: float
@@ -59,6 +66,8 @@ class FullSprung:
     cg: tuple
     a: float
     b: float
+    yaw_inertia: float | None = None
+    roll_yaw_product: float = 0.0
 
     @property
     def wheelbase(self):
@@ -80,6 +89,8 @@ class Axle(_RunningGear):
     left, right : Corner
     dampers : mapping of str to :class:`rollplane.damper.Damper` (built with this axle's C_crit)
     roll_centre_override : tuple or None   ``(y, z)`` [m]; None: the kinematic roll centre
+    tire_forces : TireForces or None       the tires' slip forces (HANDLING.md 2); None: the
+                                           file has no ``tire_forces`` table (ride data only)
 
     ``half_track``, ``corner(side)``, ``corner_damper(side)`` and ``with_damper(damper)`` are the
     half-car :class:`~rollplane.vehicle.Vehicle`'s, with the same meaning.
@@ -94,6 +105,7 @@ class Axle(_RunningGear):
     right: Corner
     dampers: MappingProxyType = field(hash=False)
     roll_centre_override: tuple | None = None
+    tire_forces: TireForces | None = None
 
     @property
     def _field_prefix(self):
@@ -118,7 +130,14 @@ class FullVehicle:
     sprung : FullSprung
     front, rear : Axle     stations ``x = +a`` and ``x = -b``
     source : str           where the data came from (file path or "default"); not compared
+    steering : Steering or None          ``[steering]`` (HANDLING.md 3); None: not given
+    longitudinal : Longitudinal or None  ``[longitudinal]`` (brake balance, driven axle)
+    aero : Aero or None                  ``[aero]``; None: no aerodynamic force (the default)
     model : str            class constant ``"full"``
+
+    The handling data (``steering``, ``longitudinal``, ``aero``, the axles' ``tire_forces``,
+    ``sprung.yaw_inertia``, ``sprung.roll_yaw_product``) is not read by the ride model;
+    :func:`rollplane.vehicle.require_handling_data` names what a steering input lacks.
     """
 
     model: ClassVar[str] = "full"
@@ -128,6 +147,9 @@ class FullVehicle:
     front: Axle
     rear: Axle
     source: str = field(default="default", compare=False)
+    steering: Steering | None = None
+    longitudinal: Longitudinal | None = None
+    aero: Aero | None = None
 
     @property
     def axles(self):
@@ -180,35 +202,65 @@ def _default_full_vehicle():
     return full_vehicle_from_dict(tomllib.loads(default_full_vehicle_text()), "default")
 
 
-def full_vehicle_from_dict(data, source="dict"):
-    """Build and validate a :class:`FullVehicle` from the parsed TOML structure (FULLCAR.md 4).
+def full_vehicle_from_dict(data, source="dict", base_dir=None):
+    """Build and validate a :class:`FullVehicle` from the parsed TOML structure (FULLCAR.md 4,
+    with the handling data of HANDLING.md 2-3 where the file has it).
+
+    ``base_dir`` is the folder against which a relative tire ``file`` is resolved (the vehicle
+    file's; None: the working folder).
 
     Raises
     ------
     VehicleError
         For every invalid field, naming it (e.g. ``axles.rear.corners.right.spring_rate``).
     """
-    _keys(data, _TOP, (), "top level")
+    _keys(data, _TOP, _TOP_OPTIONAL, "top level")
     if data["model"] != "full":
         raise VehicleError(f"model: expected \"full\" for a full vehicle, got {data['model']!r}")
     if not isinstance(data["name"], str):
         raise VehicleError("name: expected a string")
     gravity = _positive(data["gravity"], "acceleration", "gravity")
     sprung_t = data["sprung"]
-    _keys(sprung_t, _SPRUNG, _STATIONS, "sprung")
+    _keys(sprung_t, _SPRUNG, _STATIONS + _SPRUNG_OPTIONAL, "sprung")
     a, b = _stations(sprung_t)
     sprung = FullSprung(
         mass=_positive(sprung_t["mass"], "mass", "sprung.mass"),
         roll_inertia=_positive(sprung_t["roll_inertia"], "inertia", "sprung.roll_inertia"),
         pitch_inertia=_positive(sprung_t["pitch_inertia"], "inertia", "sprung.pitch_inertia"),
-        cg=_point(sprung_t["cg"], "sprung.cg"), a=a, b=b)
+        cg=_point(sprung_t["cg"], "sprung.cg"), a=a, b=b,
+        yaw_inertia=(_positive(sprung_t["yaw_inertia"], "inertia", "sprung.yaw_inertia")
+                     if "yaw_inertia" in sprung_t else None),
+        roll_yaw_product=(_quantity(sprung_t["roll_yaw_product"], "inertia",
+                                    "sprung.roll_yaw_product")
+                          if "roll_yaw_product" in sprung_t else 0.0))
     tables = _axle_tables(data["axles"])
+    axles = {}
+    for name, x in (("front", a), ("rear", -b)):
+        axle = _axle(name, tables[name], x)
+        if "tire_forces" in tables[name]:
+            axle = dataclasses.replace(axle, tire_forces=read_tire_forces(
+                tables[name]["tire_forces"], f"axles.{name}.tire_forces",
+                static_load=_static_tire_load(axle, sprung, gravity),
+                lateral_stiffness=axle.right.tire.lateral_stiffness, base_dir=base_dir))
+        axles[name] = axle
     vehicle = FullVehicle(
-        name=data["name"], gravity=gravity, sprung=sprung,
-        front=_axle("front", tables["front"], a), rear=_axle("rear", tables["rear"], -b),
-        source=source)
+        name=data["name"], gravity=gravity, sprung=sprung, front=axles["front"],
+        rear=axles["rear"], source=source,
+        steering=read_steering(data["steering"]) if "steering" in data else None,
+        longitudinal=(read_longitudinal(data["longitudinal"]) if "longitudinal" in data
+                      else None),
+        aero=read_aero(data["aero"]) if "aero" in data else None)
     validate_full(vehicle)
     return vehicle
+
+
+def _static_tire_load(axle, sprung, gravity):
+    """The axle's static load per tire [N]: its lever-rule share of the sprung weight
+    (FULLCAR.md 3: ``b/L`` front, ``a/L`` rear) shared by its two tires, plus the mean unsprung
+    weight (the mean of the static equilibrium's left and right tire loads)."""
+    share = (sprung.b if axle.x > 0 else sprung.a) / sprung.wheelbase
+    unsprung = 0.5 * (axle.left.unsprung_mass + axle.right.unsprung_mass)
+    return (0.5 * share * sprung.mass + unsprung) * gravity
 
 
 def _stations(table):
@@ -280,7 +332,16 @@ def _axle_tables(axles):
                     cycle = " -> ".join(chain + (name, base))
                     raise VehicleError(f"{where}: circular same_as ({cycle})")
                 overrides = {key: value for key, value in table.items() if key != "same_as"}
-                resolved[name] = _deep_merge(resolve(base, chain + (name,)), overrides)
+                base_table = resolve(base, chain + (name,))
+                tire = overrides.get("tire_forces")
+                if isinstance(tire, dict) and isinstance(base_table.get("tire_forces"), dict) \
+                        and tire.get("model", base_table["tire_forces"].get("model")) != \
+                        base_table["tire_forces"].get("model"):
+                    # another tire model: its table replaces the base's (no linear keys on a
+                    # Magic Formula tire)
+                    base_table = {key: value for key, value in base_table.items()
+                                  if key != "tire_forces"}
+                resolved[name] = _deep_merge(base_table, overrides)
         return resolved[name]
 
     return {name: resolve(name, ()) for name in AXLE_NAMES}
@@ -350,6 +411,7 @@ def validate_full(vehicle):
         where = f"{prefix}roll_centre" if axle.roll_centre_override is not None else \
             f"{prefix}roll_centre (kinematic, from the hard points)"
         _validate_roll_centre(axle, gz, where)
+    validate_handling(vehicle)
 
 
 def axle_half_car(vehicle, name):

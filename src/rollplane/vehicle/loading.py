@@ -5,6 +5,8 @@ The model is chosen explicitly at the top of the file (``model = "full"``; ``"ha
 """
 from __future__ import annotations
 
+from pathlib import Path
+
 from .fullcar import _default_full_vehicle, full_vehicle_from_dict
 from .halfcar import _default_vehicle, read_toml, vehicle_from_dict
 from .units import VehicleError
@@ -20,10 +22,11 @@ def file_model(data):
     return model
 
 
-def any_vehicle_from_dict(data, source="dict"):
-    """A :class:`Vehicle` or :class:`FullVehicle` from a parsed file, by its ``model`` key."""
+def any_vehicle_from_dict(data, source="dict", base_dir=None):
+    """A :class:`Vehicle` or :class:`FullVehicle` from a parsed file, by its ``model`` key
+    (``base_dir``: the folder of a full vehicle's relative tire files)."""
     if file_model(data) == "full":
-        return full_vehicle_from_dict(data, source)
+        return full_vehicle_from_dict(data, source, base_dir)
     return vehicle_from_dict(data, source)
 
 
@@ -55,7 +58,7 @@ def load_vehicle(path=None, *, model=None):
     source = str(path)
     data = read_toml(path, "vehicle file", VehicleError)
     try:
-        vehicle = any_vehicle_from_dict(data, source)
+        vehicle = any_vehicle_from_dict(data, source, Path(path).parent)
         if model is not None and vehicle.model != model:
             raise VehicleError(f"model: the file describes a {vehicle.model} vehicle, "
                                f"expected {model}")

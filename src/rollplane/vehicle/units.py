@@ -26,10 +26,19 @@ _UNITS = {
     "velocity": {"m/s": 1.0, "mm/s": 1e-3},
     "force": {"n": 1.0, "kn": 1e3},
     "dimensionless": {"": 1.0, "-": 1.0},
+    # handling data (HANDLING.md 2-3)
+    "cornering_stiffness": {"n/rad": 1.0, "kn/rad": 1e3, "n/deg": 180.0 / math.pi,
+                            "kn/deg": 180e3 / math.pi},
+    "steer_per_length": {"rad/m": 1.0, "deg/m": math.pi / 180.0, "deg/mm": math.pi / 180.0 * 1e3},
+    "angle_ratio": {"": 1.0, "-": 1.0, "rad/rad": 1.0, "deg/deg": 1.0},
+    "area": {"m^2": 1.0, "m2": 1.0},
+    "density": {"kg/m^3": 1.0, "kg/m3": 1.0},
 }
 _UNIT_LABEL = {"mass": "kg", "inertia": "kg m^2", "length": "m", "stiffness": "N/m",
                "damping": "N s/m", "torsional_stiffness": "N m/rad", "acceleration": "m/s^2",
-               "velocity": "m/s", "force": "N", "dimensionless": "-"}
+               "velocity": "m/s", "force": "N", "dimensionless": "-",
+               "cornering_stiffness": "N/rad", "steer_per_length": "rad/m",
+               "angle_ratio": "rad/rad", "area": "m^2", "density": "kg/m^3"}
 _NUMBER_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 
 

@@ -2,13 +2,16 @@
 
 Every value is written in SI with its unit (``"1757.52 kg"``) and the shortest decimal that reads
 back to the same float (``repr``), so ``full_vehicle_from_dict(tomllib.loads(text))`` equals the
-vehicle written. Both axles are written out in full (no ``same_as``).
+vehicle written. Both axles are written out in full (no ``same_as``), with their handling
+data (tire forces; ``[steering]``, ``[longitudinal]``, ``[aero]``) where the vehicle has it.
 """
 from __future__ import annotations
 
 import json
 import math
+import os
 import re
+from pathlib import Path
 
 from .halfcar import HardPoints
 
@@ -84,7 +87,62 @@ def _corner_lines(corner, table):
     return lines
 
 
-def _axle_lines(axle):
+def _tire_forces_lines(data, table, relative_to):
+    """The ``[...tire_forces]`` table (HANDLING.md 2)."""
+    from .handling import SIGMA_Y_RULE
+
+    sigma = json.dumps(SIGMA_Y_RULE) if data.sigma_y is None else _q(data.sigma_y, "m")
+    lines = [f"\n[{table}]", f"model = {json.dumps(data.model)}"]
+    if data.model == "linear":
+        lines += [_kv(f"C_alpha = {_q(data.C_alpha, 'N/rad')}", "cornering stiffness per tire"),
+                  _kv(f"C_gamma = {_q(data.C_gamma, 'N/rad')}", "camber stiffness per tire"),
+                  _kv(f"mu = {_number(data.mu)}", "friction coefficient"),
+                  _kv(f"sigma_y = {sigma}", "relaxation length"),
+                  _kv(f"load_sensitive = {'true' if data.load_sensitive else 'false'}",
+                      "stiffnesses proportional to F_z")]
+    else:
+        if data.packaged is not None:
+            file = data.packaged
+        elif relative_to is not None:
+            file = Path(os.path.relpath(data.file, relative_to)).as_posix()
+        else:
+            file = str(data.file)
+        lines += [_kv(f"file = {json.dumps(file)}", "tire property file (.tir)"),
+                  _kv(f"sigma_y = {sigma}", "relaxation length")]
+    return lines
+
+
+def _handling_lines(vehicle):
+    """``[steering]``, ``[longitudinal]`` and ``[aero]`` where the vehicle has them."""
+    lines = []
+    steering = vehicle.steering
+    if steering is not None:
+        lines += ["\n[steering]",
+                  _kv(f"ratio = {_number(steering.ratio)}", "i_s"),
+                  _kv(f"ackermann = {_number(steering.ackermann)}", "Ackermann fraction"),
+                  _kv(f"bump_steer_front = {_q(steering.bump_steer_front, 'rad/m')}",
+                      "toe-in per metre of bump"),
+                  _kv(f"bump_steer_rear = {_q(steering.bump_steer_rear, 'rad/m')}",
+                      "toe-in per metre of bump"),
+                  _kv(f"roll_steer_front = {_number(steering.roll_steer_front)}", "rad/rad"),
+                  _kv(f"roll_steer_rear = {_number(steering.roll_steer_rear)}", "rad/rad")]
+    longitudinal = vehicle.longitudinal
+    if longitudinal is not None:
+        lines += ["\n[longitudinal]",
+                  _kv(f"brake_balance_front = {_number(longitudinal.brake_balance_front)}",
+                      "front share of braking"),
+                  f"driven_axle = {json.dumps(longitudinal.driven_axle)}"]
+    aero = vehicle.aero
+    if aero is not None:
+        lines += ["\n[aero]",
+                  _kv(f"drag_area = {_q(aero.drag_area, 'm^2')}", "C_d A"),
+                  _kv(f"lift_area_front = {_q(aero.lift_area_front, 'm^2')}", "C_l A, front"),
+                  _kv(f"lift_area_rear = {_q(aero.lift_area_rear, 'm^2')}", "C_l A, rear"),
+                  _kv(f"air_density = {_q(aero.air_density, 'kg/m^3')}", "rho")]
+    return lines
+
+
+def _axle_lines(axle, relative_to=None):
     prefix = f"axles.{axle.name}"
     lines = [f"\n[{prefix}]   # station x = {axle.x:g} m from the CG",
              _kv(f"critical_damping = {_q(axle.critical_damping, 'N s/m')}", "C_crit of this axle"),
@@ -101,10 +159,12 @@ def _axle_lines(axle):
     for name, damper in axle.dampers.items():
         lines.append(f"\n[{prefix}.dampers.{_key(name)}]")
         lines += _damper_lines(damper, axle.critical_damping)
+    if axle.tire_forces is not None:
+        lines += _tire_forces_lines(axle.tire_forces, f"{prefix}.tire_forces", relative_to)
     return lines
 
 
-def full_vehicle_to_toml(vehicle, header=None):
+def full_vehicle_to_toml(vehicle, header=None, relative_to=None):
     """A :class:`~rollplane.vehicle.FullVehicle` as vehicle-file text (SI values with units).
 
     Parameters
@@ -112,6 +172,9 @@ def full_vehicle_to_toml(vehicle, header=None):
     vehicle : FullVehicle
     header : str, optional
         Comment lines for the top of the file (without ``#``).
+    relative_to : str or Path, optional
+        The folder the file will be written to: a Magic Formula tire file is then written
+        relative to it (default: its absolute path; a packaged tire by its name).
 
     Returns
     -------
@@ -130,6 +193,11 @@ def full_vehicle_to_toml(vehicle, header=None):
               _kv(f"cg = {_pt(sprung.cg)}", "G0 [y, z] m"),
               _kv(f"x_to_front_axle = {_q(sprung.a, 'm')}", "a"),
               _kv(f"x_to_rear_axle = {_q(sprung.b, 'm')}", "b")]
+    if sprung.yaw_inertia is not None:
+        lines.append(_kv(f"yaw_inertia = {_q(sprung.yaw_inertia, 'kg m^2')}", "I_z about the CG"))
+    if sprung.roll_yaw_product != 0.0 or sprung.yaw_inertia is not None:
+        lines.append(_kv(f"roll_yaw_product = {_q(sprung.roll_yaw_product, 'kg m^2')}", "I_xz"))
     for axle in vehicle.axles:
-        lines += _axle_lines(axle)
+        lines += _axle_lines(axle, relative_to)
+    lines += _handling_lines(vehicle)
     return "\n".join(lines) + "\n"
