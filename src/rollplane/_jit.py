@@ -18,7 +18,8 @@ import numba
 
 COMPILED_MODULES = ("kinematics", "damper", "tire", "inputs", "integrator", "models/corner",
                     "models/halfcar", "models/fullcar",
-                    "solve")
+                    "solve", "tires/_layout", "tires/magic_formula", "tires/linear",
+                    "tires/compiled")
 
 
 def cache_root():
