@@ -231,6 +231,8 @@ BAD = [
      "longitudinal.driven_axle"),
     ("yaw_inertia", ('yaw_inertia = "3000 kg m^2"', 'yaw_inertia = "-3000 kg m^2"'),
      "sprung.yaw_inertia"),
+    ("roll_yaw_product", ('roll_yaw_product = "0 kg m^2"', 'roll_yaw_product = "1300 kg m^2"'),
+     "sprung.roll_yaw_product"),
     ("top_unknown_table", ("[longitudinal]", "[handling]\nx = 1\n\n[longitudinal]"), "top level"),
 ]
 

@@ -68,8 +68,8 @@ class TireForces:
         Linear: the static load per tire of this axle [N] (lever rule, FULLCAR.md 3:
         ``(m_s g b/L) / 2 + m_u g`` at the front), at which ``C_alpha`` is given.
     lateral_stiffness : float or None
-        Linear: the axle's tire lateral stiffness ``K_tl`` [N/m] (its corners' tire tables),
-        for the nominal relaxation length of the rule ``C_alpha / K_tl``.
+        The axle's tire lateral stiffness ``K_tl`` [N/m] (its right corner's tire table), for the
+        nominal relaxation length of the rule ``C_alpha / K_tl`` (the model uses each corner's).
 
     Equality compares the file's data (model, sigma_y, the linear parameters, the file), not the
     derived ``fz_nominal`` and ``lateral_stiffness``.
@@ -275,7 +275,7 @@ def read_tire_forces(table, where, *, static_load, lateral_stiffness, base_dir=N
     _keys(table, _MAGIC_FORMULA, (), where)
     tire, path, packaged = _magic_formula_tire(table["file"], f"{where}.file", base_dir)
     return TireForces(model=model, sigma_y=sigma_y, file=path, packaged=packaged,
-                      magic_formula_tire=tire)
+                      lateral_stiffness=float(lateral_stiffness), magic_formula_tire=tire)
 
 
 def _sigma_y(value, where):
@@ -395,6 +395,10 @@ def validate_handling(vehicle):
             raise VehicleError(f"steering.ratio: must be > 0, got {steering.ratio!r}")
         if not 0.0 <= steering.ackermann <= 1.0:
             raise VehicleError(f"steering.ackermann: must be in [0, 1], got {steering.ackermann!r}")
+        for name in ("bump_steer_front", "bump_steer_rear", "roll_steer_front", "roll_steer_rear"):
+            if not math.isfinite(getattr(steering, name)):
+                raise VehicleError(f"steering.{name}: must be finite, got "
+                                   f"{getattr(steering, name)!r}")
     longitudinal = vehicle.longitudinal
     if longitudinal is not None:
         if not 0.0 <= longitudinal.brake_balance_front <= 1.0:
@@ -410,6 +414,12 @@ def validate_handling(vehicle):
     if not math.isfinite(sprung.roll_yaw_product):
         raise VehicleError(f"sprung.roll_yaw_product: must be finite, got "
                            f"{sprung.roll_yaw_product!r}")
+    if sprung.yaw_inertia is not None and \
+            not sprung.roll_yaw_product ** 2 < sprung.roll_inertia * sprung.yaw_inertia:
+        # the roll/yaw block of the inertia tensor must be positive definite
+        raise VehicleError(f"sprung.roll_yaw_product: |I_xz| must be below sqrt(I_x I_z) = "
+                           f"{math.sqrt(sprung.roll_inertia * sprung.yaw_inertia):.6g} kg m^2, "
+                           f"got {sprung.roll_yaw_product!r}")
 
 
 def require_handling_data(vehicle, what="a steering input"):
