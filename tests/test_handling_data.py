@@ -299,6 +299,31 @@ def test_init_full_writes_the_tables(tmp_path, capsys):
     assert vehicle.front.tire_forces.C_alpha == 43000.0 and vehicle.steering.ratio == 16.0
 
 
+def test_info_prints_the_handling_data(tmp_path, capsys):
+    import json
+
+    assert main(["info", "--model", "full", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)["handling"]
+    front = data["tire_forces"]["front"]
+    static_front = (0.5 * M_S * B / (A + B) + M_U) * G
+    assert front["static_tire_load_N"] == pytest.approx(static_front)
+    assert front["cornering_coefficient_per_deg"] == pytest.approx(
+        43000.0 * math.pi / 180.0 / static_front)
+    assert data["steering"]["ratio"] == 16.0 and data["longitudinal"]["driven_axle"] == "rear"
+    assert data["yaw_inertia_kg_m2"] == 3000.0 and data["aero"] is None
+    # a ride-only file: the tables shown as missing
+    text = default_full_vehicle_text()
+    text = text[:text.index("# Steering (HANDLING.md 3")]
+    text = _edit('yaw_inertia = "3000 kg m^2"', "", text)
+    start = text.index("[axles.front.tire_forces]")
+    text = text[:start] + text[text.index("[axles.front.anti_roll_bar]"):]
+    path = _write(tmp_path, text)
+    assert main(["info", "--vehicle", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "front tires: - (no tire_forces table" in out and "steering: -" in out
+    assert "yaw inertia I_z -" in out
+
+
 def test_ride_data_unchanged_by_the_new_tables(full):
     # the new tables are data the ride model does not read: removing them changes nothing else
     data = tomllib.loads(default_full_vehicle_text())

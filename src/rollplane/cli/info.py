@@ -80,6 +80,7 @@ def run_info(args):
         print("  ride rate: half the axle's static heave stiffness between body and wheel "
               "centres, both wheels together (linearized model, FULLCAR.md 7.5); ride frequency "
               "sqrt(K_eq / (sprung mass per wheel)) / 2 pi")
+        _print_handling(data["handling"])
         return
     _print_axle(data, extra_rows=[("total mass", data["total_mass_kg"], "kg")])
 
@@ -136,7 +137,79 @@ def _full_data(vehicle):
             "pitch_inertia_kg_m2": sprung.pitch_inertia, "a_m": sprung.a, "b_m": sprung.b,
             "wheelbase_m": sprung.wheelbase, "cg_height_m": sprung.cg[1],
             "roll_axis_height_at_cg_m": derived["roll_axis_height_at_cg_m"],
-            "total_mass_kg": vehicle.total_mass, "axles": axles, "corners": derived["corners"]}
+            "total_mass_kg": vehicle.total_mass, "axles": axles, "corners": derived["corners"],
+            "handling": _handling_data(vehicle)}
+
+
+def _handling_data(vehicle):
+    """The handling data (HANDLING.md 2-3; None where the file has no such table)."""
+    import dataclasses
+    import math
+
+    sprung = vehicle.sprung
+    tires = {}
+    for axle in vehicle.axles:
+        data = axle.tire_forces
+        if data is None:
+            tires[axle.name] = None
+        elif data.model == "linear":
+            tires[axle.name] = {
+                "model": "linear", "C_alpha_N_rad": data.C_alpha, "C_gamma_N_rad": data.C_gamma,
+                "mu": data.mu, "load_sensitive": data.load_sensitive,
+                "sigma_y_m": data.sigma_y, "sigma_y_rule": data.sigma_y is None,
+                "static_tire_load_N": data.fz_nominal,
+                # the cornering coefficient: C_alpha per degree over the static load [1/deg]
+                "cornering_coefficient_per_deg": math.radians(data.C_alpha)
+                / data.fz_nominal}
+        else:
+            tires[axle.name] = {"model": "magic-formula",
+                                "file": str(data.file) if data.file else None,
+                                "packaged": data.packaged, "sigma_y_m": data.sigma_y,
+                                "sigma_y_rule": data.sigma_y is None}
+    return {"yaw_inertia_kg_m2": sprung.yaw_inertia,
+            "roll_yaw_product_kg_m2": sprung.roll_yaw_product, "tire_forces": tires,
+            **{name: (None if getattr(vehicle, name) is None
+                      else dataclasses.asdict(getattr(vehicle, name)))
+               for name in ("steering", "longitudinal", "aero")}}
+
+
+def _print_handling(data):
+    """The handling data, one line per table (``-`` where the file has none)."""
+    import math
+
+    yaw = data["yaw_inertia_kg_m2"]
+    print(f"  handling data (HANDLING.md): yaw inertia I_z "
+          f"{'-' if yaw is None else f'{yaw:.1f} kg m^2'}, I_xz "
+          f"{data['roll_yaw_product_kg_m2']:.1f} kg m^2")
+    for name, tire in data["tire_forces"].items():
+        if tire is None:
+            text = "- (no tire_forces table: no steering inputs)"
+        elif tire["model"] == "linear":
+            sigma = "C_alpha/K_tl" if tire["sigma_y_rule"] else f"{tire['sigma_y_m']:.3f} m"
+            text = (f"linear, C_alpha {tire['C_alpha_N_rad']:.0f} N/rad at "
+                    f"{tire['static_tire_load_N']:.1f} N ("
+                    f"{tire['cornering_coefficient_per_deg']:.3f} /deg), C_gamma "
+                    f"{tire['C_gamma_N_rad']:.0f} N/rad, mu {tire['mu']:g}, sigma_y {sigma}"
+                    f"{', load sensitive' if tire['load_sensitive'] else ''}")
+        else:
+            sigma = "C_alpha/K_tl" if tire["sigma_y_rule"] else f"{tire['sigma_y_m']:.3f} m"
+            text = f"magic formula, {tire['packaged'] or tire['file']}, sigma_y {sigma}"
+        print(f"    {name} tires: {text}")
+    steering = data["steering"]
+    print("    steering: " + ("-" if steering is None else
+                              f"ratio {steering['ratio']:g}, Ackermann {steering['ackermann']:g}, "
+                              f"bump steer {math.degrees(steering['bump_steer_front']):g} / "
+                              f"{math.degrees(steering['bump_steer_rear']):g} deg/m, roll steer "
+                              f"{steering['roll_steer_front']:g} / "
+                              f"{steering['roll_steer_rear']:g} (front / rear)"))
+    longitudinal = data["longitudinal"]
+    print("    longitudinal: " + ("-" if longitudinal is None else
+                                  f"brake balance {longitudinal['brake_balance_front']:g} front, "
+                                  f"{longitudinal['driven_axle']} axle driven"))
+    aero = data["aero"]
+    print("    aero: " + ("none" if aero is None else
+                          f"C_d A {aero['drag_area']:g} m^2, C_l A {aero['lift_area_front']:g} / "
+                          f"{aero['lift_area_rear']:g} m^2, rho {aero['air_density']:g} kg/m^3"))
 
 
 def _print_rows(rows, indent="  "):
