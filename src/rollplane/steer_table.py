@@ -69,7 +69,8 @@ class SteerTable(_SteeringInput):
             raise ValueError(f"time: must start at or after 0, got {t[0]!r}")
         if np.any(np.diff(t) <= 0):
             i = int(np.flatnonzero(np.diff(t) <= 0)[0]) + 1
-            raise ValueError(f"time: not increasing at sample {i + 1} ({t[i]!r} after {t[i - 1]!r})")
+            raise ValueError(f"time: not increasing at sample {i + 1} ({t[i]!r} after "
+                             f"{t[i - 1]!r})")
         object.__setattr__(self, "time", t)
         object.__setattr__(self, "steer", d)
         _speed(self.speed)
