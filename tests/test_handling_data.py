@@ -556,21 +556,24 @@ def test_read_steer_table(tmp_path):
     path.write_text("# a measured run\ntime_s,delta_sw_deg,speed_m_s\n0,0,20\n1,10,19.5\n"
                     "2.5,-5,19\n")
     table = steering.read_steer_table(path)
-    assert table.speed_mode == "speed-table" and table.speed == 20.0
+    assert table.speed_mode == "hold" and table.speed == 20.0
     out = table.steer_table(4.0)
     _check_table(out, 4.0)
     assert _at(out, 0.5) == pytest.approx(5.0) and _at(out, 3.5) == pytest.approx(-5.0)
     assert np.allclose(table.speed_table(4.0)[1], [20.0, 19.5, 19.0, 19.0])
+    assert np.array_equal(table.demand_table(4.0), table.speed_table(4.0))
     held = tmp_path / "held.csv"
     held.write_text("t,steer_deg\n0.5,0\n1.0,20\n")
     table = steering.steering_input("steer-table", table=held, speed=25.0)
     assert table.speed_mode == "hold" and table.speed == 25.0
+    assert table.demand_table(2.0) is None
     assert _at(table.steer_table(2.0), 0.2) == 0.0
     ax = tmp_path / "ax.csv"
     ax.write_text("t,steer,a_x\n0,0,0\n1,5,-3\n")
     table = steering.read_steer_table(ax, speed=20.0)
-    assert table.speed_mode == "a_x-table"
-    assert np.allclose(table.a_x_table(1.0), [[0.0, 1.0], [0.0, -3.0]])
+    assert table.speed_mode == "a_x"
+    assert np.allclose(table.demand_table(1.0), [[0.0, 1.0], [0.0, -3.0]])
+    assert steering.StepSteer(steer=10.0).demand_table(2.0) is None
 
 
 @pytest.mark.parametrize("text, speed, match", [

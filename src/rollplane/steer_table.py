@@ -8,8 +8,10 @@ The file has a header row and one row per sample:
 - optionally a speed column (``speed``, ``speed_m_s``, ``u``) [m/s, > 0], or a longitudinal
   acceleration column (``a_x``, ``a_x_m_s2``) [m/s^2] (not both).
 
-Without a speed column the run starts at the given ``speed`` and holds it (or follows the
-``a_x`` column from it). Every error is one line naming the row or column.
+With a speed column the speed is held to it (``speed_mode = "hold"``, its first value the
+initial speed); with an ``a_x`` column the run starts at the given ``speed`` and follows the
+acceleration (``speed_mode = "a_x"``); with neither it holds the given ``speed``.
+``demand_table(duration)`` gives the column's history. Every error is one line naming the row or column.
 """
 from __future__ import annotations
 
@@ -42,9 +44,9 @@ class SteerTable(_SteeringInput):
     speed : float
         Initial (and, without a column, held) speed [m/s] (> 0).
     speed_column : array or None
-        Speed [m/s] per sample (> 0): ``speed_mode = "speed-table"``.
+        Speed [m/s] per sample (> 0): the held speed's reference (``speed_mode = "hold"``).
     a_x_column : array or None
-        Longitudinal acceleration [m/s^2] per sample: ``speed_mode = "a_x-table"``.
+        Longitudinal acceleration [m/s^2] per sample: ``speed_mode = "a_x"``.
     source : str
         Where the table came from (for messages).
     """
@@ -86,8 +88,7 @@ class SteerTable(_SteeringInput):
             if name == "speed_column" and np.any(column <= 0):
                 raise ValueError("speed_column: must be > 0 for a steering input")
             object.__setattr__(self, name, column)
-        mode = ("speed-table" if self.speed_column is not None else
-                "a_x-table" if self.a_x_column is not None else "hold")
+        mode = "a_x" if self.a_x_column is not None else "hold"
         object.__setattr__(self, "speed_mode", mode)
 
     def _extend(self, values, duration):
@@ -106,16 +107,25 @@ class SteerTable(_SteeringInput):
         return table
 
     def speed_table(self, duration):
-        """``[t, speed [m/s]]`` (``speed_mode = "speed-table"``)."""
+        """``[t, speed [m/s]]`` of the speed column."""
         if self.speed_column is None:
             raise ValueError(f"{self.source}: has no speed column")
         return self._extend(self.speed_column, _duration(duration))
 
     def a_x_table(self, duration):
-        """``[t, a_x [m/s^2]]`` (``speed_mode = "a_x-table"``)."""
+        """``[t, a_x [m/s^2]]`` of the ``a_x`` column."""
         if self.a_x_column is None:
             raise ValueError(f"{self.source}: has no a_x column")
         return self._extend(self.a_x_column, _duration(duration))
+
+    def demand_table(self, duration):
+        """``[t, speed [m/s]]`` (a speed column), ``[t, a_x [m/s^2]]`` (an ``a_x`` column) or
+        None (the speed held at ``speed``)."""
+        if self.speed_column is not None:
+            return self.speed_table(duration)
+        if self.a_x_column is not None:
+            return self.a_x_table(duration)
+        return None
 
     def __eq__(self, other):
         if not isinstance(other, SteerTable):

@@ -7,10 +7,11 @@ option), with
   ``0 <= t <= duration``, the steering-wheel angle (positive steering to the RIGHT, SAE: a positive
   step gives ``r > 0``, ``a_y > 0`` and negative roll), for the compiled model to interpolate
   linearly (ramps as their corners, sines sampled at :data:`SAMPLES_PER_CYCLE` points a cycle);
-- ``speed_mode``: ``"hold"`` (the forward speed held at ``speed``), ``"coast"`` (released at
-  ``speed``: no driving force, the vehicle slows by its own drag), and for a :class:`SteerTable`
-  with a speed or ``a_x`` column ``"speed-table"`` / ``"a_x-table"`` (``speed_table()`` /
-  ``a_x_table()`` give it);
+- ``speed_mode``: ``"hold"`` (the forward speed held at ``speed``, or at a :class:`SteerTable`'s
+  speed column), ``"coast"`` (released at ``speed``: no driving force, the vehicle slows by its
+  own drag) or ``"a_x"`` (a :class:`SteerTable`'s longitudinal-acceleration column); an input
+  whose speed or ``a_x`` varies has ``demand_table(duration)`` -> ``[t, speed or a_x]`` (None:
+  the speed held at ``speed``);
 - ``speed``: the (initial) forward speed [m/s], > 0.
 
 Angles are given in steering-wheel degrees (``steer`` arguments, as the standards give them) and
@@ -33,7 +34,7 @@ import numpy as np
 KMH = 1.0 / 3.6            # [m/s] per km/h
 MPH = 0.44704              # [m/s] per mph
 SAMPLES_PER_CYCLE = 200    # sine inputs: points per cycle (linear interpolation error ~3e-5 A)
-SPEED_MODES = ("hold", "coast", "speed-table", "a_x-table")
+SPEED_MODES = ("hold", "coast", "a_x")
 
 
 # --- argument checks (one line naming the option) -----------------------------------------
@@ -107,6 +108,11 @@ class _SteeringInput:
     """Shared behaviour: ``kind`` (the ``--input`` name) and copies with changes."""
 
     kind: ClassVar[str] = ""
+
+    def demand_table(self, duration):
+        """The speed or ``a_x`` history ``[t, value]`` of a varying demand; None: the speed
+        held at ``speed`` (``"hold"``) or no driving force (``"coast"``)."""
+        return None
 
     def replace(self, **changes):
         """A validated copy with fields replaced."""
