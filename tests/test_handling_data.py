@@ -221,10 +221,12 @@ BAD = [
     ("tire_missing_key", ('C_gamma = "4300 N/rad"', ""), "axles.front.tire_forces"),
     ("tire_unknown_model", ('model = "linear"   ', 'model = "brush"    '),
      "axles.front.tire_forces.model"),
-    ("tir_missing", ('model = "linear"                       # "linear" or "magic-formula"\n'
-                     'C_alpha = "43000 N/rad"',
-                     'model = "magic-formula"\nfile = "nowhere.tir"\nC_alpha = "43000 N/rad"'),
-     "axles.front.tire_forces"),
+    # a Magic Formula tire with the linear tire's keys: the unknown keys named with the table
+    ("linear_keys_on_magic_formula",
+     ('model = "linear"                       # "linear" or "magic-formula"\n'
+      'C_alpha = "43000 N/rad"',
+      'model = "magic-formula"\nfile = "nowhere.tir"\nC_alpha = "43000 N/rad"'),
+     "axles.front.tire_forces: unknown key(s) C_alpha,"),
     ("brake_balance", ("brake_balance_front = 0.65", "brake_balance_front = 1.65"),
      "longitudinal.brake_balance_front"),
     ("driven_axle", ('driven_axle = "rear"', 'driven_axle = "middle"'),
@@ -252,7 +254,7 @@ def test_bad_handling_tables(tmp_path, capsys, name, change, field):
         load_vehicle(path)
     message = str(info.value)
     assert "\n" not in message
-    assert re.search(rf"{re.escape(str(path))}: {re.escape(field)}(:| \(|\.)", message), message
+    assert re.search(rf"{re.escape(str(path))}: {re.escape(field)}(:| \(|\.| )", message), message
     assert main(["info", "--vehicle", str(path)]) == 1
     assert field in _error_line(capsys)
 
