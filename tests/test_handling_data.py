@@ -66,6 +66,16 @@ def test_default_handling_data(full):
     require_handling_data(full)   # complete
 
 
+def test_replace_keeps_the_static_load_of_the_tires(full):
+    import dataclasses
+
+    heavier = full.replace(sprung=dataclasses.replace(full.sprung, mass=2000.0))
+    expected = (0.5 * 2000.0 * B / (A + B) + M_U) * G
+    assert heavier.front.tire_forces.fz_nominal == pytest.approx(expected)
+    assert heavier.front.tire_forces.tire.fz_nominal == pytest.approx(expected)
+    assert heavier.front.tire_forces == full.front.tire_forces   # the same file data
+
+
 def test_cornering_coefficient_is_a_radial_tires(full):
     # Gillespie (1992): radial passenger tires 0.11-0.19 per degree of load, about 0.15
     for axle in full.axles:

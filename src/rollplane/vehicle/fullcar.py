@@ -181,8 +181,9 @@ class FullVehicle:
                                             for name in names})
 
     def replace(self, **changes):
-        """A validated copy with top-level fields replaced (``dataclasses.replace`` + checks)."""
-        vehicle = dataclasses.replace(self, **changes)
+        """A validated copy with top-level fields replaced (``dataclasses.replace`` + checks);
+        a linear tire's static load and ``K_tl`` follow a changed mass, station or corner."""
+        vehicle = _with_tire_loads(dataclasses.replace(self, **changes))
         validate_full(vehicle)
         return vehicle
 
@@ -252,6 +253,23 @@ def full_vehicle_from_dict(data, source="dict", base_dir=None):
         aero=read_aero(data["aero"]) if "aero" in data else None)
     validate_full(vehicle)
     return vehicle
+
+
+def _with_tire_loads(vehicle):
+    """``vehicle`` with each axle's tire data at its current static load per tire and ``K_tl``
+    (the derived ``fz_nominal`` and ``lateral_stiffness`` of :class:`TireForces`)."""
+    changes = {}
+    for axle in vehicle.axles:
+        data = axle.tire_forces
+        if data is None:
+            continue
+        load = _static_tire_load(axle, vehicle.sprung, vehicle.gravity) \
+            if data.model == "linear" else None
+        stiffness = axle.right.tire.lateral_stiffness
+        if (data.fz_nominal, data.lateral_stiffness) != (load, stiffness):
+            changes[axle.name] = dataclasses.replace(axle, tire_forces=dataclasses.replace(
+                data, fz_nominal=load, lateral_stiffness=stiffness))
+    return dataclasses.replace(vehicle, **changes) if changes else vehicle
 
 
 def _static_tire_load(axle, sprung, gravity):
