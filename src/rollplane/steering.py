@@ -357,7 +357,7 @@ SWD_DISPLACEMENT_MIN = 1.83            # [m], GVWR <= 3500 kg (1.52 m above)
 
 @dataclass(frozen=True)
 class SineWithDwell(_SteeringInput):
-    """The sine with dwell of FMVSS No. 126 S7.9 (49 CFR 571.126; UN GTR No. 8, 7.9).
+    """The sine with dwell of FMVSS No. 126 S7.9 (49 CFR 571.126; the same test in UN GTR No. 8).
 
     A 0.7 Hz sine of amplitude ``steer``: its first half-wave, then the second half-wave up to its
     peak (three quarters of the period, 1.0714 s), held there for 500 ms (the dwell), then the
