@@ -63,6 +63,9 @@ def test_default_handling_data(full):
     assert full.longitudinal == Longitudinal(brake_balance_front=0.65, driven_axle="rear")
     assert full.aero is None
     assert full.sprung.yaw_inertia == 3000.0 and full.sprung.roll_yaw_product == 0.0
+    assert full.width == 1.80
+    assert steering.LaneChange.for_vehicle(full).lanes()[0][3] == pytest.approx(
+        (1.1 * 1.80 + 0.25) / 2)
     require_handling_data(full)   # complete
 
 
@@ -245,6 +248,7 @@ BAD = [
      "sprung.yaw_inertia"),
     ("roll_yaw_product", ('roll_yaw_product = "0 kg m^2"', 'roll_yaw_product = "1300 kg m^2"'),
      "sprung.roll_yaw_product"),
+    ("width_below_track", ('width = "1.80 m"', 'width = "1.2 m"'), "width"),
     ("top_unknown_table", ("[longitudinal]", "[handling]\nx = 1\n\n[longitudinal]"), "top level"),
 ]
 
@@ -323,10 +327,12 @@ def test_info_prints_the_handling_data(tmp_path, capsys):
         43000.0 * math.pi / 180.0 / static_front)
     assert data["steering"]["ratio"] == 16.0 and data["longitudinal"]["driven_axle"] == "rear"
     assert data["yaw_inertia_kg_m2"] == 3000.0 and data["aero"] is None
+    assert data["width_m"] == 1.80
     # a ride-only file: the tables shown as missing
     text = default_full_vehicle_text()
     text = text[:text.index("# Steering (HANDLING.md 3")]
     text = _edit('yaw_inertia = "3000 kg m^2"', "", text)
+    text = _edit('width = "1.80 m"', "", text)
     start = text.index("[axles.front.tire_forces]")
     text = text[:start] + text[text.index("[axles.front.anti_roll_bar]"):]
     path = _write(tmp_path, text)
@@ -334,6 +340,8 @@ def test_info_prints_the_handling_data(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "front tires: - (no tire_forces table" in out and "steering: -" in out
     assert "yaw inertia I_z -" in out
+    with pytest.raises(ValueError, match="^width: the vehicle has no overall width"):
+        steering.LaneChange.for_vehicle(load_vehicle(path))
 
 
 def test_ride_data_unchanged_by_the_new_tables(full):

@@ -70,6 +70,21 @@ class LaneChange(_SteeringInput):
     speed_mode: str = field(default="hold", init=False)
     initial_x: ClassVar[float] = -RUN_IN
 
+    @classmethod
+    def for_vehicle(cls, vehicle, **options):
+        """The course for a full vehicle's overall ``width`` (its file's top-level ``width``).
+
+        Raises
+        ------
+        ValueError
+            Naming ``width`` when the vehicle has none.
+        """
+        width = getattr(vehicle, "width", None)
+        if width is None:
+            raise ValueError("width: the vehicle has no overall width (the file's top-level "
+                             "width = \"1.80 m\"), needed for the ISO 3888-2 course")
+        return cls(width=width, **options)
+
     def __post_init__(self):
         _positive(self.width, "width")
         _speed(self.speed)

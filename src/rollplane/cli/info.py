@@ -166,7 +166,7 @@ def _handling_data(vehicle):
                                 "file": str(data.file) if data.file else None,
                                 "packaged": data.packaged, "sigma_y_m": data.sigma_y,
                                 "sigma_y_rule": data.sigma_y is None}
-    return {"yaw_inertia_kg_m2": sprung.yaw_inertia,
+    return {"width_m": vehicle.width, "yaw_inertia_kg_m2": sprung.yaw_inertia,
             "roll_yaw_product_kg_m2": sprung.roll_yaw_product, "tire_forces": tires,
             **{name: (None if getattr(vehicle, name) is None
                       else dataclasses.asdict(getattr(vehicle, name)))
@@ -178,7 +178,9 @@ def _print_handling(data):
     import math
 
     yaw = data["yaw_inertia_kg_m2"]
-    print(f"  handling data (HANDLING.md): yaw inertia I_z "
+    width = data["width_m"]
+    print(f"  handling data (HANDLING.md): width {'-' if width is None else f'{width:.3f} m'}, "
+          f"yaw inertia I_z "
           f"{'-' if yaw is None else f'{yaw:.1f} kg m^2'}, I_xz "
           f"{data['roll_yaw_product_kg_m2']:.1f} kg m^2")
     for name, tire in data["tire_forces"].items():

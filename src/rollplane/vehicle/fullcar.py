@@ -34,7 +34,7 @@ AXLE_NAMES = ("front", "rear")
 WHEELBASE_TOLERANCE = 1e-6   # a + b must equal a given wheelbase to this [m]
 
 _TOP = ("model", "name", "gravity", "sprung", "axles")
-_TOP_OPTIONAL = ("steering", "longitudinal", "aero")   # handling data (HANDLING.md)
+_TOP_OPTIONAL = ("width", "steering", "longitudinal", "aero")   # handling data (HANDLING.md)
 _SPRUNG = ("mass", "roll_inertia", "pitch_inertia", "cg")
 _SPRUNG_OPTIONAL = ("yaw_inertia", "roll_yaw_product")
 _STATIONS = ("x_to_front_axle", "x_to_rear_axle", "wheelbase")
@@ -130,6 +130,8 @@ class FullVehicle:
     sprung : FullSprung
     front, rear : Axle     stations ``x = +a`` and ``x = -b``
     source : str           where the data came from (file path or "default"); not compared
+    width : float or None                overall width [m] (the ISO 3888-2 course); None: not
+                                         given
     steering : Steering or None          ``[steering]`` (HANDLING.md 3); None: not given
     longitudinal : Longitudinal or None  ``[longitudinal]`` (brake balance, driven axle)
     aero : Aero or None                  ``[aero]``; None: no aerodynamic force (the default)
@@ -148,6 +150,7 @@ class FullVehicle:
     rear: Axle
     source: str = field(default="default", compare=False)
     steering: Steering | None = None
+    width: float | None = None
     longitudinal: Longitudinal | None = None
     aero: Aero | None = None
 
@@ -250,7 +253,8 @@ def full_vehicle_from_dict(data, source="dict", base_dir=None):
         steering=read_steering(data["steering"]) if "steering" in data else None,
         longitudinal=(read_longitudinal(data["longitudinal"]) if "longitudinal" in data
                       else None),
-        aero=read_aero(data["aero"]) if "aero" in data else None)
+        aero=read_aero(data["aero"]) if "aero" in data else None,
+        width=_positive(data["width"], "length", "width") if "width" in data else None)
     validate_full(vehicle)
     return vehicle
 

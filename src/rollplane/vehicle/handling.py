@@ -407,6 +407,11 @@ def validate_handling(vehicle):
         if longitudinal.driven_axle not in DRIVEN_AXLES:
             raise VehicleError("longitudinal.driven_axle: expected \"front\" or \"rear\", got "
                                f"{longitudinal.driven_axle!r}")
+    if vehicle.width is not None:
+        track = max(2.0 * axle.half_track for axle in vehicle.axles)
+        if not (math.isfinite(vehicle.width) and vehicle.width > track):
+            raise VehicleError(f"width: the overall width must exceed the track "
+                               f"({track:g} m), got {vehicle.width!r}")
     sprung = vehicle.sprung
     if sprung.yaw_inertia is not None and not (math.isfinite(sprung.yaw_inertia)
                                                and sprung.yaw_inertia > 0):

@@ -186,6 +186,8 @@ def full_vehicle_to_toml(vehicle, header=None, relative_to=None):
     lines += ['model = "full"',
               f"name = {json.dumps(vehicle.name)}",
               _kv(f"gravity = {_q(vehicle.gravity, 'm/s^2')}", "g"),
+              *([_kv(f"width = {_q(vehicle.width, 'm')}", "overall width")]
+                if vehicle.width is not None else []),
               "\n[sprung]",
               _kv(f"mass = {_q(sprung.mass, 'kg')}", "m_s"),
               _kv(f"roll_inertia = {_q(sprung.roll_inertia, 'kg m^2')}", "I_x about the CG"),
