@@ -11,7 +11,8 @@ The file has a header row and one row per sample:
 With a speed column the speed is held to it (``speed_mode = "hold"``, its first value the
 initial speed); with an ``a_x`` column the run starts at the given ``speed`` and follows the
 acceleration (``speed_mode = "a_x"``); with neither it holds the given ``speed``.
-``demand_table(duration)`` gives the column's history. Every error is one line naming the row or column.
+``demand_table(duration)`` gives the column's history. Every error is one line naming the row or
+column.
 """
 from __future__ import annotations
 
