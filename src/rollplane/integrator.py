@@ -51,6 +51,10 @@ STATUS_NOT_ASSEMBLED = 1
 STATUS_NOT_FINITE = 2
 STATUS_STEP_UNDERFLOW = 3
 STATUS_TOO_MANY_STEPS = 4
+# A model may end a run on purpose: ``evaluate`` returns a code >= STATUS_STOPPED while filling an
+# output sample (never in a stage), and the run ends there with the samples before it. The codes
+# and their messages are the model's (``STOP_MESSAGES`` of its module).
+STATUS_STOPPED = 16
 STATUS_MESSAGES = {
     STATUS_OK: "ok",
     STATUS_NOT_ASSEMBLED: "the suspension linkage cannot assemble (the wheel travel or roll is "
@@ -121,7 +125,7 @@ def _overload_unowned(array):
 # Bound per model by build(): the model's right-hand side, its input-onset function and its sizes.
 # These module-level placeholders are never used: the functions below run only as build()'s copies.
 evaluate = next_input_change = None
-N_STATE = N_OUTPUTS = SCRATCH_SIZE = 0
+N_STATE = N_OUTPUTS = SCRATCH_SIZE = WORK_SIZE = 0
 
 def _record(t, y, p, road, lateral, work, scratch, row, series, k, peaks, tail_sum, tail_start):
     """Evaluate every measure at an output sample; keep its signed peak and tail sum."""
@@ -214,8 +218,8 @@ def _integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, t
     ys = vectors[14 * n:15 * n]
     yd = vectors[15 * n:16 * n]
     sample_xdot = vectors[16 * n:17 * n]   # the state derivative at an output sample (unused)
-    work = buffer[_N_VECTORS * n:_N_VECTORS * n + 24]
-    row = buffer[_N_VECTORS * n + 24:_N_VECTORS * n + 24 + N_OUTPUTS]
+    work = buffer[_N_VECTORS * n:_N_VECTORS * n + WORK_SIZE]
+    row = buffer[_N_VECTORS * n + WORK_SIZE:_N_VECTORS * n + WORK_SIZE + N_OUTPUTS]
     no_row = buffer[:0]   # stage evaluations fill no output row
     for i in range(n):
         y[i] = x0[i]
@@ -336,7 +340,7 @@ def _integrate(p, road, lateral, x0, t_end, output_step, rtol, atol, max_step, t
                             next_sample, peaks, tail_mean, tail_start)
                 n_rhs += 1
                 if s != MODEL_OK:
-                    result = STATUS_NOT_ASSEMBLED
+                    result = s if s >= STATUS_STOPPED else STATUS_NOT_ASSEMBLED
                     break
                 next_sample += 1
             if result != STATUS_OK:
@@ -398,7 +402,7 @@ def integrate_scipy(p, road, lateral, x0, t_end, output_step, rtol, atol, max_st
     """
     from scipy.integrate import solve_ivp
 
-    work = np.empty(24)
+    work = np.empty(WORK_SIZE)
     empty = np.empty(0)
 
     def fun(t, x):
@@ -449,7 +453,8 @@ _TEMPLATES = (("_record", dict(cache=True)), ("_integrate", dict(cache=True)),
               ("integrate_scipy", None))
 
 
-def build(name, evaluate, n_state, n_outputs, next_input_change=no_input_changes):
+def build(name, evaluate, n_state, n_outputs, next_input_change=no_input_changes,
+          work_size=24):
     """Compile the integrator for one model.
 
     Parameters
@@ -460,13 +465,15 @@ def build(name, evaluate, n_state, n_outputs, next_input_change=no_input_changes
     evaluate : numba dispatcher
         The model's compiled right-hand side, ``evaluate(t, x, p, road, accel, xdot, work, row)``
         returning ``0`` for a valid state: ``x`` (``n_state``) the state, ``p`` the parameter
-        vector, ``road``/``accel`` the input tables, ``xdot`` the output derivative, ``work`` 24
-        scratch values, ``row`` the ``n_outputs`` measures (filled only when it has that size).
+        vector, ``road``/``accel`` the input tables, ``xdot`` the output derivative, ``work``
+        ``work_size`` scratch values, ``row`` the ``n_outputs`` measures (filled only when it has that size).
     n_state, n_outputs : int
         State size and number of output measures.
     next_input_change : numba dispatcher, optional
         ``next_input_change(t, p)``: the time [s] of the next onset of an input after ``t``
         (``inf`` if none), where the integrator ends a step exactly.
+    work_size : int, optional
+        Scratch values the model's ``evaluate`` gets as ``work`` (default 24).
 
     Returns
     -------
@@ -477,7 +484,8 @@ def build(name, evaluate, n_state, n_outputs, next_input_change=no_input_changes
     namespace = dict(globals())
     namespace.update(evaluate=evaluate, next_input_change=next_input_change,
                      N_STATE=int(n_state), N_OUTPUTS=int(n_outputs),
-                     SCRATCH_SIZE=_N_VECTORS * int(n_state) + 24 + int(n_outputs))
+                     WORK_SIZE=int(work_size),
+                     SCRATCH_SIZE=_N_VECTORS * int(n_state) + int(work_size) + int(n_outputs))
     built = {}
     for function_name, options in _TEMPLATES:
         template = globals()[function_name]

@@ -118,6 +118,23 @@ N_AXLE_COLUMNS = 15
 def axle_dynamics(t, p, road, row, fill, cols, axle, off_left, off_right, speed, g, z_a, phi_s,
                   z_uL, z_uR, z_a_dot, phi_s_dot, z_uL_dot, z_uR_dot, z_a_conv, exact, cos_phi_s,
                   sin_phi_s):
+    """One roll-plane axle's share of ``M``, ``Q`` and ``h`` with the lateral tire spring (the
+    half-car and the full vehicle): :func:`axle_dynamics_patch` without its contact-patch
+    kinematics; arguments and the first 21 results as there."""
+    out = axle_dynamics_patch(t, p, road, row, fill, cols, axle, off_left, off_right, speed, g,
+                              z_a, phi_s, z_uL, z_uR, z_a_dot, phi_s_dot, z_uL_dot, z_uR_dot,
+                              z_a_conv, exact, cos_phi_s, sin_phi_s, True)
+    return (out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8], out[9],
+            out[10], out[11], out[12], out[13], out[14], out[15], out[16], out[17], out[18],
+            out[19], out[20])
+
+
+
+# inline='always': merged into the compiled right-hand side (no call, no array passing there)
+@njit(cache=True, inline='always')
+def axle_dynamics_patch(t, p, road, row, fill, cols, axle, off_left, off_right, speed, g, z_a,
+                        phi_s, z_uL, z_uR, z_a_dot, phi_s_dot, z_uL_dot, z_uR_dot, z_a_conv,
+                        exact, cos_phi_s, sin_phi_s, lateral_spring):
     """One roll-plane axle's share of ``M``, ``Q`` and ``h`` (MODEL.md 4-5), without the sprung
     mass: both corners (unsprung mass and spindle inertia, strut spring and damper, tire vertical
     and lateral forces, gravity on the unsprung masses) and the anti-roll bar.
@@ -142,13 +159,23 @@ def axle_dynamics(t, p, road, row, fill, cols, axle, off_left, off_right, speed,
     exact : bool             exact kinematics and convective terms (else the paper preset)
     cos_phi_s, sin_phi_s : float  of the chassis roll (1, 0 for the paper preset)
 
+    lateral_spring : bool
+        Apply the lateral tire spring ``-K_tl s`` (MODEL.md 5). Without it (the handling model's
+        slip tire, HANDLING.md 2) the caller applies the tire's lateral force itself, through the
+        contact-patch kinematics returned here.
+
     Returns
     -------
     tuple
         ``(status, M_aa, M_pa, M_pp, M_La, M_Lp, M_LL, M_Ra, M_Rp, M_RR, Q_a, Q_p, Q_L, Q_R, h_a,
         h_p, h_L, h_R, F_tL, F_tR, theta_T)``: the axle's entries of the (symmetric) mass matrix
         (its wheels are coupled only through the chassis), generalized forces [N, N m] and
-        convective terms, the tire loads [N] and the anti-roll-bar twist [rad].
+        convective terms, the tire loads [N] and the anti-roll-bar twist [rad]; then per side
+        (left, then right) the wheel centre's lateral position ``C_y`` [m] and its derivatives
+        with respect to ``(z_a, phi_s, z_u)``, its convective acceleration ``d2C_y/dt2`` at
+        ``w_ddot = 0`` [m/s^2] (exact preset; 0 for the paper's), the contact-patch lateral
+        displacement ``s`` [m] and its derivatives, the spindle angle ``phi`` [rad] and the
+        contact flag (1.0 or 0.0): 11 values per side.
     """
     status = STATUS_OK
     m00 = m10 = m11 = 0.0
@@ -163,6 +190,8 @@ def axle_dynamics(t, p, road, row, fill, cols, axle, off_left, off_right, speed,
     arb_zuR = 0.0
     F_tL = 0.0
     F_tR = 0.0
+    CyL = dCyL_zs = dCyL_ph = dCyL_zu = convL = sL = dsL_zs = dsL_ph = dsL_zu = phiL = cL = 0.0
+    CyR = dCyR_zs = dCyR_ph = dCyR_zu = convR = sR = dsR_zs = dsR_ph = dsR_zu = phiR = cR = 0.0
     for side in range(2):
         off = off_left if side == LEFT else off_right
         z_u = z_uL if side == LEFT else z_uR
@@ -218,7 +247,7 @@ def axle_dynamics(t, p, road, row, fill, cols, axle, off_left, off_right, speed,
         z0, z0_dot = road_at(t, p, road, off, side, speed)
         d_t = p[off + S_DELTA_U] + z0 - z_u
         f_t, contact = tire_vertical_force(d_t, z0_dot - z_u_dot, p[off + S_K_T], p[off + S_C_T])
-        f_lat = tire_lateral_force(s, p[off + S_K_TL], contact)
+        f_lat = tire_lateral_force(s, p[off + S_K_TL], contact) if lateral_spring else 0.0
         fk += f_t - m_u * g
         f0 += f_lat * ds_zs
         f1 += f_lat * ds_ph
@@ -229,14 +258,21 @@ def axle_dynamics(t, p, road, row, fill, cols, axle, off_left, off_right, speed,
         arb_height += sign * hT
         arb_zs += sign * dhT_zs
         arb_ph += sign * dhT_ph
+        conv = Cy_conv if exact else 0.0
         if side == LEFT:
             arb_zuL = -dhT_zu
             F_tL = f_t
             mL0, mL1, mLL, fL, hL = mk0, mk1, mkk, fk, hk
+            CyL, dCyL_zs, dCyL_ph, dCyL_zu, convL = Cy, dCy_zs, dCy_ph, dCy_zu, conv
+            sL, dsL_zs, dsL_ph, dsL_zu, phiL = s, ds_zs, ds_ph, ds_zu, phi
+            cL = 1.0 if contact else 0.0
         else:
             arb_zuR = dhT_zu
             F_tR = f_t
             mR0, mR1, mRR, fR, hR = mk0, mk1, mkk, fk, hk
+            CyR, dCyR_zs, dCyR_ph, dCyR_zu, convR = Cy, dCy_zs, dCy_ph, dCy_zu, conv
+            sR, dsR_zs, dsR_ph, dsR_zu, phiR = s, ds_zs, ds_ph, ds_zu, phi
+            cR = 1.0 if contact else 0.0
         if fill:
             row[cols[0] + side] = z_u
             row[cols[1] + side] = z_u_dot
@@ -262,7 +298,9 @@ def axle_dynamics(t, p, road, row, fill, cols, axle, off_left, off_right, speed,
     fL -= torque * arb_zuL
     fR -= torque * arb_zuR
     return (status, m00, m10, m11, mL0, mL1, mLL, mR0, mR1, mRR, f0, f1, fL, fR, h0, h1, hL, hR,
-            F_tL, F_tR, theta)
+            F_tL, F_tR, theta,
+            CyL, dCyL_zs, dCyL_ph, dCyL_zu, convL, sL, dsL_zs, dsL_ph, dsL_zu, phiL, cL,
+            CyR, dCyR_zs, dCyR_ph, dCyR_zu, convR, sR, dsR_zs, dsR_ph, dsR_zu, phiR, cR)
 
 
 
