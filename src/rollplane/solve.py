@@ -42,6 +42,8 @@ DEFAULT_MAX_STEP = 1e-2        # [s]; peaks converged (docs/performance.md): the
                                # 5 ms apart) from stepping over a short input feature
 JACKING_WINDOW = 0.5           # [s], STUDIES.md
 INPUT_NAMES = ("bump", "pothole", "lateral", "braking", "road", "none")
+STEERING_INPUT_NAMES = models.STEERING_INPUTS   # the handling model's (HANDLING.md 3)
+DEFAULT_SPEED = 3.0            # [m/s], the ride inputs'
 DEFAULT_BUMP_AMPLITUDE = 0.05  # [m], MODEL.md 7
 DEFAULT_PULSE_LENGTH = 0.4     # [m]
 DEFAULT_A_MAX = 6.0            # [m/s^2]
@@ -143,10 +145,11 @@ def _reject_unused(options, context, allowed_with=None):
         raise ValueError(f"{', '.join(given)} do(es) not apply to {context}")
 
 
-def prepare(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude=None,
+def prepare(vehicle=None, *, preset="exact", input="bump", speed=None, amplitude=None,
             wheel=None, x_d=None, a_max=None, sigma=None, a_x=None, wheelbase_delay=None,
             damper=None, zeta_c=None, rho=None, duration=3.0, road=None, lateral=None,
-            longitudinal=None, tire_damping=True, initial_state=None, statics=None, cache=None):
+            longitudinal=None, tire_damping=True, initial_state=None, statics=None, cache=None,
+            steer=None, steer_rate=None, frequency=None, steering=None, tilt_rate=None):
     """Build the :class:`RunSpec` of one run (the options are those of :func:`simulate`).
 
     ``cache`` (a dict kept by the caller across calls with the same vehicle, as in
@@ -157,9 +160,23 @@ def prepare(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude=
 
     if vehicle is None:
         vehicle = load_vehicle()
-    mod = models.model_of(vehicle)
+    mod = models.model_for(vehicle, input, steering)
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be a finite number of seconds > 0, got {duration!r}")
+    if input in STEERING_INPUT_NAMES or steering is not None:
+        return _prepare_steered(mod, vehicle, preset=preset, input=input, speed=speed,
+                                ride_options=dict(amplitude=amplitude, wheel=wheel, x_d=x_d,
+                                                  a_max=a_max, sigma=sigma, a_x=a_x,
+                                                  wheelbase_delay=wheelbase_delay,
+                                                  lateral=lateral, longitudinal=longitudinal),
+                                damper=damper, zeta_c=zeta_c, rho=rho, duration=duration,
+                                road=road, tire_damping=tire_damping,
+                                initial_state=initial_state, statics=statics, cache=cache,
+                                steer=steer, steer_rate=steer_rate, frequency=frequency,
+                                steering=steering, tilt_rate=tilt_rate)
+    _reject_unused({"steer": steer, "steer_rate": steer_rate, "frequency": frequency,
+                    "tilt_rate": tilt_rate}, f"input={input!r} (they go with a steering input)")
+    speed = DEFAULT_SPEED if speed is None else speed
     if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
         raise ValueError(f"speed must be a finite number of m/s > 0, got {speed!r}")
     road_input, lateral_input, longitudinal_input = resolve_inputs(
@@ -187,6 +204,40 @@ def prepare(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude=
     return RunSpec(params, road_table, lateral_table, float(duration), x0, metadata, mod.NAME)
 
 
+def _prepare_steered(mod, vehicle, *, preset, input, speed, ride_options, damper, zeta_c, rho,
+                     duration, road, tire_damping, initial_state, statics, cache, steer,
+                     steer_rate, frequency, steering, tilt_rate):
+    """The :class:`RunSpec` of a steering or tilt-table run (the handling model)."""
+    from .models import steer_inputs
+
+    _reject_unused(ride_options, f"input={input!r} (a steering input)")
+    run_input, speed = steer_inputs.resolve(vehicle, input, steering=steering, steer=steer,
+                                            steer_rate=steer_rate, frequency=frequency,
+                                            speed=speed, duration=duration, tilt_rate=tilt_rate)
+    key = ("handling", damper, zeta_c, rho, preset, bool(tire_damping))
+    if cache is not None and key in cache:
+        vehicle, base = cache[key]
+    else:
+        vehicle = resolve_damper(vehicle, damper, zeta_c, rho)
+        base = mod.parameter_vector(vehicle, preset, tire_damping=tire_damping, statics=statics)
+        if cache is not None:
+            cache[key] = (vehicle, base)
+    params = mod.set_inputs(base.copy(), road=road, run=run_input, speed=speed)
+    road_table, table = mod.input_tables(road=road, run=run_input, speed=speed,
+                                         duration=duration)
+    x0 = mod.initial_state(initial_state, speed=speed)
+    metadata = {
+        "vehicle": vehicle.name, "model": mod.NAME, "preset": preset,
+        "input": input if input is not None else type(steering).__name__,
+        "speed_m_s": float(speed), "damper": mod.damper_names(vehicle),
+        "duration_s": float(duration), "tire_damping": tire_damping, "road": _describe(road),
+        "steer_deg": steer, "steer_rate_deg_s": steer_rate, "frequency_Hz": frequency,
+        "speed_mode": run_input.speed_mode,
+        "tire_models": {axle.name: axle.tire_forces.model for axle in vehicle.axles},
+    }
+    return RunSpec(params, road_table, table, float(duration), x0, metadata, mod.NAME)
+
+
 def _describe(obj):
     if obj is None:
         return None
@@ -208,12 +259,13 @@ def _check_solver_options(output_rate, rtol, atol, max_step):
         raise ValueError(f"rtol must be < 1 (a relative error tolerance), got {rtol!r}")
 
 
-def simulate(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude=None,
+def simulate(vehicle=None, *, preset="exact", input="bump", speed=None, amplitude=None,
              wheel=None, x_d=None, a_max=None, sigma=None, a_x=None, wheelbase_delay=None,
              damper=None, zeta_c=None, rho=None, duration=3.0, road=None, lateral=None,
              longitudinal=None, tire_damping=True, initial_state=None,
              output_rate=DEFAULT_OUTPUT_RATE, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL,
-             max_step=DEFAULT_MAX_STEP, method="compiled"):
+             max_step=DEFAULT_MAX_STEP, method="compiled", steer=None, steer_rate=None,
+             frequency=None, steering=None, tilt_rate=None):
     """Simulate one run of a vehicle from static equilibrium.
 
     Parameters
@@ -223,7 +275,7 @@ def simulate(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude
         (FULLCAR.md) runs the 7-DOF model.
     preset : {"exact", "paper"}
         Model preset (MODEL.md 5).
-    input : {"bump", "pothole", "lateral", "braking", "road", "none"}
+    input : {"bump", "pothole", "lateral", "braking", "road", "none", or a steering input}
         ``bump``/``pothole``: rounded pulse of Eq. 19 (``amplitude`` [m], default 0.05; ``x_d``
         [m], default 0.4; ``wheel``, default right: half-car right/left/both, full vehicle
         FL/FR/RL/RR/left/right/front/rear/all, with ``wheelbase_delay`` (default True: the rear
@@ -233,9 +285,18 @@ def simulate(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude
         rounded step of longitudinal acceleration ``a_x`` [m/s^2] (default -6; positive
         accelerates) or ``longitudinal=`` a :class:`~rollplane.inputs.AccelerationProfile`.
         ``road``: ``road=`` a :class:`~rollplane.inputs.RoadProfile`. ``none``: free response
-        from ``initial_state``.
+        from ``initial_state``. Steering inputs (a full vehicle with its handling data; they
+        run the handling model, HANDLING.md): ``ramp-steer`` (ISO 4138, ``steer_rate`` [deg/s],
+        default 13.5, up to ``steer`` [deg] if given), ``step-steer`` (ISO 7401: to ``steer``
+        [deg] at ``steer_rate``, default 400), ``sine-steer`` (``steer`` amplitude,
+        ``frequency`` [Hz], default 0.5), ``sweep-steer`` (``steer``, 0.1-3 Hz),
+        ``sine-dwell`` (FMVSS 126: ``steer`` amplitude, 0.7 Hz, coasting), ``fishhook``,
+        ``lane-change``, ``steer-table`` (``steering=`` a :mod:`rollplane.steering` object), and
+        ``tilt-table`` (at rest, gravity tilted in the roll plane at ``tilt_rate`` [deg/s],
+        default 0.5). Steering-wheel angles are positive to the RIGHT.
     speed : float
-        Forward speed [m/s].
+        Forward speed [m/s] (default 3 for the ride inputs, 80 km/h for most steering inputs;
+        a steering input holds it, the sine with dwell coasts from it).
     damper : str or Damper, optional
         A damper name of the vehicle (``linear``, ``bilinear_0.2_2``, ...), a Damper, or
         ``"bilinear"`` with ``zeta_c`` [-] and ``rho`` [-] (every strut; a full vehicle builds it on
@@ -267,7 +328,9 @@ def simulate(vehicle=None, *, preset="exact", input="bump", speed=3.0, amplitude
                    wheel=wheel, x_d=x_d, a_max=a_max, sigma=sigma, a_x=a_x,
                    wheelbase_delay=wheelbase_delay, damper=damper, zeta_c=zeta_c, rho=rho,
                    duration=duration, road=road, lateral=lateral, longitudinal=longitudinal,
-                   tire_damping=tire_damping, initial_state=initial_state)
+                   tire_damping=tire_damping, initial_state=initial_state, steer=steer,
+                   steer_rate=steer_rate, frequency=frequency, steering=steering,
+                   tilt_rate=tilt_rate)
     return run(spec, output_rate=output_rate, rtol=rtol, atol=atol, max_step=max_step,
                method=method)
 
@@ -302,14 +365,23 @@ def run(spec, *, output_rate=DEFAULT_OUTPUT_RATE, rtol=DEFAULT_RTOL, atol=DEFAUL
     status = kernel.integrate(spec.params, spec.road_table, spec.lateral_table,
                               spec.initial_state, spec.duration, output_step, rtol, atol,
                               max_step, JACKING_WINDOW, series, peaks, tail, stats)
-    return _result(series[:int(stats[4])], status, stats, metadata, mod.OUTPUT_COLUMNS)
+    return _result(series[:int(stats[4])], status, stats, metadata, mod.OUTPUT_COLUMNS, mod)
 
 
-def _result(series, status, stats, metadata, output_columns):
+def _result(series, status, stats, metadata, output_columns, mod=None):
     info = {"rhs_evaluations": int(stats[1]), "steps": int(stats[2]),
             "rejected_steps": int(stats[3])}
+    summary = getattr(mod, "run_summary", None)
+    if summary is not None:
+        metadata = dict(metadata, **summary(series))
     if status == STATUS_OK:
         return SimulationResult(series, "ok", "ok", metadata, info, output_columns)
+    stopped = getattr(mod, "STOP_MESSAGES", {}).get(int(status))
+    if stopped is not None:
+        # the model ended the run on purpose (a spin-out, a rollover): its samples up to then
+        t_end = series[-1, 0] if len(series) else 0.0
+        message = f"run ended at t = {t_end:.3f} s: the vehicle {stopped}"
+        return SimulationResult(series, stopped, message, metadata, info, output_columns)
     message = f"run failed at t = {stats[0]:.6f} s: {STATUS_MESSAGES[int(status)]}"
     return SimulationResult(series, "failed", message, metadata, info, output_columns)
 
@@ -349,6 +421,11 @@ def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPU
     specs = [prepare(vehicle, statics=statics, cache=cache, **case) for case in cases]
     if not specs:
         return [] if series else _peaks_frame([], [], [], [], mod.OUTPUT_COLUMNS)
+    # the cases' model (a steering input runs the handling model): one model per batch
+    mod = models.module(specs[0].model)
+    if any(spec.model != mod.NAME for spec in specs):
+        raise ValueError("all cases of one batch must run the same model (steering inputs and "
+                         "ride inputs go in separate batches)")
     road_table = specs[0].road_table
     lateral_table = specs[0].lateral_table
     for spec in specs:
@@ -380,7 +457,7 @@ def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPU
                                 output_rate_Hz=output_rate, method="compiled")
                 if series:
                     results.append(_result(out[i, :int(stats[i, 4])], status[i], stats[i],
-                                           metadata, mod.OUTPUT_COLUMNS))
+                                           metadata, mod.OUTPUT_COLUMNS, mod))
                 else:
                     peak_rows.append(peaks[i])
                     tail_rows.append(tails[i])
@@ -391,10 +468,11 @@ def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPU
         bar.close()
     if series:
         return results
-    return _peaks_frame(peak_rows, tail_rows, stat_rows, status_rows, mod.OUTPUT_COLUMNS)
+    return _peaks_frame(peak_rows, tail_rows, stat_rows, status_rows, mod.OUTPUT_COLUMNS,
+                        getattr(mod, "STOP_MESSAGES", {}))
 
 
-def _peaks_frame(peak_rows, tail_rows, stat_rows, status_rows, output_columns):
+def _peaks_frame(peak_rows, tail_rows, stat_rows, status_rows, output_columns, stops=None):
     import pandas as pd
 
     columns = [name for name, _, _ in output_columns]
@@ -405,8 +483,11 @@ def _peaks_frame(peak_rows, tail_rows, stat_rows, status_rows, output_columns):
         record.update({f"peak_{name}": float(peaks[i]) for i, name in enumerate(columns)
                        if name != "t"})
         record["jacking_m"] = float(tails[columns.index("z_s")])
-        record["status"] = "ok" if status == STATUS_OK else "failed"
+        stopped = (stops or {}).get(status)
+        record["status"] = "ok" if status == STATUS_OK else (stopped or "failed")
         record["message"] = ("ok" if status == STATUS_OK else
+                             f"run ended at t = {stats[0]:.3f} s: the vehicle {stopped}"
+                             if stopped else
                              f"run failed at t = {stats[0]:.6f} s: {STATUS_MESSAGES[status]}")
         record["rhs_evaluations"] = int(stats[1])
         records.append(record)

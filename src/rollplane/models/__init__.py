@@ -15,11 +15,15 @@ import importlib
 MODEL_MODULES = {
     "half": "rollplane.models.halfcar",    # MODEL.md: the roll-plane half-car of the paper
     "full": "rollplane.models.fullcar",  # FULLCAR.md: the full vehicle (heave, pitch, roll)
+    "handling": "rollplane.models.handling",   # HANDLING.md: the full vehicle steered
 }
+# inputs that steer the vehicle (HANDLING.md 3): they run the handling model of a full vehicle
+STEERING_INPUTS = ("ramp-steer", "step-steer", "sine-steer", "sweep-steer", "sine-dwell",
+                   "fishhook", "lane-change", "steer-table", "tilt-table")
 
 
 def module(name):
-    """The model module of a model name (``"half"``, ``"full"``)."""
+    """The model module of a model name (``"half"``, ``"full"``, ``"handling"``)."""
     try:
         return importlib.import_module(MODEL_MODULES[name])
     except KeyError:
@@ -33,3 +37,19 @@ def model_of(vehicle):
         raise TypeError(f"vehicle must be a Vehicle or FullVehicle (see load_vehicle), "
                         f"got {type(vehicle).__name__}")
     return module(name)
+
+
+def model_for(vehicle, input=None, steering=None):
+    """The model module that runs ``vehicle`` under ``input``: a steering input (or a steering
+    object ``steering``) runs the handling model of a full vehicle; on a half-car it is an
+    error; every other input runs the vehicle's own model (:func:`model_of`)."""
+    if input in STEERING_INPUTS or steering is not None:
+        what = f"input={input!r}" if input is not None else "steering="
+        if getattr(vehicle, "model", None) != "full":
+            raise ValueError(f"{what} steers the vehicle: it needs a full vehicle (model = "
+                             "\"full\"); the half-car has no yaw or tire slip")
+        from ..vehicle import require_handling_data
+
+        require_handling_data(vehicle, what)
+        return module("handling")
+    return model_of(vehicle)

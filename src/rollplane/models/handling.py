@@ -80,7 +80,9 @@ H_SPIN_BETA = H + 23      # sideslip beyond which the run ends as spun out [rad]
 H_ROLL_LIMIT = H + 24     # roll beyond which the run ends as rolled over [rad]
 H_LIFT_LIMIT = H + 25     # both wheels of a side lifted this high: rolled over [m]
 H_TRACK = H + 26          # front track [m] (Ackermann)
-N_HANDLING = 27
+H_SIGMA_RULE = H + 27     # 1.0: sigma_y = C_alpha(F_z) / K_tl per tire at its current load
+H_FZ_STATIC = H + 28      # static tire loads FL, FR, RL, RR [N]
+N_HANDLING = 32
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
@@ -265,7 +267,7 @@ def evaluate(t, x, p, road, table, xdot, work, row):
     u = x[X_U]
     v = x[X_V]
     r = x[X_R]
-    speed = abs(u)
+    road_speed = p[fullcar.P_SPEED]    # the road's features pass at the run's nominal speed
     delta_sw, demand, tilt = _inputs_at(t, x, p, table)
     g_full = p[fullcar.P_G]
     g = g_full * math.cos(tilt) if tilt != 0.0 else g_full
@@ -331,7 +333,7 @@ def evaluate(t, x, p, road, table, xdot, work, row):
          CyL, dCyL_zs, dCyL_ph, dCyL_zu, convL, sL, dsL_zs, dsL_ph, dsL_zu, phiL, cL,
          CyR, dCyR_zs, dCyR_ph, dCyR_zu, convR, sR, dsR_zs, dsR_ph, dsR_zu, phiR, cR
          ) = corner.axle_dynamics_patch(
-            t, p, road, row, fill, cols, axle, left, left + fullcar.N_SIDE, speed, g, z_a,
+            t, p, road, row, fill, cols, axle, left, left + fullcar.N_SIDE, road_speed, g, z_a,
             phi_s, x[wL], x[wL + 1], z_a_dot, phi_s_dot, z_uL_dot, z_uR_dot, z_a_conv, exact,
             cos_phi_s, sin_phi_s, False)
         if s != STATUS_OK:
@@ -411,10 +413,14 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         return status
 
     # --- steering (HANDLING.md 3): road-wheel angles of the four wheels ------------------------
-    ratio = p[H_RATIO]
-    delta0 = delta_sw / ratio
-    ackermann = (p[H_ACKERMANN] * p[H_TRACK] / (2.0 * p[fullcar.P_WHEELBASE]) * delta0
-                 * abs(delta0))
+    # the fraction A of the way to the full-Ackermann angle of each wheel, whose turn centre is
+    # at R = L / tan(delta) from the rear-axle centre: tan(delta_k) = L tan(delta) / (L - y_k
+    # tan(delta)) (y_k = +-t/2; rollplane.vehicle.Steering)
+    delta0 = delta_sw / p[H_RATIO]
+    tan0 = math.tan(delta0)
+    wheelbase = p[fullcar.P_WHEELBASE]
+    half_track = 0.5 * p[H_TRACK]
+    ack = p[H_ACKERMANN]
 
     # --- tire forces: slip of each contact patch in its wheel's frame ----------------------------
     F_x = F_y = M_z = 0.0
@@ -435,7 +441,10 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         toe = p[H_BUMP_STEER + a] * jounce
         delta = p[H_ROLL_STEER + a] * phi_s + (toe if side == 0 else -toe)
         if a == 0:
-            delta += delta0 + (-ackermann if side == 0 else ackermann)
+            y_wheel = half_track if side == 1 else -half_track
+            full = math.atan(wheelbase * tan0 / (wheelbase - y_wheel * tan0)) if ack != 0.0 \
+                else delta0
+            delta += delta0 + ack * (full - delta0)
         cd = math.cos(delta)
         sd = math.sin(delta)
         # contact-patch velocity in the vehicle frame (SAE), then in the wheel's frame
@@ -444,14 +453,27 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         vxw = vx_patch * cd + vy_patch * sd
         vyw = -vx_patch * sd + vy_patch * cd
         sigma = p[H_SIGMA + k]
+        if p[H_SIGMA_RULE] != 0.0:
+            # sigma_y = C_alpha(F_z) / K_tl at the current load (HANDLING.md 2), the load held
+            # above a tenth of the static one so that a lifting wheel keeps a finite length
+            load = max(F_t, 0.1 * p[H_FZ_STATIC + k])
+            sigma = abs(tires_compiled.cornering_stiffness(p, TIRE_OFFSET[k], load, phik)) / p[
+                off + corner.S_K_TL]
         deflection = x[X_TIRE + k]
         xdot[X_TIRE + k] = -(abs(vxw) / sigma) * deflection - vyw
         alpha_iso = math.atan(deflection / sigma)
         # ISO inclination: the spindle's absolute angle (right side down = top to the right)
-        fx_w, fy_iso, mz_iso, flags = tire_forces(p, TIRE_OFFSET[k], F_t, 0.0, alpha_iso, phik,
-                                                  vxw)
-        fy_w = -fy_iso          # W-axis y is to the left; SAE to the right
-        mz_w = -mz_iso          # about z up -> about z down
+        if p[H_TILT_RATE] > 0.0:
+            # on the tilt table the tire stands still on a surface that does not let it slide (a
+            # trip rail): the paper's lateral spring K_tl on the deflection, in contact
+            fy_w = p[off + corner.S_K_TL] * deflection if F_t > 0.0 else 0.0
+            mz_w = 0.0
+            flags = 0
+        else:
+            fx_w, fy_iso, mz_iso, flags = tire_forces(p, TIRE_OFFSET[k], F_t, 0.0, alpha_iso,
+                                                      phik, vxw)
+            fy_w = -fy_iso          # W-axis y is to the left; SAE to the right
+            mz_w = -mz_iso          # about z up -> about z down
         # longitudinal demand (HANDLING.md 2; docs/handling.md: demand, not wheel spin)
         work[w + K_FY] = fy_w
         work[w + K_MZ] = mz_w
@@ -493,7 +515,7 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         elif fx_w < -limit:
             fx_w = -limit
         room = limit * limit - fx_w * fx_w
-        if fy_w * fy_w > room:
+        if fy_w * fy_w > room and p[H_TILT_RATE] == 0.0:
             fy_w = math.copysign(math.sqrt(room), fy_w) if room > 0.0 else 0.0
         cd = math.cos(delta)
         sd = math.sin(delta)
@@ -668,3 +690,247 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         if (left_up and phi_s_dot > 0.0) or (right_up and phi_s_dot < 0.0):
             return STATUS_ROLLED_OVER
     return STATUS_OK
+
+
+# --- the model as the solver sees it ------------------------------------------------------------
+
+KERNEL = integrator.build("handling", evaluate, N_STATE, N_OUTPUTS, fullcar.next_input_change,
+                          work_size=WORK_SIZE)
+
+
+# --- Python layer ---------------------------------------------------------------------------------
+
+static_equilibrium = fullcar.static_equilibrium
+apply_damper = fullcar.apply_damper
+damper_names = fullcar.damper_names
+without_damping = fullcar.without_damping
+DEFAULT_SPEED_GAIN = 2.0        # [1/s]: the speed controller's bandwidth (hold mode)
+DEFAULT_SPIN_BETA_DEG = 30.0    # [deg]
+DEFAULT_ROLL_LIMIT_DEG = 45.0   # [deg]
+DEFAULT_LIFT_LIMIT = 0.25       # [m]
+DEFAULT_PREVIEW_TIME = 0.6      # [s]
+SPEED_MODES = {"coast": SPEED_COAST, "hold": SPEED_HOLD, "a_x": SPEED_AX}
+
+
+@dataclass(frozen=True)
+class HandlingInput:
+    """What drives one run of the handling model (built by :mod:`rollplane.models.steer_inputs`).
+
+    Attributes
+    ----------
+    steer : ndarray or None
+        ``2 x n`` ``[t [s], delta_sw [rad]]`` (steering-wheel angle, positive right), or None
+        (no steering, or the path-following driver of ``path``).
+    path : ndarray or None
+        ``2 x n`` ``[X [m], Y_path [m]]`` (Y positive right): a centreline the preview driver
+        follows (ISO 3888-2), or None.
+    speed_mode : str
+        ``"hold"`` (a speed controller's force on the driven axle), ``"coast"`` (no longitudinal
+        force) or ``"a_x"`` (a longitudinal acceleration demand, ``demand``).
+    demand : ndarray or None
+        ``2 x n`` ``[t, speed [m/s]]`` (hold) or ``[t, a_x [m/s^2]]`` (a_x); None: hold the
+        initial speed.
+    tilt_rate : float
+        Tilt-table rate [rad/s] (0: no tilt); the gravity vector turns in the roll plane, the right
+        side going down.
+    tilt_max : float
+        Largest tilt [rad].
+    preview_time : float
+        The driver's preview time [s].
+    """
+
+    steer: np.ndarray | None = None
+    path: np.ndarray | None = None
+    speed_mode: str = "hold"
+    demand: np.ndarray | None = None
+    tilt_rate: float = 0.0
+    tilt_max: float = 0.0
+    preview_time: float = DEFAULT_PREVIEW_TIME
+
+
+def _friction(tire_forces, tire, load):
+    """The tire's friction coefficient for the longitudinal limit [-]: the linear tire's ``mu``,
+    or the Magic Formula's pure-slip peak ``|F_y| / F_z`` at the static load."""
+    if tire_forces.model == "linear":
+        return float(tire_forces.mu)
+    alpha = np.radians(np.linspace(0.5, 25.0, 50))
+    forces = tire.forces(fz=np.full_like(alpha, load), alpha=alpha)
+    return float(np.max(np.abs(forces["fy"])) / load)
+
+
+def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
+                     tire_damping=True, dampers=None, statics=None):
+    """The compiled handling model's parameter vector for one run of a full vehicle.
+
+    Parameters
+    ----------
+    vehicle : FullVehicle
+        With its handling data (``rollplane.vehicle.require_handling_data``).
+    preset : {"exact", "paper"}
+    road : RoundedPulse or RoadProfile or None
+        A road input, as the full vehicle's (:func:`rollplane.models.fullcar.set_road`).
+    run : HandlingInput or None
+    speed : float
+        Initial (and nominal) forward speed [m/s].
+    tire_damping, dampers, statics
+        As :func:`rollplane.models.fullcar.parameter_vector`.
+
+    Returns
+    -------
+    ndarray (N_PARAMS,)
+    """
+    from ..vehicle import require_handling_data
+
+    require_handling_data(vehicle)
+    statics = statics or static_equilibrium(vehicle)
+    base = fullcar.parameter_vector(vehicle, preset, speed=speed, tire_damping=tire_damping,
+                                    dampers=dampers, statics=statics)
+    p = np.zeros(N_PARAMS)
+    p[:fullcar.N_PARAMS] = base
+    sprung = vehicle.sprung
+    steering = vehicle.steering
+    p[H_I_Z] = sprung.yaw_inertia
+    p[H_I_XZ] = sprung.roll_yaw_product
+    p[H_MASS] = vehicle.total_mass
+    p[H_RATIO] = steering.ratio
+    p[H_ACKERMANN] = steering.ackermann
+    p[H_BUMP_STEER] = steering.bump_steer_front
+    p[H_BUMP_STEER + 1] = steering.bump_steer_rear
+    p[H_ROLL_STEER] = steering.roll_steer_front
+    p[H_ROLL_STEER + 1] = steering.roll_steer_rear
+    p[H_SPEED_GAIN] = DEFAULT_SPEED_GAIN
+    p[H_BRAKE_FRONT] = vehicle.longitudinal.brake_balance_front
+    p[H_DRIVEN_REAR] = 1.0 if vehicle.longitudinal.driven_axle == "rear" else 0.0
+    p[H_SPIN_BETA] = math.radians(DEFAULT_SPIN_BETA_DEG)
+    p[H_ROLL_LIMIT] = math.radians(DEFAULT_ROLL_LIMIT_DEG)
+    p[H_LIFT_LIMIT] = DEFAULT_LIFT_LIMIT
+    p[H_TRACK] = 2.0 * vehicle.front.half_track
+    rule = [axle.tire_forces.sigma_y is None for axle in vehicle.axles]
+    if rule[0] != rule[1]:
+        raise ValueError("axles.*.tire_forces.sigma_y: give both axles a length or both the "
+                         "rule C_alpha/K_tl")
+    p[H_SIGMA_RULE] = 1.0 if rule[0] else 0.0
+    for a, axle in enumerate(vehicle.axles):
+        data = axle.tire_forces
+        tire = data.tire
+        for side, name in enumerate(("left", "right")):
+            k = 2 * a + side
+            load = statics[a].tire_load[side]
+            p[H_FZ_STATIC + k] = load
+            p[TIRE_OFFSET[k]:TIRE_OFFSET[k] + N_TIRE_BLOCK] = tire.parameter_block(name)
+            stiffness = abs(float(np.asarray(tire.cornering_stiffness(load))))
+            p[H_SIGMA + k] = data.relaxation_length(stiffness,
+                                                    axle.corner(name).tire.lateral_stiffness)
+        p[H_MU + a] = _friction(data, tire, statics[a].tire_load[0])
+    return set_inputs(p, road=road, run=run, speed=speed)
+
+
+def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
+    """Write a run's road, steering and speed inputs into ``p`` (in place; returns it)."""
+    run = HandlingInput() if run is None else run
+    p[fullcar.P_SPEED] = speed
+    fullcar.set_road(p, road, speed)
+    fullcar.set_accelerations(p, None, None)
+    p[H_STEER_KIND] = STEER_DRIVER if run.path is not None else STEER_TABLE
+    if run.speed_mode not in SPEED_MODES:
+        raise ValueError(f"speed_mode must be one of {', '.join(SPEED_MODES)}, got "
+                         f"{run.speed_mode!r}")
+    p[H_SPEED_MODE] = SPEED_MODES[run.speed_mode]
+    p[H_TILT_RATE] = run.tilt_rate
+    p[H_TILT_MAX] = run.tilt_max
+    p[H_PREVIEW] = run.preview_time
+    return p
+
+
+def _uniform(table, n, end=None):
+    """Resample a ``2 x m`` table (increasing abscissa) on ``n`` uniform points up to ``end``."""
+    x = np.asarray(table[0], dtype=float)
+    y = np.asarray(table[1], dtype=float)
+    stop = x[-1] if end is None else max(end, x[-1])
+    grid = np.linspace(x[0], stop if stop > x[0] else x[0] + 1.0, n)
+    return grid, np.interp(grid, x, y)
+
+
+TABLE_STEP = 1e-3     # [s] the steering table's resampling step (a 720 deg/s ramp: 0.7 deg)
+
+
+def input_tables(road=None, run=None, speed=0.0, duration=1.0):
+    """The road table (as the full vehicle's) and the ``TABLE_ROWS x n`` input table
+    ``[t, delta_sw, speed or a_x demand, X, Y_path]`` (each abscissa uniform) of a run."""
+    road_table, _ = fullcar.input_tables(road=road)
+    run = HandlingInput() if run is None else run
+    n = max(2, int(math.ceil(duration / TABLE_STEP)) + 1)
+    table = np.zeros((TABLE_ROWS, n))
+    table[0] = np.linspace(0.0, duration, n)
+    if run.steer is not None:
+        steer = np.asarray(run.steer, dtype=float)
+        table[1] = np.interp(table[0], steer[0], steer[1])
+    if run.demand is not None:
+        demand = np.asarray(run.demand, dtype=float)
+        table[2] = np.interp(table[0], demand[0], demand[1])
+    else:
+        table[2] = speed if run.speed_mode == "hold" else 0.0
+    if run.path is not None:
+        table[3], table[4] = _uniform(run.path, n)
+    else:
+        table[3] = np.linspace(0.0, 1.0, n)
+    return road_table, table
+
+
+def initial_state(state=None, speed=0.0):
+    """The run's initial state (default: the static equilibrium rolling straight at ``speed``
+    [m/s])."""
+    if state is None:
+        x0 = np.zeros(N_STATE)
+        x0[X_U] = speed
+        return x0
+    x0 = np.asarray(state, dtype=float)
+    if x0.shape != (N_STATE,) or not np.all(np.isfinite(x0)):
+        names = STATE_NAMES + RATE_NAMES + TIRE_STATE_NAMES
+        raise ValueError(f"initial_state must be {N_STATE} finite values [{', '.join(names)}]")
+    return x0
+
+
+def derived_data(vehicle):
+    """The full vehicle's derived data (:func:`rollplane.models.fullcar.derived_data`) and the
+    handling model's: total mass, yaw inertia of the whole vehicle about the CG station, the
+    static axle loads and relaxation lengths."""
+    data = fullcar.derived_data(vehicle)
+    p = parameter_vector(vehicle)
+    data["model"] = NAME
+    data["yaw_inertia_total_kg_m2"] = whole_vehicle_yaw_inertia(vehicle)
+    data["relaxation_length_m"] = {c: float(p[H_SIGMA + k]) for k, c in enumerate(CORNERS)}
+    data["steering_ratio"] = vehicle.steering.ratio
+    return data
+
+
+def whole_vehicle_yaw_inertia(vehicle):
+    """Yaw inertia of the whole vehicle about the vertical through the CG station at rest
+    [kg m^2]: the sprung mass's ``I_z`` plus the unsprung masses at their wheel centres."""
+    total = vehicle.sprung.yaw_inertia
+    for axle in vehicle.axles:
+        for side in ("left", "right"):
+            c = axle.corner(side)
+            total += c.unsprung_mass * (axle.x ** 2 + c.hard_points.wheel_centre[0] ** 2)
+    return total
+
+
+def stop_message(status):
+    """The message of a run this model ended on purpose, or None."""
+    return STOP_MESSAGES.get(int(status))
+
+
+CLIP_NAMES = ((1, "F_z"), (2, "alpha"), (4, "gamma"), (8, "kappa"))
+
+
+def run_summary(series):
+    """What a run's metadata reports of the tires: the inputs the tire file's ranges clipped, per
+    corner (``{"FL": ["alpha"], ...}``; empty when nothing was clipped)."""
+    clipped = {}
+    if len(series):
+        for k, c in enumerate(CORNERS):
+            flags = int(np.bitwise_or.reduce(series[:, COL_CLIP + k].astype(np.int64)))
+            names = [name for bit, name in CLIP_NAMES if flags & bit]
+            if names:
+                clipped[c] = names
+    return {"tire_range_clipping": clipped}
