@@ -782,6 +782,9 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
     from ..vehicle import require_handling_data
 
     require_handling_data(vehicle)
+    ratio = vehicle.steering.ratio
+    if not (isinstance(ratio, (int, float)) and math.isfinite(ratio) and ratio > 0):
+        raise ValueError(f"steering.ratio: must be > 0, got {ratio!r}")
     statics = statics or static_equilibrium(vehicle)
     base = fullcar.parameter_vector(vehicle, preset, speed=speed, tire_damping=tire_damping,
                                     dampers=dampers, statics=statics)
