@@ -27,7 +27,7 @@ def _probe_template(times, states, p, road, lateral, repeat):
     """:func:`_evaluate_states` for any model: ``evaluate`` and ``N_STATE`` are bound as globals
     by :func:`_make_probe`, as ``rollplane.integrator.build`` binds them for the integrator."""
     xdot = np.empty(N_STATE)
-    work = np.empty(24)
+    work = np.empty(WORK_SIZE)  # noqa: F821
     p_view = _unowned(p)
     road_view = _unowned(road)
     lateral_view = _unowned(lateral)
@@ -43,8 +43,8 @@ def _probe_template(times, states, p, road, lateral, repeat):
     return checksum + xdot[0] + work[0] * 0.0
 
 
-def _make_probe(evaluate, n_state):
-    namespace = dict(globals(), evaluate=evaluate, N_STATE=n_state)
+def _make_probe(evaluate, n_state, work_size=24):
+    namespace = dict(globals(), evaluate=evaluate, N_STATE=n_state, WORK_SIZE=work_size)
     return njit(types.FunctionType(_probe_template.__code__, namespace, "probe"))
 
 

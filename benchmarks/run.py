@@ -19,6 +19,8 @@ sizes, under a minute). In one process and one run it measures:
    (``ROLLPLANE_CACHE_DIR`` pointed at a temporary folder) and then with that cache warm;
 5. the full vehicle (``benchmarks/bench_fullcar.py``): one run against the half-car's, the cost
    of an evaluation, a batch;
+5b. the handling model (``benchmarks/bench_handling.py``): a 5-s step steer against the full
+   vehicle's bump run, the cost of an evaluation with the Magic Formula, a batch;
 6. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
    with ``--no-cyrk``, and in the quick run);
 7. the multibody cross-check (``benchmarks/bench_multibody.py``: one 3-s Exudyn run per case;
@@ -65,6 +67,9 @@ TARGETS = (
     ("fullcar_rhs_eval_ns", "<", 1000.0, "full-vehicle right-hand-side evaluation [ns]"),
     ("fullcar_runs_per_min_all_cores", ">=", 15000.0, "full-vehicle runs per minute, all cores"),
     ("fullcar_reproduce_warm_s", "<", 5.0, "reproduce --model full, warm [s]"),
+    ("handling_over_fullcar", "<=", 3.0, "handling 5-s step steer / full-vehicle 3-s bump run"),
+    ("handling_rhs_eval_ns", "<", 2000.0, "handling right-hand side, Magic Formula [ns]"),
+    ("handling_runs_per_min_all_cores", ">=", 8000.0, "5-s handling runs per minute, all cores"),
     ("explore_update_ms_median", "<", 300.0, "explorer: slider release to redrawn plot [ms]"),
 )
 
@@ -449,6 +454,9 @@ def run(quick=False, cyrk=True, synthesis=True, multibody=True):
     from bench_fullcar import run as bench_fullcar
 
     results.update(bench_fullcar(quick, _line))
+    from bench_handling import run as bench_handling
+
+    results.update(bench_handling(quick, _line))
     results.update(bench_explore())
     if cyrk and quick:   # its compile alone is ~10 s of the minute
         _line("CyRK comparison: in the full run only (python benchmarks/run.py)")
