@@ -225,7 +225,7 @@ def _prepare_steered(mod, vehicle, *, preset, input, speed, ride_options, damper
     params = mod.set_inputs(base.copy(), road=road, run=run_input, speed=speed)
     road_table, table = mod.input_tables(road=road, run=run_input, speed=speed,
                                          duration=duration)
-    x0 = mod.initial_state(initial_state, speed=speed)
+    x0 = mod.initial_state(initial_state, speed=speed, initial_x=run_input.initial_x)
     metadata = {
         "vehicle": vehicle.name, "model": mod.NAME, "preset": preset,
         "input": input if input is not None else type(steering).__name__,
@@ -324,6 +324,17 @@ def simulate(vehicle=None, *, preset="exact", input="bump", speed=None, amplitud
         complete (its signals then stop at the last valid sample; no NaN is returned).
     """
     _check_solver_options(output_rate, rtol, atol, max_step)
+    if input == "fishhook" or getattr(steering, "kind", None) == "fishhook":
+        return _fishhook(vehicle, steering=steering, steer=steer, speed=speed,
+                         steer_rate=steer_rate, frequency=frequency, tilt_rate=tilt_rate,
+                         options=dict(preset=preset, amplitude=amplitude, wheel=wheel, x_d=x_d,
+                                      a_max=a_max, sigma=sigma, a_x=a_x,
+                                      wheelbase_delay=wheelbase_delay, damper=damper,
+                                      zeta_c=zeta_c, rho=rho, duration=duration, road=road,
+                                      lateral=lateral, longitudinal=longitudinal,
+                                      tire_damping=tire_damping, initial_state=initial_state),
+                         solver=dict(output_rate=output_rate, rtol=rtol, atol=atol,
+                                     max_step=max_step, method=method))
     spec = prepare(vehicle, preset=preset, input=input, speed=speed, amplitude=amplitude,
                    wheel=wheel, x_d=x_d, a_max=a_max, sigma=sigma, a_x=a_x,
                    wheelbase_delay=wheelbase_delay, damper=damper, zeta_c=zeta_c, rho=rho,
@@ -333,6 +344,40 @@ def simulate(vehicle=None, *, preset="exact", input="bump", speed=None, amplitud
                    tilt_rate=tilt_rate)
     return run(spec, output_rate=output_rate, rtol=rtol, atol=atol, max_step=max_step,
                method=method)
+
+
+def _fishhook(vehicle, *, steering, steer, speed, steer_rate, frequency, tilt_rate, options,
+              solver):
+    """NHTSA's fishhook by the two-pass run of HANDLING.md 3 (:class:`rollplane.steering.
+    Fishhook`): the first pass holds the first steer, its roll rate gives the dwell, the second
+    pass countersteers after it. The first part of a run does not depend on what follows, so a
+    first pass that ends early (the vehicle rolled over or spun out during the first steer) is
+    the answer."""
+    from . import steering as steering_mod
+    from .vehicle import load_vehicle
+
+    vehicle = load_vehicle() if vehicle is None else vehicle
+    if steering is None:
+        if steer_rate is not None or frequency is not None or tilt_rate is not None:
+            raise ValueError("steer_rate, frequency, tilt_rate do not apply to input='fishhook' "
+                             "(its rate is NHTSA's 720 deg/s)")
+        models.model_for(vehicle, "fishhook")
+        steering = steering_mod.steering_input("fishhook", steer=steer, speed=speed)
+        speed = None
+    elif steer is not None:
+        raise ValueError("steer does not apply with steering= (the input object carries its own)")
+    if steering.dwell is None:
+        first = run(prepare(vehicle, input=None, steering=steering, speed=speed, **options),
+                    **solver)
+        if first.status != "ok" or first.metadata.get("status") is not None:
+            return first
+        steering = steering.with_dwell_from(first["t"], np.radians(first["roll_rate_deg_s"]))
+    result = run(prepare(vehicle, input=None, steering=steering, speed=speed, **options),
+                 **solver)
+    return SimulationResult(result.series, result.status, result.message,
+                            dict(result.metadata, input="fishhook",
+                                 fishhook_dwell_s=steering.dwell, steer_deg=steering.A),
+                            result.stats, result.output_columns)
 
 
 def run(spec, *, output_rate=DEFAULT_OUTPUT_RATE, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL,

@@ -18,7 +18,7 @@ def add_parser(subparsers):
     parser.add_argument("--input", required=True,
                         choices=("bump", "pothole", "lateral", "braking", "ramp-steer",
                                  "step-steer", "sine-steer", "sweep-steer", "sine-dwell",
-                                 "tilt-table"),
+                                 "fishhook", "lane-change", "tilt-table"),
                         help="road pulse (Eq. 19), rounded-step lateral acceleration (Eq. 20) or, "
                              "for a full vehicle, a rounded step of longitudinal acceleration; "
                              "for a full vehicle with its handling data, a steering input "

@@ -191,7 +191,8 @@ def _inputs_at(t, x, p, table):
         y_path = series_value(xp, x0, table[3, 1] - x0, table[4])
         # the error is measured across the car's heading
         error = (y_path - yp) * math.cos(psi)
-        delta_sw = p[H_RATIO] * 2.0 * p[fullcar.P_WHEELBASE] * error / (distance * distance)
+        delta_sw = (series_value(t, t0, dt, table[1])
+                    + p[H_RATIO] * 2.0 * p[fullcar.P_WHEELBASE] * error / (distance * distance))
     else:
         delta_sw = series_value(t, t0, dt, table[1])
     demand = series_value(t, t0, dt, table[2])
@@ -737,6 +738,9 @@ class HandlingInput:
         Largest tilt [rad].
     preview_time : float
         The driver's preview time [s].
+    initial_x : float
+        The frame origin's ground position ``X`` at the start [m] (the lane change starts its
+        run-in before the course's origin).
     """
 
     steer: np.ndarray | None = None
@@ -746,6 +750,7 @@ class HandlingInput:
     tilt_rate: float = 0.0
     tilt_max: float = 0.0
     preview_time: float = DEFAULT_PREVIEW_TIME
+    initial_x: float = 0.0
 
 
 def _friction(tire_forces, tire, load):
@@ -880,12 +885,13 @@ def input_tables(road=None, run=None, speed=0.0, duration=1.0):
     return road_table, table
 
 
-def initial_state(state=None, speed=0.0):
+def initial_state(state=None, speed=0.0, initial_x=0.0):
     """The run's initial state (default: the static equilibrium rolling straight at ``speed``
-    [m/s])."""
+    [m/s] from ``X = initial_x`` [m])."""
     if state is None:
         x0 = np.zeros(N_STATE)
         x0[X_U] = speed
+        x0[X_X] = initial_x
         return x0
     x0 = np.asarray(state, dtype=float)
     if x0.shape != (N_STATE,) or not np.all(np.isfinite(x0)):
