@@ -87,6 +87,10 @@ TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
 STEER_TABLE, STEER_DRIVER = 0.0, 1.0
+# the tilt table's surface (docs/handling.md): friction well above any tilt a car survives
+# (tan 60 deg = 1.73), and the time over which a sliding tire's deflection returns to its limit
+TILT_FRICTION = 3.0      # [-]
+TILT_SLIP_TIME = 0.01    # [s]
 SPEED_COAST, SPEED_HOLD, SPEED_AX = 0.0, 1.0, 2.0
 
 # model status codes that end a run on purpose (integrator.STATUS_STOPPED and above)
@@ -463,11 +467,22 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         deflection = x[X_TIRE + k]
         xdot[X_TIRE + k] = -(abs(vxw) / sigma) * deflection - vyw
         alpha_iso = math.atan(deflection / sigma)
+        if p[H_TILT_RATE] > 0.0:
+            # the tilt table's tire: the lateral spring K_tl on the deflection, sliding
+            # (elasto-plastic) beyond TILT_FRICTION F_z, so that a lifting wheel's force fades
+            # with its load instead of jumping to zero
+            limit = TILT_FRICTION * F_t
+            spring = p[off + corner.S_K_TL]
+            if spring * abs(deflection) >= limit and deflection * vyw < 0.0:
+                xdot[X_TIRE + k] = -(deflection - math.copysign(limit / spring, deflection)
+                                     ) / TILT_SLIP_TIME
         # ISO inclination: the spindle's absolute angle (right side down = top to the right)
         if p[H_TILT_RATE] > 0.0:
-            # on the tilt table the tire stands still on a surface that does not let it slide (a
-            # trip rail): the paper's lateral spring K_tl on the deflection, in contact
-            fy_w = p[off + corner.S_K_TL] * deflection if F_t > 0.0 else 0.0
+            # on the tilt table the tire stands on a high-friction surface: the paper's lateral
+            # spring K_tl on the deflection, limited to TILT_FRICTION F_z
+            limit = TILT_FRICTION * F_t
+            fy_w = p[off + corner.S_K_TL] * deflection
+            fy_w = max(-limit, min(limit, fy_w))
             mz_w = 0.0
             flags = 0
         else:
