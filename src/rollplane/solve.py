@@ -145,7 +145,7 @@ def _reject_unused(options, context, allowed_with=None):
         raise ValueError(f"{', '.join(given)} do(es) not apply to {context}")
 
 
-def prepare(vehicle=None, *, preset="exact", input="bump", speed=None, amplitude=None,
+def prepare(vehicle=None, *, preset="exact", input=None, speed=None, amplitude=None,
             wheel=None, x_d=None, a_max=None, sigma=None, a_x=None, wheelbase_delay=None,
             damper=None, zeta_c=None, rho=None, duration=3.0, road=None, lateral=None,
             longitudinal=None, tire_damping=True, initial_state=None, statics=None, cache=None,
@@ -160,6 +160,8 @@ def prepare(vehicle=None, *, preset="exact", input="bump", speed=None, amplitude
 
     if vehicle is None:
         vehicle = load_vehicle()
+    if input is None and steering is None:
+        input = "bump"     # the default input (a steering object brings its own)
     mod = models.model_for(vehicle, input, steering)
     if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be a finite number of seconds > 0, got {duration!r}")
@@ -259,7 +261,7 @@ def _check_solver_options(output_rate, rtol, atol, max_step):
         raise ValueError(f"rtol must be < 1 (a relative error tolerance), got {rtol!r}")
 
 
-def simulate(vehicle=None, *, preset="exact", input="bump", speed=None, amplitude=None,
+def simulate(vehicle=None, *, preset="exact", input=None, speed=None, amplitude=None,
              wheel=None, x_d=None, a_max=None, sigma=None, a_x=None, wheelbase_delay=None,
              damper=None, zeta_c=None, rho=None, duration=3.0, road=None, lateral=None,
              longitudinal=None, tire_damping=True, initial_state=None,
@@ -276,6 +278,7 @@ def simulate(vehicle=None, *, preset="exact", input="bump", speed=None, amplitud
     preset : {"exact", "paper"}
         Model preset (MODEL.md 5).
     input : {"bump", "pothole", "lateral", "braking", "road", "none", or a steering input}
+        Default ``"bump"`` (none with ``steering=``, which brings its own).
         ``bump``/``pothole``: rounded pulse of Eq. 19 (``amplitude`` [m], default 0.05; ``x_d``
         [m], default 0.4; ``wheel``, default right: half-car right/left/both, full vehicle
         FL/FR/RL/RR/left/right/front/rear/all, with ``wheelbase_delay`` (default True: the rear
