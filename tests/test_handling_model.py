@@ -393,3 +393,70 @@ def test_tilt_table_threshold_is_below_ssf_and_the_run_ends_rolled_over(full, ti
     ratio = math.tan(math.radians(df["tilt_deg"][lifted].iloc[0]))
     ssf = 2 * full.front.half_track / (2 * full.sprung.cg[1])
     assert 0.6 * ssf < ratio < ssf
+
+
+# --- the planar coupling against its SymPy derivation --------------------------------------------
+
+@pytest.fixture(scope="module")
+def planar_reference():
+    from reference.sympy_planar import planar_terms
+
+    return planar_terms(5)
+
+
+def _bodies(vehicle, x):
+    """Masses, stations, lateral positions and their Jacobians by ``q`` at state ``x``, from the
+    kinematics alone (MODEL.md 4, FULLCAR.md 2): the sprung CG and the four wheel centres."""
+    from rollplane import kinematics as kin
+    from rollplane.models import corner, fullcar
+
+    z_s, theta, phi = x[0], x[1], x[2]
+    rcy, rcz = fullcar.roll_axis(vehicle)
+    g0y, g0z = vehicle.sprung.cg
+    Gy, Gz, Gy_p, _ = kin.chassis_point(g0y, g0z, rcy, rcz, z_s, phi, True)
+    m, xs, ys, J = [vehicle.sprung.mass], [0.0], [Gy], [[0, 0, Gy_p, 0, 0, 0, 0]]
+    for a, axle in enumerate(vehicle.axles):
+        geos = corner.side_geometries(axle)
+        z_a = z_s - axle.x * math.sin(theta)
+        for side in range(2):
+            k = 2 * a + side
+            out = kin.side_kinematics(geos[side], z_a, phi, x[3 + k], 0.0, 0.0, 0.0, True)
+            row = [out[3], -axle.x * math.cos(theta) * out[3], out[4], 0, 0, 0, 0]
+            row[3 + k] = out[5]
+            m.append(axle.corner(("left", "right")[side]).unsprung_mass)
+            xs.append(axle.x)
+            ys.append(out[1])
+            J.append(row)
+    return dict(m=m, x=xs, y=ys, J=J), Gz
+
+
+def test_planar_coupling_is_its_sympy_derivation(bicycle_car, planar_reference):
+    from rollplane import solve
+
+    spec = solve.prepare(bicycle_car, steering=_straight(20.0), duration=1.0)
+    params = spec.params.copy()
+    params[handling.H_SPEED_MODE] = handling.SPEED_COAST   # no longitudinal demand
+    spec = dataclasses.replace(spec, params=params)
+    rng = np.random.default_rng(18)
+    for _ in range(3):
+        x = np.zeros(handling.N_STATE)
+        x[:7] = rng.normal(0, 1, 7) * [0.02, 0.01, 0.05, 0.02, 0.02, 0.02, 0.02]
+        x[10:17] = rng.normal(0, 1, 7) * [0.2, 0.1, 0.3, 0.3, 0.3, 0.3, 0.3]
+        u, v, r = 15.0 + 10 * rng.random(), rng.normal(0, 1), rng.normal(0, 0.5)
+        moving = x.copy()
+        moving[handling.X_U:handling.X_R + 1] = (u, v, r)
+        mass, rhs = handling.system_matrices(spec, moving)
+        _, rhs_still = handling.system_matrices(spec, x)     # u = v = r = 0: tires carry nothing
+        values, Gz = _bodies(bicycle_car, x)
+        values.update(q_dot=x[10:17], u=u, v=v, r=r, I_z=bicycle_car.sprung.yaw_inertia,
+                      I_xz=bicycle_car.sprung.roll_yaw_product)
+        ref_mass, ref_velocity = planar_reference(values)
+        # FULLCAR.md 5's pitch rule for the computed a_x = u_dot - v r (not in the Lagrangian)
+        m_zG = bicycle_car.sprung.mass * Gz
+        ref_mass[1, 7] += m_zG
+        ref_velocity[1] -= m_zG * v * r
+        scale = np.max(np.abs(ref_mass[7:, 7:]))
+        np.testing.assert_allclose(mass[7:, :], ref_mass[7:, :], rtol=0, atol=1e-9 * scale)
+        np.testing.assert_allclose(mass[:, 7:], ref_mass[:, 7:], rtol=0, atol=1e-9 * scale)
+        np.testing.assert_allclose(rhs - rhs_still, -ref_velocity, rtol=1e-8,
+                                   atol=1e-8 * np.max(np.abs(ref_velocity)))

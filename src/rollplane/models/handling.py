@@ -82,7 +82,8 @@ H_LIFT_LIMIT = H + 25     # both wheels of a side lifted this high: rolled over 
 H_TRACK = H + 26          # front track [m] (Ackermann)
 H_SIGMA_RULE = H + 27     # 1.0: sigma_y = C_alpha(F_z) / K_tl per tire at its current load
 H_FZ_STATIC = H + 28      # static tire loads FL, FR, RL, RR [N]
-N_HANDLING = 32
+H_ASSEMBLE_ONLY = H + 32  # 1.0: evaluate stops after assembling the system (system_matrices)
+N_HANDLING = 33
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
@@ -606,6 +607,8 @@ def evaluate(t, x, p, road, table, xdot, work, row):
     A[5 * m + 5] = I_zz
     A[5 * m + 6] = (M_z - 2.0 * r * S_yydot - SX_conv - u * r * S_x - v * r * S_y
                     + S_x * g_y)
+    if p[H_ASSEMBLE_ONLY] != 0.0:
+        return STATUS_OK      # system_matrices: the assembled rows, before the elimination
     # wheel rows: d_k a_k + w_k . c = rhs_k with w_k = (B_k, 0, e_k, x_k e_k)
     for k in range(4):
         wk = W_WHEEL + k * N_WHEEL_WORK
@@ -958,3 +961,46 @@ def run_summary(series):
             if names:
                 clipped[c] = names
     return {"tire_range_clipping": clipped}
+
+
+def system_matrices(spec, x, t=0.0):
+    """The handling model's coupled system at state ``x`` of a prepared run (analysis and tests):
+    ``(mass, rhs)``, the 10 x 10 matrix and right-hand side of ``mass @ [q_ddot, u_dot, v_dot,
+    r_dot] = rhs`` (unknowns in the order ``STATE_NAMES``' rates and ``u, v, r``) as the compiled
+    model assembles it, before it eliminates the wheels.
+
+    Parameters
+    ----------
+    spec : rollplane.solve.RunSpec
+        A prepared handling run (``rollplane.solve.prepare``).
+    x : array (24,)
+        State.
+    t : float
+        Time [s].
+    """
+    p = spec.params.copy()
+    p[H_ASSEMBLE_ONLY] = 1.0
+    work = np.zeros(WORK_SIZE)
+    status = evaluate(t, np.asarray(x, dtype=float), p, spec.road_table, spec.lateral_table,
+                      np.zeros(N_STATE), work, np.empty(0))
+    if status != STATUS_OK:
+        raise ValueError(f"the model cannot evaluate state {list(x)} (status {status})")
+    a = work[W_SYSTEM:W_SYSTEM + 42].reshape(6, 7)
+    # the 6 unknowns of ``a``: z_s, theta_s, phi_s, u, v, r; the full order: q (7), u, v, r
+    index = (0, 1, 2, 7, 8, 9)
+    mass = np.zeros((10, 10))
+    rhs = np.zeros(10)
+    for i, row in enumerate(index):
+        rhs[row] = a[i, 6]
+        for j, col in enumerate(index):
+            mass[row, col] = a[i, j]
+    for k in range(4):
+        w = W_WHEEL + k * N_WHEEL_WORK
+        coupling = (work[w + K_B0], work[w + K_B1], work[w + K_B2], 0.0, work[w + K_E],
+                    work[w + K_X] * work[w + K_E])
+        for i, row in enumerate(index):
+            mass[row, 3 + k] = coupling[i]
+            mass[3 + k, row] = coupling[i]
+        mass[3 + k, 3 + k] = work[w + K_D]
+        rhs[3 + k] = work[w + K_RHS]
+    return mass, rhs
