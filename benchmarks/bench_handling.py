@@ -7,7 +7,7 @@
 2. the cost of one right-hand-side evaluation of the handling model with the packaged Magic
    Formula tire, at the states of its step steer: ``handling_rhs_eval_ns`` (and the linear tire's,
    ``handling_rhs_eval_linear_ns``);
-3. a batch of 5-s step steers over a (zeta_c, rho, steer) grid, peaks only, on all cores:
+3. a batch of 5-s step steers over a (zeta_c, rho) grid, peaks only, on all cores:
    ``handling_runs_per_min_all_cores``.
 """
 from __future__ import annotations
@@ -94,11 +94,11 @@ def run(quick, line=print):
          f"{out['handling_rhs_eval_ns']:.0f} ns per evaluation with the Magic Formula "
          f"({out['handling_rhs_eval_linear_ns']:.0f} ns linear tire; "
          f"{out['handling_rhs_evaluations']} evaluations, {out['handling_steps']} steps)")
-    n_zeta, n_rho, n_steer = (4, 4, 4) if quick else (8, 8, 8)
-    cases = [dict(STEP_RUN, damper="bilinear", zeta_c=float(z), rho=float(r), steer=float(s))
-             for z, r, s in itertools.product(np.linspace(0.1, 0.5, n_zeta),
-                                              np.linspace(1.0, 5.0, n_rho),
-                                              np.linspace(10.0, 40.0, n_steer))]
+    # one batch shares its input tables: the same step steer, dampers over a (zeta_c, rho) grid
+    n_zeta, n_rho = (8, 8) if quick else (16, 16)
+    cases = [dict(STEP_RUN, damper="bilinear", zeta_c=float(z), rho=float(r))
+             for z, r in itertools.product(np.linspace(0.1, 0.5, n_zeta),
+                                           np.linspace(1.0, 5.0, n_rho))]
     rollplane.simulate_many(cases[:4], full, series=False)
     seconds = math.inf
     for _ in range(1 if quick else 2):

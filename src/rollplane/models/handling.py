@@ -119,7 +119,7 @@ K_SDOT = 8                        # contact-patch lateral velocity ds/dt [m/s]
 K_FZ = 9                          # tire load [N]
 K_PATCH_Y = 11                    # contact-patch lateral position [m]
 K_FY, K_MZ = 12, 13               # pure-slip lateral force and aligning moment, SAE [N, N m]
-K_DELTA = 14                      # road-wheel steer angle [rad]
+K_DELTA, K_SIN = 14, 10           # cos and sin of the road-wheel steer angle
 K_DS_ZS, K_DS_PH, K_DS_ZU = 15, 16, 17   # d s / d(z_a, phi_s, z_u)
 K_T = 18                          # dz_a/dtheta_s of the wheel's axle
 
@@ -494,7 +494,8 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         # longitudinal demand (HANDLING.md 2; docs/handling.md: demand, not wheel spin)
         work[w + K_FY] = fy_w
         work[w + K_MZ] = mz_w
-        work[w + K_DELTA] = delta
+        work[w + K_DELTA] = cd
+        work[w + K_SIN] = sd
         resist += -fy_w * sd
         if fill:
             row[COL_DELTA + k] = delta * RAD2DEG
@@ -518,7 +519,8 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         a = k // 2
         fy_w = work[w + K_FY]
         mz_w = work[w + K_MZ]
-        delta = work[w + K_DELTA]
+        cd = work[w + K_DELTA]
+        sd = work[w + K_SIN]
         if drive > 0.0:
             rear = p[H_DRIVEN_REAR]
             share = 0.5 * (rear if a == 1 else 1.0 - rear)
@@ -534,8 +536,6 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         room = limit * limit - fx_w * fx_w
         if fy_w * fy_w > room and p[H_TILT_RATE] == 0.0:
             fy_w = math.copysign(math.sqrt(room), fy_w) if room > 0.0 else 0.0
-        cd = math.cos(delta)
-        sd = math.sin(delta)
         fx_v = fx_w * cd - fy_w * sd
         fy_v = fx_w * sd + fy_w * cd
         patch_y = work[w + K_PATCH_Y]
@@ -835,7 +835,11 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
     if rule[0] != rule[1]:
         raise ValueError("axles.*.tire_forces.sigma_y: give both axles a length or both the "
                          "rule C_alpha/K_tl")
-    p[H_SIGMA_RULE] = 1.0 if rule[0] else 0.0
+    # the rule at the current load changes nothing for a tire whose stiffness does not depend
+    # on the load (a linear tire that is not load-sensitive): its constant length is exact
+    varies = [axle.tire_forces.model != "linear" or bool(axle.tire_forces.load_sensitive)
+              for axle in vehicle.axles]
+    p[H_SIGMA_RULE] = 1.0 if rule[0] and any(varies) else 0.0
     for a, axle in enumerate(vehicle.axles):
         data = axle.tire_forces
         tire = data.tire
