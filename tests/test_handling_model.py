@@ -460,3 +460,25 @@ def test_planar_coupling_is_its_sympy_derivation(bicycle_car, planar_reference):
         np.testing.assert_allclose(mass[:, 7:], ref_mass[:, 7:], rtol=0, atol=1e-9 * scale)
         np.testing.assert_allclose(rhs - rhs_still, -ref_velocity, rtol=1e-8,
                                    atol=1e-8 * np.max(np.abs(ref_velocity)))
+
+
+# --- the command line -----------------------------------------------------------------------------
+
+def test_cli_simulate_step_steer_writes_its_folder_and_refuses_a_half_car(tmp_path, capsys):
+    import json
+
+    from rollplane.cli import main
+
+    out = tmp_path / "step"
+    assert main(["simulate", "--model", "full", "--input", "step-steer", "--steer", "20",
+                 "--speed", "22", "--duration", "2", "--out", str(out)]) == 0
+    peaks = json.loads((out / "peaks.json").read_text())
+    assert peaks["r_deg_s"] > 0 and peaks["roll_deg"] < 0     # a right turn rolls left side down
+    assert "yaw rate" in capsys.readouterr().out
+    half = tmp_path / "half"
+    assert main(["simulate", "--input", "step-steer", "--steer", "20", "--out", str(half)]) == 1
+    assert "full vehicle" in capsys.readouterr().err
+    assert not half.exists()
+    assert main(["simulate", "--model", "full", "--input", "bump", "--steer", "3", "--out",
+                 str(half)]) == 1
+    assert "--steer" in capsys.readouterr().err

@@ -319,12 +319,22 @@ def simulate(vehicle=None, *, preset="exact", input=None, speed=None, amplitude=
         Integrator tolerances (``0 < rtol < 1``) and largest step [s].
     method : {"compiled", "scipy"}
         ``scipy`` runs SciPy's ``solve_ivp`` on the same model functions (the reference path).
+    steer, steer_rate, frequency : float, optional
+        Steering inputs: steering-wheel angle [deg] (positive right), rate [deg/s], frequency
+        [Hz]; refused with any other input.
+    steering : rollplane.steering input, optional
+        A steering input object (``StepSteer(...)``, ``LaneChange(...)``,
+        ``read_steer_table(path)``, ...), run as it is.
+    tilt_rate : float, optional
+        ``input="tilt-table"``: the tilt rate [deg/s].
 
     Returns
     -------
     SimulationResult
         With ``status`` ``"failed"`` and the time and cause in ``message`` if the run could not
-        complete (its signals then stop at the last valid sample; no NaN is returned).
+        complete (its signals then stop at the last valid sample; no NaN is returned); a
+        steering run that spins out or rolls over ends with ``status`` ``"spun out"`` or
+        ``"rolled over"`` and its samples up to then (docs/handling.md).
     """
     _check_solver_options(output_rate, rtol, atol, max_step)
     if input == "fishhook" or getattr(steering, "kind", None) == "fishhook":
