@@ -34,7 +34,7 @@ AXLE_NAMES = ("front", "rear")
 WHEELBASE_TOLERANCE = 1e-6   # a + b must equal a given wheelbase to this [m]
 
 _TOP = ("model", "name", "gravity", "sprung", "axles")
-_TOP_OPTIONAL = ("steering", "longitudinal", "aero")   # handling data (HANDLING.md)
+_TOP_OPTIONAL = ("width", "steering", "longitudinal", "aero")   # handling data (HANDLING.md)
 _SPRUNG = ("mass", "roll_inertia", "pitch_inertia", "cg")
 _SPRUNG_OPTIONAL = ("yaw_inertia", "roll_yaw_product")
 _STATIONS = ("x_to_front_axle", "x_to_rear_axle", "wheelbase")
@@ -130,6 +130,8 @@ class FullVehicle:
     sprung : FullSprung
     front, rear : Axle     stations ``x = +a`` and ``x = -b``
     source : str           where the data came from (file path or "default"); not compared
+    width : float or None                overall width [m] (the ISO 3888-2 course); None: not
+                                         given
     steering : Steering or None          ``[steering]`` (HANDLING.md 3); None: not given
     longitudinal : Longitudinal or None  ``[longitudinal]`` (brake balance, driven axle)
     aero : Aero or None                  ``[aero]``; None: no aerodynamic force (the default)
@@ -148,6 +150,7 @@ class FullVehicle:
     rear: Axle
     source: str = field(default="default", compare=False)
     steering: Steering | None = None
+    width: float | None = None
     longitudinal: Longitudinal | None = None
     aero: Aero | None = None
 
@@ -181,8 +184,9 @@ class FullVehicle:
                                             for name in names})
 
     def replace(self, **changes):
-        """A validated copy with top-level fields replaced (``dataclasses.replace`` + checks)."""
-        vehicle = dataclasses.replace(self, **changes)
+        """A validated copy with top-level fields replaced (``dataclasses.replace`` + checks);
+        a linear tire's static load and ``K_tl`` follow a changed mass, station or corner."""
+        vehicle = _with_tire_loads(dataclasses.replace(self, **changes))
         validate_full(vehicle)
         return vehicle
 
@@ -249,9 +253,27 @@ def full_vehicle_from_dict(data, source="dict", base_dir=None):
         steering=read_steering(data["steering"]) if "steering" in data else None,
         longitudinal=(read_longitudinal(data["longitudinal"]) if "longitudinal" in data
                       else None),
-        aero=read_aero(data["aero"]) if "aero" in data else None)
+        aero=read_aero(data["aero"]) if "aero" in data else None,
+        width=_positive(data["width"], "length", "width") if "width" in data else None)
     validate_full(vehicle)
     return vehicle
+
+
+def _with_tire_loads(vehicle):
+    """``vehicle`` with each axle's tire data at its current static load per tire and ``K_tl``
+    (the derived ``fz_nominal`` and ``lateral_stiffness`` of :class:`TireForces`)."""
+    changes = {}
+    for axle in vehicle.axles:
+        data = axle.tire_forces
+        if data is None:
+            continue
+        load = _static_tire_load(axle, vehicle.sprung, vehicle.gravity) \
+            if data.model == "linear" else None
+        stiffness = axle.right.tire.lateral_stiffness
+        if (data.fz_nominal, data.lateral_stiffness) != (load, stiffness):
+            changes[axle.name] = dataclasses.replace(axle, tire_forces=dataclasses.replace(
+                data, fz_nominal=load, lateral_stiffness=stiffness))
+    return dataclasses.replace(vehicle, **changes) if changes else vehicle
 
 
 def _static_tire_load(axle, sprung, gravity):
