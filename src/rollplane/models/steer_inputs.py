@@ -23,8 +23,6 @@ TILT_INPUT = "tilt-table"
 INPUT_NAMES = STEERING_INPUTS + (TILT_INPUT,)
 DEFAULT_TILT_RATE = 0.5           # [deg/s]
 MAX_TILT = 60.0                   # [deg]
-TIRE_WIDTH = 0.205                # [m]: the vehicle width over the tires is track + this (the
-                                  # packaged 205/55 R16 tire), the lane change's course width
 
 
 def _finite(name, value):
@@ -35,8 +33,13 @@ def _finite(name, value):
 
 
 def vehicle_width(vehicle):
-    """The vehicle's width over the tires [m]: the wider track plus a tire width."""
-    return 2.0 * max(axle.half_track for axle in vehicle.axles) + TIRE_WIDTH
+    """The vehicle's overall width [m] (its file's top-level ``width``), the ISO 3888-2 course's
+    (ValueError naming ``width`` when it has none)."""
+    width = getattr(vehicle, "width", None)
+    if width is None:
+        raise ValueError("width: the vehicle has no overall width (the file's top-level width = "
+                         "\"1.80 m\"), needed for the ISO 3888-2 course")
+    return float(width)
 
 
 def resolve(vehicle, input, *, steering=None, steer=None, steer_rate=None, frequency=None,
