@@ -12,7 +12,7 @@ import importlib
 import sys
 
 COMMAND_MODULES = ("simulate", "info", "modes", "kinematics", "reproduce", "road", "ride",
-                   "synthesize", "calibrate", "validate", "explore")
+                   "synthesize", "calibrate", "validate", "explore", "handling")
 EXIT_USAGE = 2
 EXIT_FAILURE = 1
 

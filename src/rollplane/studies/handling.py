@@ -248,6 +248,8 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, runner=None, progre
                  for v in settings["lane_change"]["speeds_m_s"]] for d in names}
     bar.update(len(names))
     _merge(metrics["lane_change"], {d: lane_change_series(lanes[d], vehicle) for d in names})
+    course = lanes[names[0]][0][1].metadata.get("lane_change") or {}
+    settings["lane_change"]["lanes"] = course.get("lanes")
 
     # quasi-static: the dampers do not matter, one run (the first pair's)
     tilt = run("rollover", names[0], "tilt", input="tilt-table", duration=TILT_DURATION_S)
