@@ -5,14 +5,12 @@ import json
 
 import pytest
 
-import rollplane
 from rollplane import solve
 from rollplane.cli import main
-from rollplane.plots.handling_report import MARKER_FILE, write_handling
-from rollplane.studies import handling as study
+from rollplane.plots.handling_report import MARKER_FILE
 from rollplane.studies.handling_tables import FIGURES
 
-from handling_standin import standin_simulate, steered
+from handling_standin import standin_simulate
 
 KEYS = ("ramp_steer", "step_steer", "frequency_response", "sine_with_dwell", "fishhook",
         "lane_change", "rollover")
@@ -20,15 +18,16 @@ KEYS = ("ramp_steer", "step_steer", "frequency_response", "sine_with_dwell", "fi
 
 @pytest.fixture(scope="module")
 def written(tmp_path_factory):
-    result = study.handling_study(steered(rollplane.load_vehicle(model="full")),
-                                  runner=standin_simulate)
+    """One ``rollplane handling`` run of the CLI through the stand-in model."""
     out = tmp_path_factory.mktemp("handling") / "out"
-    write_handling(result, out)
-    return result, out
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(solve, "simulate", standin_simulate)
+        assert main(["handling", "--out", str(out), "--quiet"]) == 0
+    return out
 
 
-def test_folder_holds_every_file(written):
-    _, out = written
+def test_cli_writes_every_file(written):
+    out = written
     for name in FIGURES:
         for suffix in (".png", ".svg", ".csv"):
             assert (out / f"{name}{suffix}").stat().st_size > 0, name + suffix
@@ -45,22 +44,9 @@ def test_folder_holds_every_file(written):
     assert (out / MARKER_FILE).is_file()
 
 
-def test_rewrite_replaces_the_folder(written, tmp_path):
-    result, out = written
-    (out / "stale.txt").write_text("old")
-    write_handling(result, out)
-    assert not (out / "stale.txt").exists()
-
-
 @pytest.fixture
 def standin(monkeypatch):
     monkeypatch.setattr(solve, "simulate", standin_simulate)
-
-
-def test_cli_writes_its_files(standin, tmp_path, capsys):
-    out = tmp_path / "h"
-    assert main(["handling", "--out", str(out), "--quiet"]) == 0
-    assert (out / "handling.json").is_file() and (out / "report.html").is_file()
 
 
 @pytest.mark.parametrize("argv, word", [

@@ -15,10 +15,10 @@ CORNERS = ("FL", "FR", "RL", "RR")
 CORNER_STYLES = {"FL": "-", "FR": "--", "RL": "-.", "RR": ":"}
 
 
-def _grid(n, title, ncols=None, height=3.3):
+def _grid(n, title, ncols=None, height=3.3, width=5.2):
     ncols = ncols or min(n, 3)
     nrows = -(-n // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(5.2 * ncols, height * nrows + 0.9),
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, height * nrows + 0.9),
                              squeeze=False, constrained_layout=True)
     fig.suptitle(title, fontsize=12.5)
     for ax in axes.flat[n:]:
@@ -165,7 +165,7 @@ def lane_change_figure(table, dampers, lanes=None):
     """The path (Y against X, seen from above: +Y to the right is down the page) of each lane
     change run, one panel per damper, one line per speed; the lanes' cone lines when known."""
     fig, axes = _grid(len(dampers), "ISO 3888-2 double lane change: the path seen from above",
-                      ncols=1, height=2.6)
+                      ncols=1, height=2.8, width=11.0)
     for j, (name, label) in enumerate(dampers.items()):
         ax = axes.flat[j]
         rows = table[table["damper"] == name]
