@@ -18,7 +18,7 @@ sizes, under a minute). In one process and one run it measures:
 4. cold start: a fresh process running one simulation, with an empty compile cache
    (``ROLLPLANE_CACHE_DIR`` pointed at a temporary folder) and then with that cache warm;
 5. the full vehicle (``benchmarks/bench_fullcar.py``): one run against the half-car's, the cost
-   of an evaluation, a batch;
+   of an evaluation, a batch; the handling study warm (``benchmarks/bench_handling_suite.py``);
 6. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
    with ``--no-cyrk``, and in the quick run);
 7. the multibody cross-check (``benchmarks/bench_multibody.py``: one 3-s Exudyn run per case;
@@ -66,6 +66,7 @@ TARGETS = (
     ("fullcar_runs_per_min_all_cores", ">=", 15000.0, "full-vehicle runs per minute, all cores"),
     ("fullcar_reproduce_warm_s", "<", 5.0, "reproduce --model full, warm [s]"),
     ("explore_update_ms_median", "<", 300.0, "explorer: slider release to redrawn plot [ms]"),
+    ("handling_suite_warm_s", "<", 20.0, "rollplane handling study, warm [s]"),
 )
 
 
@@ -449,6 +450,9 @@ def run(quick=False, cyrk=True, synthesis=True, multibody=True):
     from bench_fullcar import run as bench_fullcar
 
     results.update(bench_fullcar(quick, _line))
+    from bench_handling_suite import run as bench_handling_suite
+
+    results.update(bench_handling_suite(quick, _line))
     results.update(bench_explore())
     if cyrk and quick:   # its compile alone is ~10 s of the minute
         _line("CyRK comparison: in the full run only (python benchmarks/run.py)")
