@@ -81,17 +81,22 @@ def steer_profile(t, input, steer, steer_rate, frequency):
     raise ValueError(f"stand-in: no input {input!r}")
 
 
-def standin_simulate(vehicle, *, input, damper, speed=0.0, steer=0.0, steer_rate=0.0,
-                     frequency=None, duration=5.0, output_rate=200.0, zeta_c=None, rho=None,
-                     **_):
+def standin_simulate(vehicle, *, input, damper, speed=None, steer=0.0, steer_rate=0.0,
+                     frequency=None, steering=None, tilt_rate=None, duration=5.0,
+                     output_rate=200.0, zeta_c=None, rho=None, **_):
     t = np.arange(0.0, duration + 0.5 / output_rate, 1.0 / output_rate)
     m, a, b, L, T, h = vehicle_numbers(vehicle)
     ratio = vehicle.steering.ratio
-    delta_sw = steer_profile(t, input, steer, steer_rate, frequency)
+    if steering is not None:
+        speed = steering.speed
+        table = steering.steer_table(duration)
+        delta_sw = np.degrees(np.interp(t, table[0], table[1]))
+    else:
+        delta_sw = steer_profile(t, input, steer, steer_rate, frequency)
     loads = {"F": m * G * b / L / 2, "R": m * G * a / L / 2}
     columns = {"t": t, "delta_sw_deg": delta_sw}
     if input == "tilt-table":
-        tilt = 60.0 * t / duration
+        tilt = np.minimum(tilt_rate * t, 60.0)
         th = np.radians(tilt)
         for c in CORNERS:
             side = 1.0 if c[1] == "R" else -1.0      # tilted right side down
@@ -126,12 +131,12 @@ def standin_simulate(vehicle, *, input, damper, speed=0.0, steer=0.0, steer_rate
         raw = loads[c[0]] + side * (m * a_y * h / T) * (b / L if c[0] == "F" else a / L)
         columns[f"F_z{c}"] = np.maximum(raw, 0.0)
         columns[f"lift_{c}_m"] = np.maximum(-raw, 0.0) / K_T
-    metadata = {}
     if input == "lane-change":
-        metadata["lane_change"] = {
-            "lanes": [(0.0, 30.0, -1.2, 1.2), (150.0, 160.0, -4.0, -2.0)],
-            "outline": {"length_front": 1.0, "length_rear": 1.0, "half_width": 0.9}}
-    return _result(columns, input, damper, metadata)
+        # a perfect driver: the frame origin on the course's centreline, heading along it
+        x = u * t
+        y = steering.path_y(x)
+        columns.update(X=x, Y=y, psi_deg=np.degrees(np.arctan(np.gradient(y, x))))
+    return _result(columns, input, damper)
 
 
 def _result(columns, input, damper, metadata=None):

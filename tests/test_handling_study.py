@@ -82,12 +82,18 @@ def test_sine_with_dwell_and_fishhook_series(result):
         assert hook["min_tire_load_N"][d] >= 0.0
 
 
-def test_lane_change_highest_clean_speed(result):
-    # the stand-in drives straight: its outline leaves the course only in the lane at 150 m,
-    # reached within 7 s from 80 km/h on
+def test_lane_change_highest_clean_speed(result, vehicle):
+    # the stand-in's driver follows the centreline exactly: the outline (axle to axle, the
+    # vehicle's width) stays inside every lane at every speed
     for d in result.dampers:
         assert result.metrics["lane_change"]["highest_clean_speed_m_s"][d] == \
-            pytest.approx(70 / 3.6)
+            pytest.approx(max(study.LANE_SPEEDS_KMH) / 3.6)
+        assert all(row["cone_hits"] == 0 for row in result.metrics["lane_change"]["runs"][d])
+    # the course is ISO 3888-2's for the vehicle's width (track + WIDTH_OVER_TRACK)
+    from rollplane.steering import LaneChange
+    width = 2 * vehicle.front.half_track + study.WIDTH_OVER_TRACK
+    assert result.settings["lane_change"]["lanes"] == [list(x) for x in
+                                                       LaneChange(width=width).lanes()]
 
 
 def test_frequency_response_low_gain_matches_the_steady_gain(result):

@@ -55,11 +55,13 @@ SWD_CAP_DEG = 300.0                # [deg] FMVSS 126 S7.9: no amplitude above 30
 SWD_DURATION_S = 5.0
 FISHHOOK_SCALE = 6.5               # x A
 FISHHOOK_RATE_DEG_S = 720.0
+FISHHOOK_FIRST_PASS_S = 3.0        # [s]: the first pass, long enough for the roll rate's peak
 FISHHOOK_SPEEDS_MPH = (35.0, 40.0, 45.0, 50.0)
 FISHHOOK_DURATION_S = 6.0
 LANE_SPEEDS_KMH = (60.0, 70.0, 80.0, 90.0)
-LANE_DURATION_S = 7.0
-TILT_DURATION_S = 30.0
+WIDTH_OVER_TRACK = 0.3             # [m] vehicle width over the track (tire width and body)
+TILT_RATE_DEG_S = 2.5              # [deg/s]: slow against the 1-2 Hz body modes
+TILT_DURATION_S = 24.0             # [s]: up to 60 deg
 DEFAULT_DAMPERS = ("linear", "bilinear_0.1_5")
 TESTS = ("ramp_steer", "step_steer", "frequency_response", "sine_with_dwell", "fishhook",
          "lane_change", "rollover")
@@ -136,8 +138,8 @@ def unit_of(metric):
 
 # --- running ---------------------------------------------------------------------------------
 
-def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, runner=None, progress=False,
-                   **solver):
+def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, vehicle_width=None, runner=None,
+                   progress=False, **solver):
     """Run the handling and rollover tests of HANDLING.md 5 for two damper pairs.
 
     Parameters
@@ -149,6 +151,9 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, runner=None, progre
         The damper pairs compared (one on all four struts each): names of the vehicle's dampers,
         or dicts of :func:`rollplane.simulate`'s damper options (``{"damper": "bilinear",
         "zeta_c": 0.3, "rho": 1.5}``); default ``linear`` and ``bilinear_0.1_5``.
+    vehicle_width : float, optional
+        The width [m] the ISO 3888-2 course is built from and the outline judged against its
+        cone lines; default the widest track plus :data:`WIDTH_OVER_TRACK` (tires and body).
     runner : callable, optional
         ``runner(vehicle, **case) -> SimulationResult``; default :func:`rollplane.simulate`.
     progress : bool
@@ -169,6 +174,9 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, runner=None, progre
 
     vehicle = _full_vehicle(vehicle)
     cases = _damper_cases(vehicle, dampers)
+    width = (2.0 * max(vehicle.front.half_track, vehicle.rear.half_track) + WIDTH_OVER_TRACK
+             if vehicle_width is None else hm._real("vehicle_width", vehicle_width, 0.0,
+                                                    strict=True))
     if runner is None:
         from ..solve import simulate as runner
     bad = set(solver) - {"output_rate", "rtol", "atol", "max_step"}
@@ -203,13 +211,14 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, runner=None, progre
                           "segment_s": SWEEP_SEGMENT_S},
                 "sine_with_dwell": {"scales": list(SWD_SCALES), "cap_deg": SWD_CAP_DEG,
                                     "duration_s": SWD_DURATION_S},
-                "fishhook": {"steer_deg": min(FISHHOOK_SCALE * a_deg, SWD_CAP_DEG),
+                "fishhook": {"steer_deg": FISHHOOK_SCALE * a_deg,
                              "steer_rate_deg_s": FISHHOOK_RATE_DEG_S,
                              "speeds_m_s": [v * MPH for v in FISHHOOK_SPEEDS_MPH],
                              "duration_s": FISHHOOK_DURATION_S},
                 "lane_change": {"speeds_m_s": [v * KMH for v in LANE_SPEEDS_KMH],
-                                "duration_s": LANE_DURATION_S},
-                "tilt_table": {"duration_s": TILT_DURATION_S}, **solver}
+                                "vehicle_width_m": width},
+                "tilt_table": {"tilt_rate_deg_s": TILT_RATE_DEG_S,
+                               "duration_s": TILT_DURATION_S}, **solver}
     for key in ramp_metrics[names[0]]:
         metrics["ramp_steer"][key] = {d: ramp_metrics[d][key] for d in names}
 
@@ -235,24 +244,30 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, runner=None, progre
     bar.update(len(names))
     _merge(metrics["sine_with_dwell"], {d: sine_with_dwell_series(swd_runs[d]) for d in names})
 
+    from ..steering import Fishhook, LaneChange
+
     hook_speeds = settings["fishhook"]["speeds_m_s"]
-    hooks = {d: [(v, run("fishhook", d, v, input="fishhook",
-                         steer=settings["fishhook"]["steer_deg"],
-                         steer_rate=FISHHOOK_RATE_DEG_S, speed=v,
-                         duration=FISHHOOK_DURATION_S)) for v in hook_speeds] for d in names}
+    hooks = {d: [(v, run_fishhook(run, runs, d, v, Fishhook(A=a_deg, speed=v)))
+                 for v in hook_speeds] for d in names}
     bar.update(len(names))
     _merge(metrics["fishhook"], {d: fishhook_series(hooks[d]) for d in names})
 
-    lanes = {d: [(v, run("lane_change", d, v, input="lane-change", speed=v,
-                         duration=LANE_DURATION_S))
-                 for v in settings["lane_change"]["speeds_m_s"]] for d in names}
+    course = {v: LaneChange(width=width, speed=v) for v in settings["lane_change"]["speeds_m_s"]}
+    # through the course and 10 m beyond, from the driver's run-in
+    lanes = {d: [(v, run("lane_change", d, v, input="lane-change", steering=course[v],
+                         duration=(c.length - c.initial_x + 10.0) / v))
+                 for v, c in course.items()] for d in names}
     bar.update(len(names))
-    _merge(metrics["lane_change"], {d: lane_change_series(lanes[d], vehicle) for d in names})
-    course = lanes[names[0]][0][1].metadata.get("lane_change") or {}
-    settings["lane_change"]["lanes"] = course.get("lanes")
+    outline = {"length_front": vehicle.front.x, "length_rear": -vehicle.rear.x,
+               "half_width": 0.5 * width}
+    the_lanes = next(iter(course.values())).lanes()
+    settings["lane_change"].update(lanes=[list(lane) for lane in the_lanes], outline=outline)
+    _merge(metrics["lane_change"], {d: lane_change_series(lanes[d], the_lanes, outline)
+                                    for d in names})
 
     # quasi-static: the dampers do not matter, one run (the first pair's)
-    tilt = run("rollover", names[0], "tilt", input="tilt-table", duration=TILT_DURATION_S)
+    tilt = run("rollover", names[0], "tilt", input="tilt-table", tilt_rate=TILT_RATE_DEG_S,
+               duration=TILT_DURATION_S)
     bar.update(len(names))
     bar.close()
     metrics["rollover"] = rollover_metrics(vehicle, tilt, ramps)
@@ -483,26 +498,38 @@ def fishhook_series(runs):
             "min_tire_load_N": min(r["min_tire_load_N"] for r in rows), "runs": rows}
 
 
-def lane_change_series(runs, vehicle):
-    """ISO 3888-2 per speed: cone hits of the vehicle's outline against the course's lanes
-    (from the run's ``metadata["lane_change"]["lanes"]``); the highest clean speed [m/s]."""
+def run_fishhook(run, runs, damper, speed, fishhook):
+    """NHTSA's roll-rate-feedback fishhook in two passes (HANDLING.md 3): the first holds the
+    first steer, its roll rate gives the dwell, the second is the test. A first pass whose roll
+    rate never peaks or falls back (a spin-out, a rollover) is the result itself."""
+    first = run("fishhook_first_pass", damper, speed, input="fishhook", steering=fishhook,
+                duration=FISHHOOK_FIRST_PASS_S)
+    try:
+        second = fishhook.with_dwell_from(first.time, np.radians(_column(first,
+                                                                         "roll_rate_deg_s")))
+    except ValueError:
+        runs[("fishhook", damper, speed)] = first
+        return first
+    return run("fishhook", damper, speed, input="fishhook", steering=second,
+               duration=FISHHOOK_DURATION_S)
+
+
+def lane_change_series(runs, lanes, outline):
+    """ISO 3888-2 per speed: cone hits of the vehicle's outline (the rectangle from the rear to
+    the front axle, the vehicle's width wide, about the frame origin) against the course's
+    ``lanes`` ``(x_start, x_end, y_min, y_max)`` [m]; a run that ends early (spin-out) is not
+    clean; the highest clean speed [m/s]."""
     rows = []
     for speed, result in runs:
-        lanes = (result.metadata.get("lane_change") or {}).get("lanes")
-        outline = (result.metadata.get("lane_change") or {}).get("outline")
-        if lanes is None or outline is None:
-            hits = {"hits": None, "clean": None, "first_hit_x_m": None}
-        else:
-            X, Y = hm.vehicle_outline(_column(result, "X"), _column(result, "Y"),
-                                      np.radians(_column(result, "psi_deg")), **outline)
-            hits = hm.cone_hits(X, Y, lanes)
-        clean = bool(hits["clean"]) and result.ok if hits["clean"] is not None else None
-        rows.append({"speed_m_s": speed, "cone_hits": hits["hits"], "clean": clean,
+        X, Y = hm.vehicle_outline(_column(result, "X"), _column(result, "Y"),
+                                  np.radians(_column(result, "psi_deg")), **outline)
+        hits = hm.cone_hits(X, Y, lanes)
+        reached = float(np.max(_column(result, "X"))) >= lanes[-1][1]
+        rows.append({"speed_m_s": speed, "cone_hits": hits["hits"],
+                     "clean": bool(hits["clean"] and result.ok and reached),
                      "first_hit_x_m": hits["first_hit_x_m"], "status": result.status})
-    known = [r for r in rows if r["clean"] is not None]
     return {"highest_clean_speed_m_s": hm.highest_clean_speed(
-                [r["speed_m_s"] for r in known], [r["clean"] for r in known]) if known else None,
-            "runs": rows}
+                [r["speed_m_s"] for r in rows], [r["clean"] for r in rows]), "runs": rows}
 
 
 def vehicle_ssf(vehicle):
@@ -530,6 +557,7 @@ def rollover_metrics(vehicle, tilt, ramps):
     lifts = {d: hm.first_lift(_column(r, "a_y"), {c: _column(r, f"F_z{c}") for c in CORNERS})
              for d, r in ramps.items()}
     return {"ssf": ssf, "track_m": track, "cg_height_m": height,
+            "tilt_table_status": tilt.status if tilt.ok else tilt.message,
             "tilt_table_angle_deg": None if found is None else found["angle_deg"],
             "tilt_table_ratio": None if found is None else found["tilt_table_ratio"],
             "tilt_table_first_lift_corner": None if found is None else str(found["corner"]),
