@@ -86,11 +86,11 @@ def _figures(study):
     st, m, labels = study.settings, study.metrics, dict(study.dampers)
     t = study.tables
     by = lambda test, key, unit: "; ".join(  # noqa: E731
-        f"{label} {_fmt(m[test][key].get(d))} {unit}".rstrip() for d, label in labels.items())
+        f"{label} {_fmt(m[test].get(key, {}).get(d))} {unit}".rstrip() for d, label in labels.items())
     scale = max(st["sine_with_dwell"]["scales"])
     top_amp = min(scale * st["A_deg"], st["sine_with_dwell"]["cap_deg"])
     hook_speed = max(st["fishhook"]["speeds_m_s"])
-    tilt = m["rollover"]["tilt_table_angle_deg"]
+    tilt = m["rollover"].get("tilt_table_angle_deg")
     return {
         "ramp_steer": (lambda: plots.ramp_steer_figure(t["ramp_steer"], labels,
                                                        st["test_speed_m_s"], st["A_deg"]),
@@ -149,8 +149,8 @@ def _figures(study):
         "tilt_table": (lambda: plots.tilt_table_figure(t["tilt_table"], tilt),
                        "Tilt table",
                        f"Tire loads while gravity tilts slowly in the roll plane; first lift at "
-                       f"{_fmt(tilt)} deg (tan = {_fmt(m['rollover']['tilt_table_ratio'])}), "
-                       f"against SSF = T/2h = {_fmt(m['rollover']['ssf'])}."),
+                       f"{_fmt(tilt)} deg (tan = {_fmt(m['rollover'].get('tilt_table_ratio'))}), "
+                       f"against SSF = T/2h = {_fmt(m['rollover'].get('ssf'))}."),
     }
 
 
@@ -168,7 +168,7 @@ def _write_files(study, folder):
     from .. import report
     from . import save_figure
 
-    figures = _figures(study)
+    figures = {name: entry for name, entry in _figures(study).items() if name in study.tables}
     for name, (build, _, _) in figures.items():
         write_table_and_figure(study.tables[name], build, folder / name, save_figure)
     write_json(folder / "handling.json", handling_json(study))

@@ -138,8 +138,8 @@ def unit_of(metric):
 
 # --- running ---------------------------------------------------------------------------------
 
-def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, vehicle_width=None, runner=None,
-                   progress=False, **solver):
+def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicle_width=None,
+                   runner=None, progress=False, **solver):
     """Run the handling and rollover tests of HANDLING.md 5 for two damper pairs.
 
     Parameters
@@ -151,6 +151,9 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, vehicle_width=None,
         The damper pairs compared (one on all four struts each): names of the vehicle's dampers,
         or dicts of :func:`rollplane.simulate`'s damper options (``{"damper": "bilinear",
         "zeta_c": 0.3, "rho": 1.5}``); default ``linear`` and ``bilinear_0.1_5``.
+    tests : sequence of str
+        The tests to run, of :data:`TESTS` (default all); the ramp steer always runs (its
+        ``A`` scales the others). A test left out has an empty block in ``metrics``.
     vehicle_width : float, optional
         The width [m] the ISO 3888-2 course is built from and the outline judged against its
         cone lines; default the widest track plus :data:`WIDTH_OVER_TRACK` (tires and body).
@@ -183,7 +186,8 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, vehicle_width=None,
     if bad:
         raise ValueError(f"unknown option(s) {', '.join(sorted(bad))}")
     runs = {}
-    bar = tqdm(total=len(cases) * 7, desc="handling", unit="test", disable=not progress)
+    selected = _selected(tests)
+    bar = tqdm(total=len(TESTS), desc="handling", unit="test", disable=not progress)
 
     def run(test, damper, case=None, **options):
         result = runner(vehicle, **cases[damper], **solver, **options)
@@ -195,7 +199,7 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, vehicle_width=None,
     # the ramp steer first: its A scales the other tests (the first pair's A for both)
     ramps = {d: run("ramp_steer", d, input="ramp-steer", steer_rate=RAMP_RATE_DEG_S,
                     speed=TEST_SPEED, duration=RAMP_DURATION_S) for d in names}
-    bar.update(len(names))
+    bar.update(1)
     ramp_metrics = {d: ramp_steer_metrics(ramps[d], vehicle, TEST_SPEED) for d in names}
     a_deg = ramp_metrics[names[0]]["steer_at_0_3g_deg"]
     if a_deg is None or not math.isfinite(a_deg) or a_deg == 0.0:
@@ -222,61 +226,83 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, vehicle_width=None,
     for key in ramp_metrics[names[0]]:
         metrics["ramp_steer"][key] = {d: ramp_metrics[d][key] for d in names}
 
-    steps = {d: run("step_steer", d, input="step-steer", steer=step_deg,
-                    steer_rate=STEP_RATE_DEG_S, speed=TEST_SPEED, duration=STEP_DURATION_S)
-             for d in names}
-    bar.update(len(names))
-    _merge(metrics["step_steer"], {d: step_steer_metrics(steps[d]) for d in names})
+    curves = {}
 
-    sweeps = {d: run("frequency_response", d, input="sweep-steer", steer=0.5 * step_deg,
-                     speed=TEST_SPEED, duration=SWEEP_DURATION_S) for d in names}
-    bar.update(len(names))
-    curves = {d: frequency_curves(sweeps[d]) for d in names}
-    _merge(metrics["frequency_response"], {d: frequency_metrics(curves[d]) for d in names})
+    def step_steer():
+        steps = {d: run("step_steer", d, input="step-steer", steer=step_deg,
+                        steer_rate=STEP_RATE_DEG_S, speed=TEST_SPEED, duration=STEP_DURATION_S)
+                 for d in names}
+        _merge(metrics["step_steer"], {d: step_steer_metrics(steps[d]) for d in names})
 
-    swd_runs = {d: [] for d in names}
-    for d in names:
-        for scale in SWD_SCALES:
-            amplitude = min(scale * a_deg, SWD_CAP_DEG)
-            result = run("sine_with_dwell", d, scale, input="sine-dwell", steer=amplitude,
-                         speed=TEST_SPEED, duration=SWD_DURATION_S)
-            swd_runs[d].append((scale, amplitude, result))
-    bar.update(len(names))
-    _merge(metrics["sine_with_dwell"], {d: sine_with_dwell_series(swd_runs[d]) for d in names})
+    def frequency_response():
+        sweeps = {d: run("frequency_response", d, input="sweep-steer", steer=0.5 * step_deg,
+                         speed=TEST_SPEED, duration=SWEEP_DURATION_S) for d in names}
+        curves.update({d: frequency_curves(sweeps[d]) for d in names})
+        _merge(metrics["frequency_response"], {d: frequency_metrics(curves[d]) for d in names})
 
-    from ..steering import Fishhook, LaneChange
+    def sine_with_dwell():
+        series = {d: [] for d in names}
+        for d in names:
+            for scale in SWD_SCALES:
+                amplitude = min(scale * a_deg, SWD_CAP_DEG)
+                result = run("sine_with_dwell", d, scale, input="sine-dwell", steer=amplitude,
+                             speed=TEST_SPEED, duration=SWD_DURATION_S)
+                series[d].append((scale, amplitude, result))
+        _merge(metrics["sine_with_dwell"], {d: sine_with_dwell_series(series[d])
+                                            for d in names})
 
-    hook_speeds = settings["fishhook"]["speeds_m_s"]
-    hooks = {d: [(v, run_fishhook(run, runs, d, v, Fishhook(A=a_deg, speed=v)))
-                 for v in hook_speeds] for d in names}
-    bar.update(len(names))
-    _merge(metrics["fishhook"], {d: fishhook_series(hooks[d]) for d in names})
+    def fishhook():
+        from ..steering import Fishhook
 
-    course = {v: LaneChange(width=width, speed=v) for v in settings["lane_change"]["speeds_m_s"]}
-    # through the course and 10 m beyond, from the driver's run-in
-    lanes = {d: [(v, run("lane_change", d, v, input="lane-change", steering=course[v],
-                         duration=(c.length - c.initial_x + 10.0) / v))
-                 for v, c in course.items()] for d in names}
-    bar.update(len(names))
-    outline = {"length_front": vehicle.front.x, "length_rear": -vehicle.rear.x,
-               "half_width": 0.5 * width}
-    the_lanes = next(iter(course.values())).lanes()
-    settings["lane_change"].update(lanes=[list(lane) for lane in the_lanes], outline=outline)
-    _merge(metrics["lane_change"], {d: lane_change_series(lanes[d], the_lanes, outline)
-                                    for d in names})
+        hooks = {d: [(v, run_fishhook(run, runs, d, v, Fishhook(A=a_deg, speed=v)))
+                     for v in settings["fishhook"]["speeds_m_s"]] for d in names}
+        _merge(metrics["fishhook"], {d: fishhook_series(hooks[d]) for d in names})
 
-    # quasi-static: the dampers do not matter, one run (the first pair's)
-    tilt = run("rollover", names[0], "tilt", input="tilt-table", tilt_rate=TILT_RATE_DEG_S,
-               duration=TILT_DURATION_S)
-    bar.update(len(names))
+    def lane_change():
+        from ..steering import LaneChange
+
+        course = {v: LaneChange(width=width, speed=v)
+                  for v in settings["lane_change"]["speeds_m_s"]}
+        # through the course and 10 m beyond, from the driver's run-in
+        lanes = {d: [(v, run("lane_change", d, v, input="lane-change", steering=course[v],
+                             duration=(c.length - c.initial_x + 10.0) / v))
+                     for v, c in course.items()] for d in names}
+        outline = {"length_front": vehicle.front.x, "length_rear": -vehicle.rear.x,
+                   "half_width": 0.5 * width}
+        the_lanes = next(iter(course.values())).lanes()
+        settings["lane_change"].update(lanes=[list(lane) for lane in the_lanes],
+                                       outline=outline)
+        _merge(metrics["lane_change"], {d: lane_change_series(lanes[d], the_lanes, outline)
+                                        for d in names})
+
+    def rollover():
+        # quasi-static: the dampers do not matter, one run (the first pair's)
+        tilt = run("rollover", names[0], "tilt", input="tilt-table",
+                   tilt_rate=TILT_RATE_DEG_S, duration=TILT_DURATION_S)
+        metrics["rollover"] = rollover_metrics(vehicle, tilt, ramps)
+
+    for name, body in (("step_steer", step_steer), ("frequency_response", frequency_response),
+                       ("sine_with_dwell", sine_with_dwell), ("fishhook", fishhook),
+                       ("lane_change", lane_change), ("rollover", rollover)):
+        if name in selected:
+            body()
+        bar.update(1)
     bar.close()
-    metrics["rollover"] = rollover_metrics(vehicle, tilt, ramps)
     labels = {d: _label(vehicle, d, cases[d]) for d in names}
     from .handling_tables import figure_tables
 
     tables = figure_tables(runs, names, curves, metrics)
     return HandlingStudy(vehicle, MappingProxyType(labels), MappingProxyType(runs), metrics,
                          MappingProxyType(tables), settings)
+
+
+def _selected(tests):
+    names = (tests,) if isinstance(tests, str) else tuple(tests)
+    unknown = [name for name in names if name not in TESTS]
+    if unknown:
+        raise ValueError(f"tests: unknown test(s) {', '.join(map(repr, unknown))} (the tests: "
+                         f"{', '.join(TESTS)})")
+    return set(names) | {"ramp_steer"}
 
 
 def _merge(block, per_damper):

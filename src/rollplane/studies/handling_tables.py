@@ -32,34 +32,37 @@ def figure_tables(runs, dampers, curves, metrics=None):
     """
     tables = {}
     steer = ("delta_sw_deg", "a_y", "r_deg_s", "roll_deg", "beta_deg")
-    tables["ramp_steer"] = pd.concat([_history(r, steer, damper=d)
-                                      for d, _, r in _cases(runs, "ramp_steer")],
-                                     ignore_index=True)
-    tables["step_steer"] = pd.concat([_history(r, steer, damper=d)
-                                      for d, _, r in _cases(runs, "step_steer")],
-                                     ignore_index=True)
-    tables["frequency_response"] = pd.concat(
-        [c.assign(damper=d)[["damper", *c.columns]] for d, c in curves.items()],
-        ignore_index=True)
-    swd = _cases(runs, "sine_with_dwell")
-    top = max(case for _, case, _ in swd)
-    tables["sine_with_dwell"] = pd.concat(
-        [_history(r, ("delta_sw_deg", "r_deg_s", "a_y", "roll_deg"), damper=d, scale_A=case)
-         for d, case, r in swd if case == top], ignore_index=True)
-    hooks = _cases(runs, "fishhook")
-    fastest = max(case for _, case, _ in hooks)
-    tables["fishhook"] = pd.concat(
-        [_history(r, ("delta_sw_deg", "roll_deg", "roll_rate_deg_s",
-                      *(f"lift_{c}_m" for c in CORNERS), *(f"F_z{c}" for c in CORNERS)),
-                  damper=d, speed_m_s=case)
-         for d, case, r in hooks if case == fastest], ignore_index=True)
-    tables["lane_change"] = pd.concat(
-        [_history(r, ("X", "Y", "psi_deg", "delta_sw_deg"), damper=d, speed_m_s=case)
-         for d, case, r in _cases(runs, "lane_change")], ignore_index=True)
-    tilt = _cases(runs, "rollover")
-    tables["tilt_table"] = pd.concat(
-        [_history(r, ("tilt_deg", *(f"F_z{c}" for c in CORNERS)), damper=d)
-         for d, _, r in tilt], ignore_index=True)
+    present = {test for test, _, _ in runs}
+    for test in ("ramp_steer", "step_steer"):
+        if test in present:
+            tables[test] = pd.concat([_history(r, steer, damper=d)
+                                      for d, _, r in _cases(runs, test)], ignore_index=True)
+    if curves:
+        tables["frequency_response"] = pd.concat(
+            [c.assign(damper=d)[["damper", *c.columns]] for d, c in curves.items()],
+            ignore_index=True)
+    if "sine_with_dwell" in present:
+        swd = _cases(runs, "sine_with_dwell")
+        top = max(case for _, case, _ in swd)
+        tables["sine_with_dwell"] = pd.concat(
+            [_history(r, ("delta_sw_deg", "r_deg_s", "a_y", "roll_deg"), damper=d, scale_A=case)
+             for d, case, r in swd if case == top], ignore_index=True)
+    if "fishhook" in present:
+        hooks = _cases(runs, "fishhook")
+        fastest = max(case for _, case, _ in hooks)
+        tables["fishhook"] = pd.concat(
+            [_history(r, ("delta_sw_deg", "roll_deg", "roll_rate_deg_s",
+                          *(f"lift_{c}_m" for c in CORNERS), *(f"F_z{c}" for c in CORNERS)),
+                      damper=d, speed_m_s=case)
+             for d, case, r in hooks if case == fastest], ignore_index=True)
+    if "lane_change" in present:
+        tables["lane_change"] = pd.concat(
+            [_history(r, ("X", "Y", "psi_deg", "delta_sw_deg"), damper=d, speed_m_s=case)
+             for d, case, r in _cases(runs, "lane_change")], ignore_index=True)
+    if "rollover" in present:
+        tables["tilt_table"] = pd.concat(
+            [_history(r, ("tilt_deg", *(f"F_z{c}" for c in CORNERS)), damper=d)
+             for d, _, r in _cases(runs, "rollover")], ignore_index=True)
     if metrics is not None:
         tables.update(series_tables(metrics))
     return tables
@@ -70,6 +73,8 @@ def series_tables(metrics):
     out = {}
     for figure, test in (("sine_with_dwell_series", "sine_with_dwell"),
                          ("fishhook_series", "fishhook")):
+        if "runs" not in metrics[test]:
+            continue
         rows = [{"damper": d, **row} for d, series in metrics[test]["runs"].items()
                 for row in series]
         out[figure] = pd.DataFrame(rows)
