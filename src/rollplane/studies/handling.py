@@ -128,6 +128,7 @@ class HandlingStudy:
 def unit_of(metric):
     """The unit of a metric from its name's suffix."""
     for suffix, unit in (("_deg_per_g", "deg/g"), ("_deg_s_per_deg", "(deg/s)/deg"),
+                         ("_deg_per_deg", "deg/deg"),
                          ("_m_s2_per_deg", "(m/s^2)/deg"), ("_pct", "%"), ("_deg_s", "deg/s"),
                          ("_m_s2", "m/s^2"), ("_m_s", "m/s"), ("_deg", "deg"), ("_Hz", "Hz"),
                          ("_N", "N"), ("_m", "m"), ("_s", "s")):
