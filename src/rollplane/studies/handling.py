@@ -239,7 +239,8 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
         sweeps = {d: run("frequency_response", d, input="sweep-steer", steer=0.5 * step_deg,
                          speed=TEST_SPEED, duration=SWEEP_DURATION_S) for d in names}
         curves.update({d: frequency_curves(sweeps[d]) for d in names})
-        _merge(metrics["frequency_response"], {d: frequency_metrics(curves[d]) for d in names})
+        _merge(metrics["frequency_response"],
+               {d: {**frequency_metrics(curves[d]), "status": sweeps[d].status} for d in names})
 
     def sine_with_dwell():
         series = {d: [] for d in names}
@@ -439,10 +440,16 @@ def frequency_curves(result):
     from 0."""
     t = result.time
     steer = _column(result, "delta_sw_deg")
-    yaw = hm.frequency_response(t, steer, _column(result, "r_deg_s"), segment_s=SWEEP_SEGMENT_S)
-    # roll out of the turn (-roll_deg, HANDLING.md 1), so that its phase starts near 0, not 180
-    roll = hm.frequency_response(t, steer, -_column(result, "roll_deg"),
-                                 segment_s=SWEEP_SEGMENT_S)
+    try:
+        yaw = hm.frequency_response(t, steer, _column(result, "r_deg_s"),
+                                    segment_s=SWEEP_SEGMENT_S)
+        # roll out of the turn (-roll_deg, HANDLING.md 1): its phase starts near 0, not 180
+        roll = hm.frequency_response(t, steer, -_column(result, "roll_deg"),
+                                     segment_s=SWEEP_SEGMENT_S)
+    except ValueError:        # a run that ended within its first samples
+        empty = np.zeros(0)
+        yaw = roll = {"frequency_Hz": empty, "gain": empty, "phase_deg": empty,
+                      "coherence": empty}
     f = yaw["frequency_Hz"]
     keep = (f >= 0.1 - 1e-9) & (f <= 3.0 + 1e-9)
     return pd.DataFrame({"frequency_Hz": f[keep], "yaw_rate_gain": yaw["gain"][keep],
@@ -457,6 +464,12 @@ def frequency_metrics(curves):
     [deg] and the gains at the lowest frequency and at 1 Hz of the yaw rate and the roll."""
     f = curves["frequency_Hz"].to_numpy()
     out = {}
+    if f.size < 2 or f[0] > 1.0 or f[-1] < 1.0:   # the run ended before the sweep reached 1 Hz
+        return {key: None for key in ("yaw_rate_gain_low_deg_s_per_deg",
+                                      "yaw_rate_gain_1Hz_deg_s_per_deg",
+                                      "yaw_rate_phase_lag_1Hz_deg", "roll_gain_low_deg_per_deg",
+                                      "roll_gain_1Hz_deg_per_deg", "roll_phase_lag_1Hz_deg",
+                                      "yaw_rate_bandwidth_Hz", "roll_bandwidth_Hz")}
     for key in ("yaw_rate", "roll"):
         gain = curves[f"{key}_gain"].to_numpy()
         phase = curves[f"{key}_phase_deg"].to_numpy()
