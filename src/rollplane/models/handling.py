@@ -87,6 +87,10 @@ TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
 STEER_TABLE, STEER_DRIVER = 0.0, 1.0
+# the tilt table's surface (docs/handling.md): friction well above any tilt a car survives
+# (tan 60 deg = 1.73), and the time over which a sliding tire's deflection returns to its limit
+TILT_FRICTION = 3.0      # [-]
+TILT_SLIP_TIME = 0.01    # [s]
 SPEED_COAST, SPEED_HOLD, SPEED_AX = 0.0, 1.0, 2.0
 
 # model status codes that end a run on purpose (integrator.STATUS_STOPPED and above)
@@ -191,7 +195,8 @@ def _inputs_at(t, x, p, table):
         y_path = series_value(xp, x0, table[3, 1] - x0, table[4])
         # the error is measured across the car's heading
         error = (y_path - yp) * math.cos(psi)
-        delta_sw = p[H_RATIO] * 2.0 * p[fullcar.P_WHEELBASE] * error / (distance * distance)
+        delta_sw = (series_value(t, t0, dt, table[1])
+                    + p[H_RATIO] * 2.0 * p[fullcar.P_WHEELBASE] * error / (distance * distance))
     else:
         delta_sw = series_value(t, t0, dt, table[1])
     demand = series_value(t, t0, dt, table[2])
@@ -462,11 +467,22 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         deflection = x[X_TIRE + k]
         xdot[X_TIRE + k] = -(abs(vxw) / sigma) * deflection - vyw
         alpha_iso = math.atan(deflection / sigma)
+        if p[H_TILT_RATE] > 0.0:
+            # the tilt table's tire: the lateral spring K_tl on the deflection, sliding
+            # (elasto-plastic) beyond TILT_FRICTION F_z, so that a lifting wheel's force fades
+            # with its load instead of jumping to zero
+            limit = TILT_FRICTION * F_t
+            spring = p[off + corner.S_K_TL]
+            if spring * abs(deflection) >= limit and deflection * vyw < 0.0:
+                xdot[X_TIRE + k] = -(deflection - math.copysign(limit / spring, deflection)
+                                     ) / TILT_SLIP_TIME
         # ISO inclination: the spindle's absolute angle (right side down = top to the right)
         if p[H_TILT_RATE] > 0.0:
-            # on the tilt table the tire stands still on a surface that does not let it slide (a
-            # trip rail): the paper's lateral spring K_tl on the deflection, in contact
-            fy_w = p[off + corner.S_K_TL] * deflection if F_t > 0.0 else 0.0
+            # on the tilt table the tire stands on a high-friction surface: the paper's lateral
+            # spring K_tl on the deflection, limited to TILT_FRICTION F_z
+            limit = TILT_FRICTION * F_t
+            fy_w = p[off + corner.S_K_TL] * deflection
+            fy_w = max(-limit, min(limit, fy_w))
             mz_w = 0.0
             flags = 0
         else:
@@ -737,6 +753,9 @@ class HandlingInput:
         Largest tilt [rad].
     preview_time : float
         The driver's preview time [s].
+    initial_x : float
+        The frame origin's ground position ``X`` at the start [m] (the lane change starts its
+        run-in before the course's origin).
     """
 
     steer: np.ndarray | None = None
@@ -746,6 +765,7 @@ class HandlingInput:
     tilt_rate: float = 0.0
     tilt_max: float = 0.0
     preview_time: float = DEFAULT_PREVIEW_TIME
+    initial_x: float = 0.0
 
 
 def _friction(tire_forces, tire, load):
@@ -782,6 +802,9 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
     from ..vehicle import require_handling_data
 
     require_handling_data(vehicle)
+    ratio = vehicle.steering.ratio
+    if not (isinstance(ratio, (int, float)) and math.isfinite(ratio) and ratio > 0):
+        raise ValueError(f"steering.ratio: must be > 0, got {ratio!r}")
     statics = statics or static_equilibrium(vehicle)
     base = fullcar.parameter_vector(vehicle, preset, speed=speed, tire_damping=tire_damping,
                                     dampers=dampers, statics=statics)
@@ -877,12 +900,13 @@ def input_tables(road=None, run=None, speed=0.0, duration=1.0):
     return road_table, table
 
 
-def initial_state(state=None, speed=0.0):
+def initial_state(state=None, speed=0.0, initial_x=0.0):
     """The run's initial state (default: the static equilibrium rolling straight at ``speed``
-    [m/s])."""
+    [m/s] from ``X = initial_x`` [m])."""
     if state is None:
         x0 = np.zeros(N_STATE)
         x0[X_U] = speed
+        x0[X_X] = initial_x
         return x0
     x0 = np.asarray(state, dtype=float)
     if x0.shape != (N_STATE,) or not np.all(np.isfinite(x0)):
