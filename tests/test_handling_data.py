@@ -63,7 +63,20 @@ def test_default_handling_data(full):
     assert full.longitudinal == Longitudinal(brake_balance_front=0.65, driven_axle="rear")
     assert full.aero is None
     assert full.sprung.yaw_inertia == 3000.0 and full.sprung.roll_yaw_product == 0.0
+    assert full.width == 1.80
+    assert steering.LaneChange.for_vehicle(full).lanes()[0][3] == pytest.approx(
+        (1.1 * 1.80 + 0.25) / 2)
     require_handling_data(full)   # complete
+
+
+def test_replace_keeps_the_static_load_of_the_tires(full):
+    import dataclasses
+
+    heavier = full.replace(sprung=dataclasses.replace(full.sprung, mass=2000.0))
+    expected = (0.5 * 2000.0 * B / (A + B) + M_U) * G
+    assert heavier.front.tire_forces.fz_nominal == pytest.approx(expected)
+    assert heavier.front.tire_forces.tire.fz_nominal == pytest.approx(expected)
+    assert heavier.front.tire_forces == full.front.tire_forces   # the same file data
 
 
 def test_cornering_coefficient_is_a_radial_tires(full):
@@ -221,10 +234,12 @@ BAD = [
     ("tire_missing_key", ('C_gamma = "4300 N/rad"', ""), "axles.front.tire_forces"),
     ("tire_unknown_model", ('model = "linear"   ', 'model = "brush"    '),
      "axles.front.tire_forces.model"),
-    ("tir_missing", ('model = "linear"                       # "linear" or "magic-formula"\n'
-                     'C_alpha = "43000 N/rad"',
-                     'model = "magic-formula"\nfile = "nowhere.tir"\nC_alpha = "43000 N/rad"'),
-     "axles.front.tire_forces"),
+    # a Magic Formula tire with the linear tire's keys: the unknown keys named with the table
+    ("linear_keys_on_magic_formula",
+     ('model = "linear"                       # "linear" or "magic-formula"\n'
+      'C_alpha = "43000 N/rad"',
+      'model = "magic-formula"\nfile = "nowhere.tir"\nC_alpha = "43000 N/rad"'),
+     "axles.front.tire_forces: unknown key(s) C_alpha,"),
     ("brake_balance", ("brake_balance_front = 0.65", "brake_balance_front = 1.65"),
      "longitudinal.brake_balance_front"),
     ("driven_axle", ('driven_axle = "rear"', 'driven_axle = "middle"'),
@@ -233,6 +248,7 @@ BAD = [
      "sprung.yaw_inertia"),
     ("roll_yaw_product", ('roll_yaw_product = "0 kg m^2"', 'roll_yaw_product = "1300 kg m^2"'),
      "sprung.roll_yaw_product"),
+    ("width_below_track", ('width = "1.80 m"', 'width = "1.2 m"'), "width"),
     ("top_unknown_table", ("[longitudinal]", "[handling]\nx = 1\n\n[longitudinal]"), "top level"),
 ]
 
@@ -252,7 +268,7 @@ def test_bad_handling_tables(tmp_path, capsys, name, change, field):
         load_vehicle(path)
     message = str(info.value)
     assert "\n" not in message
-    assert re.search(rf"{re.escape(str(path))}: {re.escape(field)}(:| \(|\.)", message), message
+    assert re.search(rf"{re.escape(str(path))}: {re.escape(field)}(:| \(|\.| )", message), message
     assert main(["info", "--vehicle", str(path)]) == 1
     assert field in _error_line(capsys)
 
@@ -311,10 +327,12 @@ def test_info_prints_the_handling_data(tmp_path, capsys):
         43000.0 * math.pi / 180.0 / static_front)
     assert data["steering"]["ratio"] == 16.0 and data["longitudinal"]["driven_axle"] == "rear"
     assert data["yaw_inertia_kg_m2"] == 3000.0 and data["aero"] is None
+    assert data["width_m"] == 1.80
     # a ride-only file: the tables shown as missing
     text = default_full_vehicle_text()
     text = text[:text.index("# Steering (HANDLING.md 3")]
     text = _edit('yaw_inertia = "3000 kg m^2"', "", text)
+    text = _edit('width = "1.80 m"', "", text)
     start = text.index("[axles.front.tire_forces]")
     text = text[:start] + text[text.index("[axles.front.anti_roll_bar]"):]
     path = _write(tmp_path, text)
@@ -322,6 +340,8 @@ def test_info_prints_the_handling_data(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "front tires: - (no tire_forces table" in out and "steering: -" in out
     assert "yaw inertia I_z -" in out
+    with pytest.raises(ValueError, match="^width: the vehicle has no overall width"):
+        steering.LaneChange.for_vehicle(load_vehicle(path))
 
 
 def test_ride_data_unchanged_by_the_new_tables(full):
@@ -556,21 +576,24 @@ def test_read_steer_table(tmp_path):
     path.write_text("# a measured run\ntime_s,delta_sw_deg,speed_m_s\n0,0,20\n1,10,19.5\n"
                     "2.5,-5,19\n")
     table = steering.read_steer_table(path)
-    assert table.speed_mode == "speed-table" and table.speed == 20.0
+    assert table.speed_mode == "hold" and table.speed == 20.0
     out = table.steer_table(4.0)
     _check_table(out, 4.0)
     assert _at(out, 0.5) == pytest.approx(5.0) and _at(out, 3.5) == pytest.approx(-5.0)
     assert np.allclose(table.speed_table(4.0)[1], [20.0, 19.5, 19.0, 19.0])
+    assert np.array_equal(table.demand_table(4.0), table.speed_table(4.0))
     held = tmp_path / "held.csv"
     held.write_text("t,steer_deg\n0.5,0\n1.0,20\n")
     table = steering.steering_input("steer-table", table=held, speed=25.0)
     assert table.speed_mode == "hold" and table.speed == 25.0
+    assert table.demand_table(2.0) is None
     assert _at(table.steer_table(2.0), 0.2) == 0.0
     ax = tmp_path / "ax.csv"
     ax.write_text("t,steer,a_x\n0,0,0\n1,5,-3\n")
     table = steering.read_steer_table(ax, speed=20.0)
-    assert table.speed_mode == "a_x-table"
-    assert np.allclose(table.a_x_table(1.0), [[0.0, 1.0], [0.0, -3.0]])
+    assert table.speed_mode == "a_x"
+    assert np.allclose(table.demand_table(1.0), [[0.0, 1.0], [0.0, -3.0]])
+    assert steering.StepSteer(steer=10.0).demand_table(2.0) is None
 
 
 @pytest.mark.parametrize("text, speed, match", [
