@@ -8,7 +8,6 @@ checked against them without the handling model.
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -23,21 +22,8 @@ ROLL_FREQUENCY_HZ = 1.4
 ROLL_GRADIENT_DEG_PER_G = -4.0           # rolls out of the turn (HANDLING.md 1)
 ROLL_ZETA = {"linear": 0.25, "bilinear_0.1_5": 0.55}   # more damping -> less roll overshoot
 K_T = 200000.0                           # [N/m]
+FISHHOOK_DWELL_S = 0.3                   # [s] the stand-in's fishhook dwell
 CORNERS = ("FL", "FR", "RL", "RR")
-
-
-@dataclasses.dataclass(frozen=True)
-class Steering:
-    ratio: float = 16.0
-    ackermann: float = 0.0
-
-
-def steered(vehicle, ratio=16.0):
-    """The vehicle with a ``steering`` attribute (until the vehicle file has one)."""
-    if hasattr(vehicle, "steering"):
-        return vehicle
-    cls = type("SteeredVehicle", (type(vehicle),), {"steering": Steering(ratio)})
-    return cls(**{f.name: getattr(vehicle, f.name) for f in dataclasses.fields(vehicle)})
 
 
 def vehicle_numbers(vehicle):
@@ -72,10 +58,6 @@ def steer_profile(t, input, steer, steer_rate, frequency):
         last = (s >= 0.75 / 0.7 + 0.5) & (s < 1 / 0.7 + 0.5)
         d[last] = steer * np.sin(w * (s[last] - 0.5))
         return d
-    if input == "fishhook":
-        up = np.clip(steer_rate * (t - 0.2), 0.0, steer)
-        back = np.clip(steer_rate * (t - 1.2), 0.0, 2 * steer)
-        return up - back
     if input in ("lane-change", "tilt-table"):
         return np.zeros_like(t)
     raise ValueError(f"stand-in: no input {input!r}")
@@ -87,6 +69,10 @@ def standin_simulate(vehicle, *, input, damper, speed=None, steer=0.0, steer_rat
     t = np.arange(0.0, duration + 0.5 / output_rate, 1.0 / output_rate)
     m, a, b, L, T, h = vehicle_numbers(vehicle)
     ratio = vehicle.steering.ratio
+    if input == "fishhook" and steering is None:
+        # the model's two-pass run finds the dwell from the roll rate; a fixed one here
+        from rollplane.steering import Fishhook
+        steering = Fishhook(A=steer, speed=speed, dwell=FISHHOOK_DWELL_S)
     if steering is not None:
         speed = steering.speed
         table = steering.steer_table(duration)

@@ -8,8 +8,8 @@ import pytest
 import rollplane
 from rollplane.studies import handling as study
 
-from handling_standin import (C_F, C_R, G, ROLL_ZETA, standin_simulate, steered,
-                              understeer_gradient_deg_per_g, vehicle_numbers)
+from handling_standin import (G, ROLL_ZETA, standin_simulate, understeer_gradient_deg_per_g,
+                              vehicle_numbers)
 
 REQUIRED = ("ramp_steer.understeer_gradient_deg_per_g", "ramp_steer.roll_gradient_deg_per_g",
             "ramp_steer.steer_at_0_3g_deg", "step_steer.yaw_rate_response_time_s",
@@ -18,7 +18,7 @@ REQUIRED = ("ramp_steer.understeer_gradient_deg_per_g", "ramp_steer.roll_gradien
 
 @pytest.fixture(scope="module")
 def vehicle():
-    return steered(rollplane.load_vehicle(model="full"))
+    return rollplane.load_vehicle(model="full")
 
 
 @pytest.fixture(scope="module")
@@ -89,11 +89,10 @@ def test_lane_change_highest_clean_speed(result, vehicle):
         assert result.metrics["lane_change"]["highest_clean_speed_m_s"][d] == \
             pytest.approx(max(study.LANE_SPEEDS_KMH) / 3.6)
         assert all(row["cone_hits"] == 0 for row in result.metrics["lane_change"]["runs"][d])
-    # the course is ISO 3888-2's for the vehicle's width (track + WIDTH_OVER_TRACK)
+    # the course is ISO 3888-2's for the vehicle file's width
     from rollplane.steering import LaneChange
-    width = 2 * vehicle.front.half_track + study.WIDTH_OVER_TRACK
     assert result.settings["lane_change"]["lanes"] == [list(x) for x in
-                                                       LaneChange(width=width).lanes()]
+                                                       LaneChange.for_vehicle(vehicle).lanes()]
 
 
 def test_frequency_response_low_gain_matches_the_steady_gain(result):

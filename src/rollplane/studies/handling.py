@@ -55,11 +55,9 @@ SWD_CAP_DEG = 300.0                # [deg] FMVSS 126 S7.9: no amplitude above 30
 SWD_DURATION_S = 5.0
 FISHHOOK_SCALE = 6.5               # x A
 FISHHOOK_RATE_DEG_S = 720.0
-FISHHOOK_FIRST_PASS_S = 3.0        # [s]: the first pass, long enough for the roll rate's peak
 FISHHOOK_SPEEDS_MPH = (35.0, 40.0, 45.0, 50.0)
 FISHHOOK_DURATION_S = 6.0
 LANE_SPEEDS_KMH = (60.0, 70.0, 80.0, 90.0)
-WIDTH_OVER_TRACK = 0.3             # [m] vehicle width over the track (tire width and body)
 TILT_RATE_DEG_S = 2.5              # [deg/s]: slow against the 1-2 Hz body modes
 TILT_DURATION_S = 24.0             # [s]: up to 60 deg
 DEFAULT_DAMPERS = ("linear", "bilinear_0.1_5")
@@ -157,7 +155,7 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
         ``A`` scales the others). A test left out has an empty block in ``metrics``.
     vehicle_width : float, optional
         The width [m] the ISO 3888-2 course is built from and the outline judged against its
-        cone lines; default the widest track plus :data:`WIDTH_OVER_TRACK` (tires and body).
+        cone lines; default the vehicle file's overall ``width``.
     runner : callable, optional
         ``runner(vehicle, **case) -> SimulationResult``; default :func:`rollplane.simulate`.
     progress : bool
@@ -178,9 +176,11 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
 
     vehicle = _full_vehicle(vehicle)
     cases = _damper_cases(vehicle, dampers)
-    width = (2.0 * max(vehicle.front.half_track, vehicle.rear.half_track) + WIDTH_OVER_TRACK
-             if vehicle_width is None else hm._real("vehicle_width", vehicle_width, 0.0,
-                                                    strict=True))
+    width = getattr(vehicle, "width", None) if vehicle_width is None else hm._real(
+        "vehicle_width", vehicle_width, 0.0, strict=True)
+    if width is None and "lane_change" in _selected(tests):
+        raise ValueError("width: the vehicle has no overall width (the file's top-level width), "
+                         "needed for the ISO 3888-2 course; give vehicle_width=")
     if runner is None:
         from ..solve import simulate as runner
     bad = set(solver) - {"output_rate", "rtol", "atol", "max_step"}
@@ -254,10 +254,8 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
                                             for d in names})
 
     def fishhook():
-        from ..steering import Fishhook
-
-        hooks = {d: [(v, run_fishhook(run, runs, d, v, Fishhook(A=a_deg, speed=v)))
-                     for v in settings["fishhook"]["speeds_m_s"]] for d in names}
+        hooks = {d: [(v, run_fishhook(run, d, v, a_deg)) for v in settings["fishhook"]
+                      ["speeds_m_s"]] for d in names}
         _merge(metrics["fishhook"], {d: fishhook_series(hooks[d]) for d in names})
 
     def lane_change():
@@ -522,6 +520,11 @@ def fishhook_series(runs):
     """The fishhook per entry speed: two-wheel lift, peak roll [deg], smallest tire load [N]."""
     rows = []
     for speed, result in runs:
+        if isinstance(result, str):   # no dwell could be found: nothing to measure
+            rows.append({"speed_m_s": speed, "two_wheel_lift": None,
+                         "two_wheel_lift_side": None, "peak_roll_deg": None,
+                         "min_tire_load_N": None, "status": result})
+            continue
         m = hm.fishhook_metrics(result.time, _column(result, "roll_deg"),
                                 {c: _column(result, f"lift_{c}_m") for c in CORNERS},
                                 {c: _column(result, f"F_z{c}") for c in CORNERS})
@@ -532,26 +535,24 @@ def fishhook_series(runs):
                      **{f"min_F_z{c}_N": m["min_tire_load_N"][c] for c in CORNERS},
                      "status": result.status})
     lifted = [r["speed_m_s"] for r in rows if r["two_wheel_lift"]]
+    measured = [r for r in rows if r["peak_roll_deg"] is not None]
     return {"two_wheel_lift": bool(lifted),
             "two_wheel_lift_lowest_speed_m_s": min(lifted, default=None),
-            "peak_roll_deg": max((r["peak_roll_deg"] for r in rows), key=abs),
-            "min_tire_load_N": min(r["min_tire_load_N"] for r in rows), "runs": rows}
+            "peak_roll_deg": max((r["peak_roll_deg"] for r in measured), key=abs, default=None),
+            "min_tire_load_N": min((r["min_tire_load_N"] for r in measured), default=None),
+            "runs": rows}
 
 
-def run_fishhook(run, runs, damper, speed, fishhook):
-    """NHTSA's roll-rate-feedback fishhook in two passes (HANDLING.md 3): the first holds the
-    first steer, its roll rate gives the dwell, the second is the test. A first pass whose roll
-    rate never peaks or falls back (a spin-out, a rollover) is the result itself."""
-    first = run("fishhook_first_pass", damper, speed, input="fishhook", steering=fishhook,
-                duration=FISHHOOK_FIRST_PASS_S)
+def run_fishhook(run, damper, speed, a_deg):
+    """NHTSA's roll-rate-feedback fishhook from ``speed`` [m/s] with ``A`` [deg]: one
+    ``rollplane.simulate(input="fishhook", steer=A)``, which makes the two-pass run of HANDLING.md 3
+    (the first pass's roll rate gives the dwell). A first pass whose roll rate never peaks or falls
+    back gives no dwell: that message instead of a result."""
     try:
-        second = fishhook.with_dwell_from(first.time, np.radians(_column(first,
-                                                                         "roll_rate_deg_s")))
-    except ValueError:
-        runs[("fishhook", damper, speed)] = first
-        return first
-    return run("fishhook", damper, speed, input="fishhook", steering=second,
-               duration=FISHHOOK_DURATION_S)
+        return run("fishhook", damper, speed, input="fishhook", steer=a_deg, speed=speed,
+                   duration=FISHHOOK_DURATION_S)
+    except ValueError as exc:
+        return str(exc).splitlines()[0]
 
 
 def lane_change_series(runs, lanes, outline):
