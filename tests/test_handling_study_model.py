@@ -77,12 +77,22 @@ def test_ssf_from_the_vehicle_data():
     assert ssf == pytest.approx(2 * v.front.half_track / (2 * h), rel=1e-12)
 
 
-@pytest.mark.slow
 def test_cli_on_the_model(tmp_path):
     out = tmp_path / "handling"
     assert main(["handling", "--out", str(out), "--quiet"]) == 0
     data = json.loads((out / "handling.json").read_text())
     for key in study.TESTS:
         assert key in data
-    assert _finite(data["rollover"]["ssf"])
-    assert _finite(data["step_steer"]["yaw_rate_response_time_s"]["linear"])
+    for damper in data["dampers"]:
+        for test, key in (("ramp_steer", "understeer_gradient_deg_per_g"),
+                          ("ramp_steer", "roll_gradient_deg_per_g"),
+                          ("ramp_steer", "steer_at_0_3g_deg"),
+                          ("step_steer", "yaw_rate_response_time_s"),
+                          ("step_steer", "yaw_rate_overshoot_pct")):
+            assert _finite(data[test][key][damper]), (test, key, damper)
+    rollover = data["rollover"]
+    assert _finite(rollover["ssf"]) and _finite(rollover["tilt_table_ratio"])
+    # the suspension's and the tires' compliance: the tilt table lifts a wheel below SSF
+    assert 0.5 * rollover["ssf"] < rollover["tilt_table_ratio"] < rollover["ssf"]
+    assert rollover["tilt_table_ratio"] == pytest.approx(
+        math.tan(math.radians(rollover["tilt_table_angle_deg"])), rel=1e-12)
