@@ -105,14 +105,27 @@ def sine_with_dwell_series_figure(table, dampers):
                        "yaw rate 1.75 s after COS / peak", 0.20),
               ("lateral_displacement_m", "lateral displacement [m]",
                "lateral displacement 1.07 s after BOS", 1.83))
+    ended = False
     for j, (column, ylabel, text, limit) in enumerate(panels):
         ax = axes.flat[j]
-        for name, label in dampers.items():
+        for k, (name, label) in enumerate(dampers.items()):
             rows = table[table["damper"] == name]
-            ax.plot(rows["scale_A"], rows[column].astype(float), marker="o",
-                    color=_colour(dampers, name), lw=1.5, label=label)
+            colour = _colour(dampers, name)
+            ax.plot(rows["scale_A"], rows[column].astype(float), marker="o", color=colour,
+                    lw=1.5, label=label)
+            # a run that spun out or rolled over: a cross at the top of the panel
+            early = rows[rows["status"] != "ok"]
+            if len(early) and j < 2:
+                ended = True
+                # side by side (the pairs often end at the same amplitudes)
+                shift = 0.08 * (k - 0.5 * (len(dampers) - 1))
+                ax.plot(early["scale_A"] + shift, np.full(len(early), 0.96), ls="none", marker="x",
+                        ms=9, mew=2, color=colour, transform=ax.get_xaxis_transform())
         ax.axhline(limit, color="k", ls="--", lw=1.0)
         _style(ax, "steering amplitude [A]", ylabel, f"({PANEL_LETTERS[j]}) {text}")
+    if ended:
+        fig.text(0.01, 0.01, "x: the run spun out or rolled over (no ratio; it fails S5.2)",
+                 fontsize=8.5, color="0.3")
     _legend(fig, axes)
     return fig
 
