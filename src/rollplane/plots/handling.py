@@ -39,11 +39,12 @@ def _lines(axes, table, dampers, x, panels, xlabel, **select):
         _style(ax, xlabel, ylabel, f"({PANEL_LETTERS[j]}) {text}")
 
 
-def ramp_steer_figure(table, dampers, speed, a_deg):
+def ramp_steer_figure(table, dampers, speed, a_deg, rate):
     """Steering-wheel angle, roll and sideslip against |a_y| in the ramp steer (ISO 4138)."""
     table = table.assign(a_y_g=table["a_y"] / G)
-    fig, axes = _grid(3, f"ISO 4138 ramp steer at {speed * 3.6:.0f} km/h: steer, roll and "
-                         f"sideslip against lateral acceleration (A = {a_deg:.3g} deg at 0.3 g)")
+    fig, axes = _grid(3, f"ISO 4138 ramp steer, {rate:g} deg/s at {speed * 3.6:.0f} km/h: steer, "
+                         "roll and sideslip against lateral acceleration (FMVSS 126's A = "
+                         f"{a_deg:.3g} deg)")
     _lines(axes, table, dampers, "a_y_g", (
         ("delta_sw_deg", "steering-wheel angle [deg]", "steering-wheel angle"),
         ("roll_deg", "roll angle [deg]", "roll (negative: out of the right turn)"),

@@ -93,10 +93,13 @@ def _figures(study):
     tilt = m["rollover"].get("tilt_table_angle_deg")
     return {
         "ramp_steer": (lambda: plots.ramp_steer_figure(t["ramp_steer"], labels,
-                                                       st["test_speed_m_s"], st["A_deg"]),
+                                                       st["test_speed_m_s"], st["A_deg"],
+                                                       st["ramp"]["steer_rate_deg_s"]),
                        TEST_TITLES["ramp_steer"],
                        "Steering-wheel angle, roll and sideslip against lateral acceleration, "
-                       "13.5 deg/s at 80 km/h. Understeer gradient: "
+                       f"{st['ramp']['steer_rate_deg_s']:g} deg/s at 80 km/h (quasi-steady; A "
+                       f"from the {st['ramp_sis']['steer_rate_deg_s']:g} deg/s ramp of FMVSS 126 "
+                       "S7.6). Understeer gradient: "
                        + by("ramp_steer", "understeer_gradient_deg_per_g", "deg/g")
                        + ". Roll gradient: " + by("ramp_steer", "roll_gradient_deg_per_g",
                                                   "deg/g") + "."),

@@ -10,10 +10,12 @@ figures are :mod:`rollplane.plots.handling`'s, the folder is written by
 
 The runs (speeds in m/s; 80 km/h = 22.2 m/s):
 
-- ``ramp_steer`` (ISO 4138, constant speed, slowly increasing steer; FMVSS 126 S7.6's slowly
-  increasing steer): 80 km/h, 13.5 deg/s; gives ``A``, the steering-wheel angle at 0.3 g, that
-  scales the sine with dwell, the fishhook and the step (``A`` of the FIRST damper pair, so that
-  both pairs see the same steering);
+- ``ramp_steer``: two ramps at 80 km/h, held: FMVSS 126 S7.6's slowly increasing steer at
+  13.5 deg/s gives ``A``, the steering-wheel angle at 0.3 g, that scales the sine with dwell, the
+  fishhook and the step (``A`` of the FIRST damper pair, so that both pairs see the same
+  steering); a quasi-steady ramp at 2 deg/s gives ISO 4138's gradients (constant speed, slowly
+  increasing steer), the maximum a_y and the quasi-static first wheel lift (at 13.5 deg/s the
+  response of a soft-rolling car lags the steer by a transient that biases the slopes);
 - ``step_steer`` (ISO 7401 clause 10): 80 km/h, to the angle of 4 m/s^2 steady (``A`` scaled
   linearly) at 400 deg/s;
 - ``frequency_response`` (ISO 7401 clause 12): a swept sine 0.1-3 Hz at 80 km/h, amplitude half the
@@ -42,8 +44,12 @@ from ..measures import handling as hm
 KMH = 1.0 / 3.6                    # [m/s per km/h]
 MPH = 0.44704                      # [m/s per mph]
 TEST_SPEED = 80.0 * KMH            # [m/s] ISO 4138/7401, FMVSS 126
-RAMP_RATE_DEG_S = 13.5             # [deg/s] FMVSS 126 S7.6, HANDLING.md 3
+RAMP_RATE_DEG_S = 13.5             # [deg/s] FMVSS 126 S7.6 (A), HANDLING.md 3
 RAMP_DURATION_S = 12.0             # [s]: 162 deg of steering wheel, beyond the linear range
+# ISO 4138's gradients need a quasi-steady ramp: on a soft-rolling car 13.5 deg/s is not (its
+# slopes come out biased by the transient, K about 2.5x on the default vehicle), 2 deg/s is
+SLOW_RAMP_RATE_DEG_S = 2.0         # [deg/s]
+SLOW_RAMP_DURATION_S = 45.0        # [s]: 89 deg, past the limit of a road-going tire
 STEP_RATE_DEG_S = 400.0            # [deg/s] ISO 7401, HANDLING.md 3
 STEP_TARGET_M_S2 = 4.0             # [m/s^2] ISO 7401: the steady lateral acceleration of the step
 STEP_DURATION_S = 5.0
@@ -197,11 +203,19 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
 
     metrics = {test: {} for test in TESTS}
     names = list(cases)
-    # the ramp steer first: its A scales the other tests (the first pair's A for both)
-    ramps = {d: run("ramp_steer", d, input="ramp-steer", steer_rate=RAMP_RATE_DEG_S,
-                    speed=TEST_SPEED, duration=RAMP_DURATION_S) for d in names}
+    # the ramp steers first: the FMVSS 126 one's A scales the other tests (the first pair's A
+    # for both); the slow one gives ISO 4138's gradients and the quasi-static first lift
+    sis = {d: run("ramp_steer_sis", d, input="ramp-steer", steer_rate=RAMP_RATE_DEG_S,
+                  speed=TEST_SPEED, duration=RAMP_DURATION_S) for d in names}
+    ramps = {d: run("ramp_steer", d, input="ramp-steer", steer_rate=SLOW_RAMP_RATE_DEG_S,
+                    speed=TEST_SPEED, duration=SLOW_RAMP_DURATION_S) for d in names}
     bar.update(1)
-    ramp_metrics = {d: ramp_steer_metrics(ramps[d], vehicle, TEST_SPEED) for d in names}
+    ramp_metrics = {d: {**ramp_steer_metrics(ramps[d], vehicle, TEST_SPEED),
+                        "steer_at_0_3g_deg": _try(lambda d=d: hm.steer_at_lateral_acceleration(
+                            _column(sis[d], "a_y"), _column(sis[d], "delta_sw_deg"))),
+                        "steer_at_0_3g_slow_ramp_deg": ramp_steer_metrics(
+                            ramps[d], vehicle, TEST_SPEED)["steer_at_0_3g_deg"]}
+                    for d in names}
     a_deg = ramp_metrics[names[0]]["steer_at_0_3g_deg"]
     if a_deg is None or not math.isfinite(a_deg) or a_deg == 0.0:
         raise ValueError("ramp steer: the run did not reach 0.3 g, so A (the steering-wheel angle "
@@ -209,7 +223,9 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
     a_deg = abs(a_deg)
     step_deg = a_deg * STEP_TARGET_M_S2 / (0.3 * hm.G)
     settings = {"A_deg": a_deg, "A_from": names[0], "test_speed_m_s": TEST_SPEED,
-                "ramp": {"steer_rate_deg_s": RAMP_RATE_DEG_S, "duration_s": RAMP_DURATION_S},
+                "ramp": {"steer_rate_deg_s": SLOW_RAMP_RATE_DEG_S,
+                         "duration_s": SLOW_RAMP_DURATION_S},
+                "ramp_sis": {"steer_rate_deg_s": RAMP_RATE_DEG_S, "duration_s": RAMP_DURATION_S},
                 "step": {"steer_deg": step_deg, "steer_rate_deg_s": STEP_RATE_DEG_S,
                          "duration_s": STEP_DURATION_S, "steady_window_s": STEADY_WINDOW_S},
                 "sweep": {"steer_deg": 0.5 * step_deg, "duration_s": SWEEP_DURATION_S,
