@@ -121,3 +121,16 @@ def test_bad_options(vehicle):
         study.handling_study(rollplane.load_vehicle(), runner=standin_simulate)
     with pytest.raises(ValueError, match="unknown option"):
         study.handling_study(vehicle, runner=standin_simulate, rtoll=1e-6)
+    with pytest.raises(ValueError, match="tests"):
+        study.handling_study(vehicle, runner=standin_simulate, tests=("skidpad",))
+    with pytest.raises(ValueError, match="width"):
+        study.handling_study(vehicle.replace(width=None), runner=standin_simulate)
+    with pytest.raises(ValueError, match="vehicle_width"):
+        study.handling_study(vehicle, runner=standin_simulate, vehicle_width=-1.0)
+
+
+def test_a_selection_of_tests(vehicle):
+    only = study.handling_study(vehicle, runner=standin_simulate, tests=("step_steer",))
+    assert only.metrics["fishhook"] == {} and only.metrics["rollover"] == {}
+    assert set(only.tables) == {"ramp_steer", "step_steer"}
+    assert math.isfinite(only.metrics["step_steer"]["yaw_rate_overshoot_pct"]["linear"])
