@@ -74,12 +74,9 @@ TARGETS = (
     ("handling_rhs_eval_ns", "<", 2000.0, "handling right-hand side, Magic Formula [ns]"),
     ("handling_runs_per_min_all_cores", ">=", 8000.0, "5-s handling runs per minute, all cores"),
     ("explore_update_ms_median", "<", 300.0, "explorer: slider release to redrawn plot [ms]"),
-<<<<<<< HEAD
     ("handling_suite_warm_s", "<", 20.0, "rollplane handling study, warm [s]"),
-=======
     ("measured_mdf_read_s", "<", 5.0, "read a 10-min, 100-channel, 1 kHz MDF4, map 8 [s]"),
     ("calibrate_fullcar_s", "<", 60.0, "3-parameter full-vehicle calibration, 3.5-s rig [s]"),
->>>>>>> handling-data
 )
 
 
@@ -463,18 +460,15 @@ def run(quick=False, cyrk=True, synthesis=True, multibody=True):
     from bench_fullcar import run as bench_fullcar
 
     results.update(bench_fullcar(quick, _line))
-<<<<<<< HEAD
     from bench_handling import run as bench_handling
 
     results.update(bench_handling(quick, _line))
     from bench_handling_suite import run as bench_handling_suite
 
     results.update(bench_handling_suite(quick, _line))
-=======
     from bench_measured import run as bench_measured
 
     results.update(bench_measured(quick, _line))
->>>>>>> handling-data
     results.update(bench_explore())
     if cyrk and quick:   # its compile alone is ~10 s of the minute
         _line("CyRK comparison: in the full run only (python benchmarks/run.py)")
