@@ -58,7 +58,7 @@ def parse_dampers(text):
 
 
 def run(args):
-    from ..plots.handling_report import check_handling_folder, metric_table, write_handling
+    from ..writers.handling import check_handling_folder, metric_table, write_handling
     from ..studies.handling import DEFAULT_DAMPERS, TESTS, handling_study
 
     dampers = DEFAULT_DAMPERS if args.dampers is None else parse_dampers(args.dampers)

@@ -6,7 +6,7 @@ computed by the pure functions of :mod:`rollplane.measures.handling` from the ru
 (HANDLING.md 4). This module computes data only: a :class:`HandlingStudy` with the runs, the
 ``metrics`` dict (the content of ``handling.json``), the figures' tables and the settings; the
 figures are :mod:`rollplane.plots.handling`'s, the folder is written by
-:mod:`rollplane.plots.handling_report`.
+:mod:`rollplane.writers.handling`.
 
 The runs (speeds in m/s; 80 km/h = 22.2 m/s):
 
@@ -116,6 +116,13 @@ class HandlingStudy:
         frame = pd.DataFrame(rows)
         frame.attrs["units"] = {r["metric"]: unit_of(r["metric"]) for r in rows}
         return frame
+
+    def write(self, out):
+        """Write the folder of ``rollplane handling`` into ``out``
+        (:func:`rollplane.writers.write_handling`)."""
+        from ..results import write_result
+
+        return write_result(self, out)
 
     def metrics_of(self, damper):
         """The flat metrics of one damper pair: ``"test.metric" -> value`` (vehicle properties
@@ -371,7 +378,7 @@ def _damper_cases(vehicle, dampers):
 
 
 def _label(vehicle, name, case):
-    from ..plots import damper_label
+    from ..labels import damper_label
 
     if case["damper"] == name and name in vehicle.front.dampers:
         return damper_label(name, vehicle.front.dampers[name])

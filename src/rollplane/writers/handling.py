@@ -1,7 +1,8 @@
 """The folder of ``rollplane handling``: ``handling.json``, every figure as PNG + SVG with its CSV,
 ``summary.md`` and a self-contained ``report.html``, written as a whole and atomically
 (:func:`rollplane.outputs.write_folder`). Drawn from the data of a
-:class:`rollplane.studies.handling.HandlingStudy`; no physics here.
+:class:`rollplane.studies.handling.HandlingStudy` (figures by :mod:`rollplane.plots.handling`);
+no physics here.
 """
 from __future__ import annotations
 
@@ -81,7 +82,7 @@ def metric_table(study, test):
 
 def _figures(study):
     """name -> (builder, title, text)."""
-    from . import handling as plots
+    from ..plots import handling as plots
 
     st, m, labels = study.settings, study.metrics, dict(study.dampers)
     t = study.tables
@@ -169,7 +170,7 @@ def _fmt(value):
 
 def _write_files(study, folder):
     from .. import report
-    from . import save_figure
+    from ..plots import save_figure
 
     figures = {name: entry for name, entry in _figures(study).items() if name in study.tables}
     for name, (build, _, _) in figures.items():
