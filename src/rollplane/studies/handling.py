@@ -621,7 +621,8 @@ def rollover_metrics(vehicle, tilt, ramps):
     lifts = {d: hm.first_lift(_column(r, "a_y"), {c: _column(r, f"F_z{c}") for c in CORNERS})
              for d, r in ramps.items()}
     return {"ssf": ssf, "track_m": track, "cg_height_m": height,
-            "tilt_table_status": tilt.status if tilt.ok else tilt.message,
+            # "rolled over" is the tilt table's usual end, after the first lift
+            "tilt_table_status": tilt.status,
             "tilt_table_angle_deg": None if found is None else found["angle_deg"],
             "tilt_table_ratio": None if found is None else found["tilt_table_ratio"],
             "tilt_table_first_lift_corner": None if found is None else str(found["corner"]),
