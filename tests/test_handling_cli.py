@@ -54,6 +54,7 @@ def standin(monkeypatch):
     (["--dampers", "bilinear:x:1"], "--dampers"),
     (["--dampers", "linear,linear"], "twice"),
     (["--model", "half"], "--model"),
+    (["--tests", "skidpad"], "--tests"),
 ])
 def test_cli_bad_options(standin, tmp_path, capsys, argv, word):
     out = tmp_path / "bad"
@@ -71,3 +72,11 @@ def test_cli_refuses_a_foreign_folder(standin, tmp_path, capsys):
     assert main(["handling", "--out", str(out), "--quiet"]) == 1
     assert "out" in capsys.readouterr().err
     assert (out / "notes.txt").read_text() == "keep"
+
+
+def test_cli_a_selection_of_tests(standin, tmp_path):
+    out = tmp_path / "some"
+    assert main(["handling", "--tests", "step_steer", "--out", str(out), "--quiet"]) == 0
+    data = json.loads((out / "handling.json").read_text())
+    assert data["fishhook"] == {} and "yaw_rate_overshoot_pct" in data["step_steer"]
+    assert (out / "step_steer.csv").is_file() and not (out / "fishhook.csv").exists()

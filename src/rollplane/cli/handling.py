@@ -28,6 +28,10 @@ def add_parser(subparsers):
                         help="the damper pairs compared (one on all four struts each): names of "
                              "the vehicle file's dampers or bilinear:ZETA_C:RHO (default "
                              "linear,bilinear_0.1_5)")
+    parser.add_argument("--tests", default=None, metavar="TEST,TEST",
+                        help="run only these tests (ramp_steer always runs: its A scales the "
+                             "others): ramp_steer, step_steer, frequency_response, "
+                             "sine_with_dwell, fishhook, lane_change, rollover (default all)")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
     parser.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     parser.set_defaults(handler=run)
@@ -62,6 +66,12 @@ def run(args):
     from ..studies.handling import DEFAULT_DAMPERS, TESTS, handling_study
 
     dampers = DEFAULT_DAMPERS if args.dampers is None else parse_dampers(args.dampers)
+    tests = TESTS if args.tests is None else tuple(
+        name.strip() for name in args.tests.split(",") if name.strip())
+    unknown = [name for name in tests if name not in TESTS]
+    if unknown or not tests:
+        raise CommandError(f"--tests: expected names of {', '.join(TESTS)}, got "
+                           f"{args.tests!r}")
     check_handling_folder(args.out)
     if args.model == "half":
         raise CommandError("--model half: the handling tests need the full vehicle "
@@ -73,13 +83,15 @@ def run(args):
         raise CommandError(f"--vehicle {args.vehicle}: the handling tests need a full vehicle "
                            "(model = \"full\")")
     start = time.perf_counter()
-    study = handling_study(vehicle, dampers=dampers, progress=not args.quiet)
+    study = handling_study(vehicle, dampers=dampers, tests=tests, progress=not args.quiet)
     write_handling(study, args.out)
     if args.quiet:
         return
     print(f"rollplane handling: {vehicle.name}, dampers {', '.join(study.dampers.values())}, "
           f"{time.perf_counter() - start:.1f} s")
     for test in TESTS:
+        if not study.metrics[test]:
+            continue
         print(f"\n{test}:")
         print(metric_table(study, test).to_string(index=False))
     print(f"\nwritten: {args.out}/report.html (handling.json, summary.md, figures .png/.svg/.csv)")

@@ -177,7 +177,7 @@ def _write_files(study, folder):
         write_table_and_figure(study.tables[name], build, folder / name, save_figure)
     write_json(folder / "handling.json", handling_json(study))
     tables = [report.Table(metric_table(study, test), caption=TEST_TITLES[test])
-              for test in TEST_TITLES]
+              for test in TEST_TITLES if study.metrics[test]]
     intro = report.Text(
         f"{study.vehicle.name}: the handling and rollover tests of HANDLING.md 5 on the "
         "kineto-dynamic full vehicle, two damper pairs side by side (each on all four struts). "
