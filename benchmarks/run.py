@@ -20,7 +20,8 @@ sizes, under a minute). In one process and one run it measures:
 5. the full vehicle (``benchmarks/bench_fullcar.py``): one run against the half-car's, the cost
    of an evaluation, a batch;
 5b. the handling model (``benchmarks/bench_handling.py``): a 5-s step steer against the full
-   vehicle's bump run, the cost of an evaluation with the Magic Formula, a batch;
+   vehicle's bump run, the cost of an evaluation with the Magic Formula, a batch; and the
+   handling study warm (``benchmarks/bench_handling_suite.py``);
 6. optionally CyRK's ``nbsolve_ivp`` on the same right-hand side (skipped if CyRK is missing,
    with ``--no-cyrk``, and in the quick run);
    and measured data (``benchmarks/bench_measured.py``): reading a 10-minute, 100-channel MDF4
@@ -73,6 +74,7 @@ TARGETS = (
     ("handling_rhs_eval_ns", "<", 2000.0, "handling right-hand side, Magic Formula [ns]"),
     ("handling_runs_per_min_all_cores", ">=", 8000.0, "5-s handling runs per minute, all cores"),
     ("explore_update_ms_median", "<", 300.0, "explorer: slider release to redrawn plot [ms]"),
+    ("handling_suite_warm_s", "<", 20.0, "rollplane handling study, warm [s]"),
     ("measured_mdf_read_s", "<", 5.0, "read a 10-min, 100-channel, 1 kHz MDF4, map 8 [s]"),
     ("calibrate_fullcar_s", "<", 60.0, "3-parameter full-vehicle calibration, 3.5-s rig [s]"),
 )
