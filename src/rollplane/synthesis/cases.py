@@ -22,7 +22,26 @@ the road's two tracks reach the rear wheels ``L / V`` after the front ones; the 
 at G. The default set adds
 
 * ``braking``: a rounded step of longitudinal acceleration ``a_x = -6 m/s^2``, ``sigma``
-  10 1/s, 4 s (FULLCAR.md 5), the case of the ``pitch_peak`` objective.
+  10 1/s, 4 s (FULLCAR.md 5), the case of the ``pitch_peak`` objective;
+
+and the steering cases, which run the handling model (HANDLING.md; the vehicle file needs its
+``tire_forces`` and ``[steering]`` tables), with the settings of the handling study
+(:mod:`rollplane.studies.handling`) at fixed steering-wheel angles chosen for the default vehicle
+(its ``A``, the steering-wheel angle of 0.3 g in the slowly increasing steer, is about 27 deg):
+
+* ``step_steer_80kmh``: ISO 7401 step steer, 25 deg at 400 deg/s, 80 km/h, 5 s (about
+  4 m/s^2 steady on the default vehicle, the level of ISO 7401);
+* ``sine_dwell_80kmh``: FMVSS 126 sine with dwell, amplitude 81 deg (3 A of the default
+  vehicle; from about 4 A on it spins out, which leaves no yaw-rate ratio), coasting from
+  80 km/h, 5 s;
+* ``fishhook_80kmh``: NHTSA's fishhook with ``A`` = 27 deg (it steers to 6.5 A = 175.5 deg at
+  720 deg/s, the dwell found from the roll rate by the two-pass run), coasting from 80 km/h
+  (50 mph is 80.5 km/h), 6 s. The default vehicle spins out in it; the run ends there and
+  its smallest tire load is that up to the spin.
+
+Steering-wheel angles are in degrees and positive to the RIGHT (HANDLING.md 1); the amplitude of
+a sine with dwell or a fishhook is an angle, not a multiple of ``A``: a damper does not change
+the steady-state ``A``, and a design space over vehicle variables should state its own angles.
 
 Case files (TOML)
 -----------------
@@ -53,6 +72,14 @@ A user's case set, all values in SI units (m, m/s, s, m/s^2)::
     duration = 4.0               # optional [s] (default 4)
 
     [[case]]
+    input = "step-steer"         # full vehicle: step-steer | sine-dwell | fishhook
+    steer = 25.0                 # optional [deg], positive right (step; sine amplitude;
+                                 # fishhook A): defaults 25, 81, 27
+    steer_rate = 400.0           # optional [deg/s], step-steer only (default 400)
+    speed = 22.22                # optional [m/s] (default 80 km/h), or `speeds = [...]`
+    duration = 5.0               # optional [s] (default 5; fishhook 6)
+
+    [[case]]
     input = "road"
     road_class = "C"             # or gd_n0 = 256e-6  [m^3]
     speed = 20.0                 # [m/s]
@@ -67,7 +94,8 @@ A user's case set, all values in SI units (m, m/s, s, m/s^2)::
     max_travel = 0.08            # [m]
     max_damper_force = 4000.0    # [N]
 
-Each case may carry a ``name`` (default ``bump_3``, ``pothole_6``, ``lateral``, ``road_C_20``).
+Each case may carry a ``name`` (default ``bump_3``, ``pothole_6``, ``lateral``, ``road_C_20``,
+``step_steer_80kmh``).
 Unknown keys are rejected with a message naming them.
 """
 from __future__ import annotations
@@ -80,8 +108,9 @@ from pathlib import Path
 from .. import solve
 
 PULSE_INPUTS = ("bump", "pothole")
-CASE_INPUTS = ("bump", "pothole", "lateral", "braking", "road")
-FULL_ONLY_INPUTS = ("braking",)
+STEERING_INPUTS = ("step-steer", "sine-dwell", "fishhook")   # the handling model's (HANDLING.md 3)
+CASE_INPUTS = ("bump", "pothole", "lateral", "braking", "road") + STEERING_INPUTS
+FULL_ONLY_INPUTS = ("braking",) + STEERING_INPUTS
 PULSE_WHEELS = ("right", "left", "both")
 DEFAULT_PULSE_SPEEDS = (3.0, 6.0, 9.0, 12.0, 15.0)   # [m/s], SYNTHESIS.md 2
 DEFAULT_PULSE_DURATION = 3.0                         # [s], STUDIES.md ("each road run lasts 3 s")
@@ -89,6 +118,11 @@ DEFAULT_LATERAL_DURATION = 4.0                       # [s], STUDIES.md ("each la
 DEFAULT_BRAKING_DURATION = 4.0                       # [s], as the lateral step's
 DEFAULT_ROAD = {"road_class": "C", "speed": 20.0, "length": 400.0, "seed": 1,
                 "coherence": "class", "lead_in": 10.0, "dx": 0.05}   # SYNTHESIS.md 2, ROADS.md
+STEERING_SPEED = 80.0 / 3.6                          # [m/s], ISO 7401, FMVSS 126
+#: defaults of the steering cases (module docstring): steer [deg], steer_rate [deg/s], duration [s]
+DEFAULT_STEERING = {"step-steer": {"steer": 25.0, "steer_rate": 400.0, "duration": 5.0},
+                    "sine-dwell": {"steer": 81.0, "duration": 5.0},
+                    "fishhook": {"steer": 27.0, "duration": 6.0}}
 PRESETS = ("exact", "paper")
 
 _PULSE_KEYS = ("input", "name", "speed", "speeds", "amplitude", "x_d", "wheel", "duration")
@@ -96,6 +130,10 @@ _LATERAL_KEYS = ("input", "name", "a_max", "sigma", "duration")
 _BRAKING_KEYS = ("input", "name", "a_x", "sigma", "duration")
 _ROAD_KEYS = ("input", "name", "road_class", "gd_n0", "speed", "speeds", "length", "seed",
               "coherence", "lead_in", "dx", "duration")
+_STEERING_KEYS = {"step-steer": ("input", "name", "speed", "speeds", "steer", "steer_rate",
+                                 "duration"),
+                  "sine-dwell": ("input", "name", "speed", "speeds", "steer", "duration"),
+                  "fishhook": ("input", "name", "speed", "speeds", "steer", "duration")}
 _TOP_KEYS = ("preset", "travel_limit", "case", "constraints")
 
 
@@ -123,11 +161,13 @@ class LoadCase:
     name : str
         Case name, used in tables (``bump_3``, ``lateral``, ...).
     input : str
-        ``bump``, ``pothole``, ``lateral``, ``braking`` (full vehicle) or ``road``.
+        ``bump``, ``pothole``, ``lateral``, ``braking`` (full vehicle), ``road``, or a
+        steering input of the full vehicle: ``step-steer``, ``sine-dwell``, ``fishhook``.
     duration : float
         Simulated time [s].
     speed : float or None
-        Forward speed [m/s] (bump, pothole, road; None for lateral).
+        Forward speed [m/s] (bump, pothole, road; the steering cases' initial speed; None for
+        lateral).
     amplitude : float or None
         Pulse height/depth ``z_0max`` [m], > 0 (bump/pothole; the sign follows the input).
     x_d : float or None
@@ -143,6 +183,11 @@ class LoadCase:
     road : dict or None
         Random road (road): ``road_class`` or ``gd_n0`` [m^3], ``length`` [m], ``seed``,
         ``coherence``, ``lead_in`` [m], ``dx`` [m] (profile sampling).
+    steer : float or None
+        Steering-wheel angle [deg], positive right: the step, the sine with dwell's amplitude,
+        the fishhook's ``A`` (steering cases).
+    steer_rate : float or None
+        Steering-wheel rate of the step [deg/s] (step-steer).
     """
 
     name: str
@@ -156,11 +201,18 @@ class LoadCase:
     sigma: float | None = None
     road: dict | None = field(default=None, hash=False)
     a_x: float | None = None
+    steer: float | None = None
+    steer_rate: float | None = None
 
     @property
     def is_pulse(self):
         """True for a bump or pothole case."""
         return self.input in PULSE_INPUTS
+
+    @property
+    def is_steering(self):
+        """True for a steering case (the handling model's run)."""
+        return self.input in STEERING_INPUTS
 
     @property
     def lead_in_s(self):
@@ -190,6 +242,10 @@ class LoadCase:
             kwargs.update(a_max=self.a_max, sigma=self.sigma)
         elif self.input == "braking":
             kwargs.update(a_x=self.a_x, sigma=self.sigma)
+        elif self.is_steering:
+            kwargs["steer"] = self.steer
+            if self.steer_rate is not None:
+                kwargs["steer_rate"] = self.steer_rate
         return kwargs
 
 
@@ -262,6 +318,46 @@ def braking_case(*, a_x=solve.DEFAULT_A_X, sigma=solve.DEFAULT_SIGMA,
         raise CaseError("braking.a_x: must be non-zero [m/s^2]")
     return LoadCase(name=name, input="braking", duration=_number(duration, "braking.duration"),
                     a_x=a_x, sigma=_number(sigma, "braking.sigma"))
+
+
+def steering_case(input, *, steer=None, steer_rate=None, speed=STEERING_SPEED, duration=None,
+                  name=None):
+    """A steering case of the full vehicle's handling model (HANDLING.md 3; module docstring).
+
+    Parameters
+    ----------
+    input : {"step-steer", "sine-dwell", "fishhook"}
+    steer : float, optional
+        Steering-wheel angle [deg], non-zero, positive right: the step (ISO 7401), the sine with
+        dwell's amplitude (FMVSS 126), the fishhook's ``A`` (NHTSA; it steers to 6.5 A).
+        Default :data:`DEFAULT_STEERING`.
+    steer_rate : float, optional
+        The step's steering-wheel rate [deg/s], > 0 (step-steer only; default 400).
+    speed : float
+        Initial forward speed [m/s], > 0 (held in the step, coasting in the others).
+    duration : float, optional
+        Simulated time [s] (default 5; fishhook 6).
+    name : str, optional
+        Default ``<input>_<speed in km/h>kmh`` (``step_steer_80kmh``).
+    """
+    if input not in STEERING_INPUTS:
+        raise CaseError(f"input: expected one of {', '.join(STEERING_INPUTS)}, got {input!r}")
+    defaults = DEFAULT_STEERING[input]
+    steer = _number(defaults["steer"] if steer is None else steer, f"{input}.steer",
+                    positive=False)
+    if steer == 0.0:
+        raise CaseError(f"{input}.steer: must be non-zero [deg]")
+    if steer_rate is not None and input != "step-steer":
+        raise CaseError(f"{input}.steer_rate: only the step-steer has a steer rate")
+    if input == "step-steer":
+        steer_rate = _number(defaults["steer_rate"] if steer_rate is None else steer_rate,
+                             f"{input}.steer_rate")
+    speed = _number(speed, f"{input}.speed")
+    duration = _number(defaults["duration"] if duration is None else duration,
+                       f"{input}.duration")
+    label = input.replace("-", "_")
+    return LoadCase(name=name or f"{label}_{speed * 3.6:.0f}kmh", input=input, duration=duration,
+                    speed=speed, steer=steer, steer_rate=steer_rate)
 
 
 def road_case(*, speed=DEFAULT_ROAD["speed"], length=DEFAULT_ROAD["length"],
@@ -430,10 +526,10 @@ class CaseSet:
     def check_model(self, model):
         """Refuse cases the vehicle's model cannot run (``braking`` needs a full vehicle)."""
         if model != "full":
-            bad = [c.name for c in self.cases if c.input in FULL_ONLY_INPUTS]
+            bad = [c for c in self.cases if c.input in FULL_ONLY_INPUTS]
             if bad:
-                raise CaseError(f"case {bad[0]}: input 'braking' needs a full vehicle "
-                                "(a vehicle file with model = \"full\", or --model full)")
+                raise CaseError(f"case {bad[0].name}: input '{bad[0].input}' needs a full "
+                                "vehicle (a vehicle file with model = \"full\", or --model full)")
         return self
 
     def by_input(self, *inputs):
@@ -461,6 +557,8 @@ def default_cases(preset="exact", model="half"):
     if model == "full":
         cases.append(braking_case())
     cases.append(road_case())
+    if model == "full":
+        cases.extend(steering_case(kind) for kind in STEERING_INPUTS)
     return CaseSet(tuple(cases), preset=preset)
 
 
@@ -472,7 +570,7 @@ def _case_from_table(table, index):
     if kind not in CASE_INPUTS:
         raise CaseError(f"{where}.input: expected one of {', '.join(CASE_INPUTS)}, got {kind!r}")
     allowed = {"bump": _PULSE_KEYS, "pothole": _PULSE_KEYS, "lateral": _LATERAL_KEYS,
-               "braking": _BRAKING_KEYS, "road": _ROAD_KEYS}[kind]
+               "braking": _BRAKING_KEYS, "road": _ROAD_KEYS, **_STEERING_KEYS}[kind]
     unknown = sorted(set(table) - set(allowed))
     if unknown:
         raise CaseError(f"{where}: unknown key(s) {', '.join(unknown)} for input {kind!r} "
@@ -483,6 +581,8 @@ def _case_from_table(table, index):
             return [(lateral_case if kind == "lateral" else braking_case)(**options)]
         except TypeError as exc:
             raise CaseError(f"{where}: {exc}") from None
+    if kind in STEERING_INPUTS and "speed" not in table and "speeds" not in table:
+        table = dict(table, speed=STEERING_SPEED)
     if ("speed" in table) == ("speeds" in table):
         raise CaseError(f"{where}: give exactly one of 'speed' and 'speeds' [m/s]")
     speeds = table["speeds"] if "speeds" in table else [table["speed"]]
@@ -496,6 +596,8 @@ def _case_from_table(table, index):
         try:
             if kind == "road":
                 out.append(road_case(speed=speed, **options))
+            elif kind in STEERING_INPUTS:
+                out.append(steering_case(kind, speed=speed, **options))
             else:
                 out.append(pulse_case(kind, speed, **options))
         except CaseError as exc:

@@ -16,6 +16,12 @@ A full vehicle (FULLCAR.md) is evaluated the same way; its design's dampers are 
 :func:`~rollplane.simulate_many` call per design and kind of run). Its store keys hash the model
 too, so a full-vehicle design never shares a key with a half-car one.
 
+The steering cases (``step-steer``, ``sine-dwell``, ``fishhook``) run the handling model of the
+full vehicle through the same :func:`~rollplane.simulate_many` batch kernel, one batch per case
+(each case has its own steering table); the fishhook is the two-pass run of
+:func:`rollplane.simulate` (HANDLING.md 3): a first batch holds the first steer, each run's roll
+rate gives its dwell, a second batch countersteers after it.
+
 Every result goes to the :class:`~rollplane.synthesis.store.ResultStore` as soon as its chunk
 completes; designs already stored are never sent again. Results do not depend on how designs are
 chunked, on which worker ran them or on a lost worker's tasks being run again: each run is
@@ -281,6 +287,8 @@ def _run_group(problem, ctx, vehicle, statics, members, records):
         batches.append((braking, problem.keep_pulse_samples, SERIES_CHUNK, None))
     for case in case_set.by_input("road"):
         batches.append(((case,), True, ROAD_CHUNK, ctx.road(case, vehicle)))
+    for case in case_set.by_input("step-steer", "sine-dwell", "fishhook"):
+        batches.append(((case,), True, SERIES_CHUNK, None))   # a steering table per case
     for cases, series, chunk, road in batches:
         runs = []
         for index, damper in members:
@@ -289,8 +297,11 @@ def _run_group(problem, ctx, vehicle, statics, members, records):
                 if road is not None:
                     kwargs["road"] = road
                 runs.append((index, case, kwargs))
-        output = solve.simulate_many([kw for _, _, kw in runs], vehicle, series=series,
-                                     chunk_size=chunk if series else 256, **solver)
+        if cases[0].input == "fishhook":
+            output = fishhook_many([kw for _, _, kw in runs], vehicle, solver)
+        else:
+            output = solve.simulate_many([kw for _, _, kw in runs], vehicle, series=series,
+                                         chunk_size=chunk if series else 256, **solver)
         if series:
             for (index, case, _), result in zip(runs, output):
                 _store_case(records[index], case, result.ok, result.message,
@@ -301,13 +312,59 @@ def _run_group(problem, ctx, vehicle, statics, members, records):
                             lambda r=row: _peaks_of_row(r), None, vehicle, statics)
 
 
+def fishhook_many(kwargs, vehicle, solver):
+    """NHTSA fishhook runs (``input="fishhook"`` keyword sets of :func:`rollplane.simulate`) by
+    the two-pass run of :func:`rollplane.simulate` on the batch kernel: the first batch holds the
+    first steer (``Fishhook(dwell=None)``), its roll rate gives each run's dwell, the second
+    batch countersteers after it (one call per run: each has its own steering table). A first
+    pass that ends early (the vehicle rolled over during the first steer) is the answer, as in
+    :func:`rollplane.simulate`.
+
+    Returns
+    -------
+    list of SimulationResult
+    """
+    import numpy as np
+
+    from .. import steering as steering_mod
+    from ..results import SimulationResult
+
+    firsts = solve.simulate_many(kwargs, vehicle, series=True, chunk_size=SERIES_CHUNK, **solver)
+    out = []
+    for options, first in zip(kwargs, firsts):
+        if first.status != "ok" or first.metadata.get("status") is not None:
+            out.append(first)
+            continue
+        steering = steering_mod.steering_input("fishhook", steer=options["steer"],
+                                               speed=options["speed"])
+        steering = steering.with_dwell_from(first["t"], np.radians(first["roll_rate_deg_s"]))
+        rest = {k: v for k, v in options.items() if k not in ("input", "steer", "speed")}
+        second, = solve.simulate_many([dict(rest, input=None, steering=steering)], vehicle,
+                                      series=True, **solver)
+        out.append(SimulationResult(second.series, second.status, second.message,
+                                    dict(second.metadata, input="fishhook",
+                                         fishhook_dwell_s=steering.dwell, steer_deg=steering.A),
+                                    second.stats, second.output_columns))
+    return out
+
+
 def _store_case(record, case, ok, message, peaks, result, vehicle, statics):
     if record["status"] != "ok":
         return
-    if not ok:
+    # a fishhook that rolls over is measured (its lifted wheels carry no load); any other run
+    # that ends early has no metric
+    stopped = case.input == "fishhook" and result is not None and result.status in (
+        "rolled over", "spun out")
+    if not ok and not stopped:
         record.update(status="failed", message=f"case {case.name}: {message}")
         return
-    record["measures"][case.name] = case_measures(case, peaks(), result, vehicle, statics)
+    measures = case_measures(case, peaks(), result, vehicle, statics)
+    undefined = sorted(k for k, v in measures.items() if v is None)
+    if undefined:
+        record.update(status="failed", message=f"case {case.name}: {', '.join(undefined)} "
+                      f"undefined by this run ({message})")
+        return
+    record["measures"][case.name] = measures
 
 
 # --- client side ---------------------------------------------------------------------------

@@ -13,8 +13,11 @@ objective               unit     how it is computed
                                  :func:`rollplane.measures.seat_accelerations`) after the
                                  road's lead-in; the largest over the road cases
 ``roll_peak``           deg      largest |peak roll angle| over the lateral cases (Fig. 8a)
-``roll_overshoot``      -        largest |peak roll| / |steady roll| over the lateral cases;
-                                 steady roll = mean roll over the last 0.5 s of the run
+``roll_overshoot``      -        largest |peak roll| / |steady roll| over the lateral and
+                                 step-steer cases; lateral: steady roll = mean roll over the
+                                 last 0.5 s of the run; step steer: ISO 7401's peak / steady
+                                 of :func:`rollplane.measures.handling.step_response` (steady =
+                                 mean over the last 1 s), i.e. 1 + overshoot [%] / 100
 ``camber_peak``         deg      largest |camber variation| of either wheel over the
                                  bump/pothole cases (Figs. 4 and 6)
 ``tire_load``           -        largest dynamic load coefficient
@@ -36,7 +39,29 @@ objective               unit     how it is computed
                                  (:data:`FRONT_SEAT`: the driver, 0.3 m behind the front axle)
 ``ride_rms_wk_rear``    m/s^2    full vehicle: as ``ride_rms_wk`` at the rear seat
                                  (:data:`REAR_SEAT`: 0.3 m ahead of the rear axle)
+``yaw_rate_response_``  s        full vehicle: largest ISO 7401 yaw-rate response time (from
+``time``                         the 50 % steer point to 90 % of the steady yaw rate) over
+                                 the step-steer cases
+``yaw_rate_overshoot``  %        full vehicle: largest ISO 7401 yaw-rate overshoot
+                                 100 (peak - steady) / steady over the step-steer cases
+``swd_yaw_rate_``       -        full vehicle: largest FMVSS 126 S5.2.2 yaw-rate ratio
+``ratio_175``                    r(COS + 1.75 s) / r_peak over the sine-dwell cases (the
+                                 limit is 0.20; S7.11's 6 Hz filter and zeroing applied)
+``swd_yaw_rate_``       -        the same 1.00 s after completion of steer (S5.2.1, <= 0.35)
+``ratio_100``
+``fishhook_min_``       N        full vehicle: MINUS the smallest vertical tire load F_z of
+``tire_load``                    any wheel in the fishhook cases (maximised load: a wheel that
+                                 lifts scores 0, a firmer hold on the road more negative)
 ======================  =======  ==========================================================
+
+The steering objectives run the handling model (HANDLING.md) and take their metrics from the
+SAME functions as ``rollplane handling`` (:func:`rollplane.studies.handling.step_steer_metrics`,
+:func:`rollplane.measures.handling.sine_with_dwell_metrics` with the study's zero period,
+:func:`rollplane.studies.handling.fishhook_series`). A maximised quantity is minimised as its
+negative (``liftoff``, ``fishhook_min_tire_load``): the column holds the negative value. A step
+steer or sine with dwell that spins out or rolls over has no response time or yaw-rate ratio:
+the design is stored as failed, with the case and the status; a fishhook that rolls over is
+measured (its lifted wheels score 0 N).
 
 On the full vehicle every per-wheel measure runs over its four wheels (FL, FR, RL, RR) and the NLT
 over both axles (``nlt_front``, ``nlt_rear``); ``ride_rms_wk`` is taken at the default seat (the
@@ -45,7 +70,7 @@ where the front and rear passengers sit (:data:`FRONT_SEAT`, :data:`REAR_SEAT`).
 
 ``ride_peak``, ``camber_peak`` and ``liftoff`` need bump/pothole cases; ``roll_peak`` and
 ``roll_overshoot`` a lateral case; ``ride_rms_wk``, ``tire_load`` and ``jacking`` a road case;
-``pitch_peak`` a braking case.
+``pitch_peak`` a braking case; the steering objectives a step-steer, sine-dwell or fishhook case.
 Only the cases some objective or constraint needs are run (the ``road`` cases are the slow ones);
 ``travel`` and the ``max_travel`` and ``max_damper_force`` constraints are taken over all cases
 of the set, so they run every case. ``travel`` needs the case set's travel limit.
@@ -138,6 +163,9 @@ def case_measures(case, peaks, result=None, vehicle=None, statics=None):
                         for c, _, static, _ in measures.wheel_statics(vehicle, statics))
     if case.input == "lateral":
         out["roll_steady"] = abs(result.tail_mean("roll_deg", STEADY_WINDOW))
+    elif case.is_steering:
+        out.update(steering_measures(case, result))
+        return {k: (None if v is None else float(v)) for k, v in out.items()}
     elif case.input == "road":
         from .. import comfort
 
@@ -158,6 +186,41 @@ def case_measures(case, peaks, result=None, vehicle=None, statics=None):
         mask = measures.lead_in_mask(result, lead_in)
         out["jacking_mm"] = abs(float(np.mean(result["z_s"][mask]))) * 1e3
     return {k: float(v) for k, v in out.items()}
+
+
+def steering_measures(case, result):
+    """The handling metrics of one steering run, by the handling study's functions.
+
+    Returns
+    -------
+    dict
+        step-steer: ``yaw_rate_response_time`` [s], ``yaw_rate_overshoot`` [%],
+        ``roll_overshoot_ratio`` [-] (peak / steady roll); sine-dwell: ``swd_yaw_ratio_1_00``,
+        ``swd_yaw_ratio_1_75`` [-]; fishhook: ``fishhook_min_tire_load`` [N] (the smallest
+        ``F_z`` of any wheel). A value is None where the run does not define it.
+    """
+    from ..measures import handling as hm
+    from ..studies import handling as study
+
+    if case.input == "step-steer":
+        m = study.step_steer_metrics(result)
+        over = m["roll_overshoot_pct"]
+        return {"yaw_rate_response_time": m["yaw_rate_response_time_s"],
+                "yaw_rate_overshoot": m["yaw_rate_overshoot_pct"],
+                "roll_overshoot_ratio": None if over is None else 1.0 + over / 100.0}
+    if case.input == "sine-dwell":
+        try:
+            m = hm.sine_with_dwell_metrics(result.time, result["delta_sw_deg"],
+                                           result["r_deg_s"], result["a_y"],
+                                           zero_period_end=study._zero_period_end(result))
+        except ValueError:
+            m = {}
+        return {"swd_yaw_ratio_1_00": m.get("yaw_ratio_1_00"),
+                "swd_yaw_ratio_1_75": m.get("yaw_ratio_1_75")}
+    if case.input == "fishhook":
+        return {"fishhook_min_tire_load":
+                study.fishhook_series([(case.speed, result)])["min_tire_load_N"]}
+    raise ValueError(f"case {case.name}: {case.input!r} is not a steering input")
 
 
 # --- objectives ----------------------------------------------------------------------------
@@ -195,7 +258,29 @@ def _roll_peak(cs, m):
 
 
 def _roll_overshoot(cs, m):
-    return max(m[c.name]["roll"] / m[c.name]["roll_steady"] for c in cs.by_input("lateral"))
+    lateral = [m[c.name]["roll"] / m[c.name]["roll_steady"] for c in cs.by_input("lateral")]
+    step = [m[c.name]["roll_overshoot_ratio"] for c in cs.by_input("step-steer")]
+    return max(lateral + step)
+
+
+def _yaw_rate_response_time(cs, m):
+    return _largest(cs, m, ("step-steer",), "yaw_rate_response_time")
+
+
+def _yaw_rate_overshoot(cs, m):
+    return _largest(cs, m, ("step-steer",), "yaw_rate_overshoot")
+
+
+def _swd_ratio_175(cs, m):
+    return _largest(cs, m, ("sine-dwell",), "swd_yaw_ratio_1_75")
+
+
+def _swd_ratio_100(cs, m):
+    return _largest(cs, m, ("sine-dwell",), "swd_yaw_ratio_1_00")
+
+
+def _fishhook_min_tire_load(cs, m):
+    return -min(m[c.name]["fishhook_min_tire_load"] for c in cs.by_input("fishhook"))
 
 
 def _camber_peak(cs, m):
@@ -282,8 +367,9 @@ OBJECTIVES = {o.name: o for o in (
     Objective("roll_peak", "deg", "peak roll", "largest |peak roll| over the lateral cases",
               ("lateral",), _roll_peak),
     Objective("roll_overshoot", "-", "roll overshoot",
-              "largest |peak roll| / |steady roll| (mean over the last 0.5 s) over the lateral "
-              "cases", ("lateral",), _roll_overshoot),
+              "largest |peak roll| / |steady roll| over the lateral (steady: mean over the last "
+              "0.5 s) and step-steer cases (ISO 7401 peak / steady, steady over the last 1 s)",
+              ("lateral", "step-steer"), _roll_overshoot),
     Objective("camber_peak", "deg", "peak camber variation",
               "largest |camber variation| of either wheel over the bump/pothole cases",
               PULSE_INPUTS, _camber_peak),
@@ -309,6 +395,25 @@ OBJECTIVES = {o.name: o for o in (
               "ISO 2631-1 Wk-weighted RMS vertical acceleration at the rear seat (0.3 m ahead "
               "of the rear axle, 0.35 m left) after the lead-in, largest over the road cases "
               "(full vehicle)", ("road",), _ride_rms_wk_rear, full_only=True),
+    Objective("yaw_rate_response_time", "s", "yaw-rate response time",
+              "largest ISO 7401 yaw-rate response time (50 % steer to 90 % of the steady yaw "
+              "rate) over the step-steer cases (full vehicle)", ("step-steer",),
+              _yaw_rate_response_time, full_only=True),
+    Objective("yaw_rate_overshoot", "%", "yaw-rate overshoot",
+              "largest ISO 7401 yaw-rate overshoot over the step-steer cases (full vehicle)",
+              ("step-steer",), _yaw_rate_overshoot, full_only=True),
+    Objective("swd_yaw_rate_ratio_175", "-", "SWD yaw-rate ratio at 1.75 s",
+              "largest FMVSS 126 S5.2.2 yaw-rate ratio 1.75 s after completion of steer over "
+              "the sine-dwell cases (full vehicle)", ("sine-dwell",), _swd_ratio_175,
+              full_only=True),
+    Objective("swd_yaw_rate_ratio_100", "-", "SWD yaw-rate ratio at 1.00 s",
+              "largest FMVSS 126 S5.2.1 yaw-rate ratio 1.00 s after completion of steer over "
+              "the sine-dwell cases (full vehicle)", ("sine-dwell",), _swd_ratio_100,
+              full_only=True),
+    Objective("fishhook_min_tire_load", "N", "minus smallest fishhook tire load",
+              "minus the smallest vertical tire load of any wheel over the fishhook cases "
+              "(maximised; full vehicle)", ("fishhook",), _fishhook_min_tire_load,
+              full_only=True),
 )}
 
 
