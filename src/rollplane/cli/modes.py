@@ -7,6 +7,7 @@ import json
 import math
 from pathlib import Path
 
+from ..linear import coordinate_unit
 from . import (CommandError, add_damper_options, add_preset_option, add_vehicle_option,
                vehicle_from_args)
 
@@ -39,6 +40,11 @@ def add_parser(subparsers):
                     "of the bounce-pitch pair (x station where the body does not move "
                     "vertically, forward from the CG; FULLCAR.md 7.5).")
     _add_linearization_options(parser)
+    parser.add_argument("--speed", type=float, default=None, metavar="V",
+                        help="full vehicle: the modes of the handling model (HANDLING.md) "
+                             "linearized about straight running at V [m/s]: the yaw/sideslip "
+                             "pair, the tires' lags and the body modes (X, Y, psi ignorable "
+                             "and dropped, the speed held)")
     parser.add_argument("--json", action="store_true",
                         help='print JSON: {"modes": [{"name", "f_n_Hz", "zeta", "f_damped_Hz", '
                              '"shape", "node_x_m", ...}], ...}')
@@ -163,10 +169,54 @@ def print_modes_table(linear_model, found):
               "the CG (front axle at +a, rear at -b; FULLCAR.md 7.5)")
 
 
+def _handling_modes(args):
+    from ..linear import handling_modes, linearize_handling
+    from ..results import _jsonable
+
+    vehicle = vehicle_from_args(args)
+    if vehicle.model != "full":
+        raise CommandError("--speed: the handling model's modes need a full vehicle "
+                           "(--model full)")
+    if args.a_y or args.a_x:
+        raise CommandError("--a-y/--a-x: the handling model is linearized about straight "
+                           "running at --speed (no steady acceleration)")
+    if not (math.isfinite(args.speed) and args.speed > 0):
+        raise CommandError(f"--speed: must be a forward speed > 0 [m/s], got {args.speed:g}")
+    model = linearize_handling(vehicle, speed=args.speed, preset=args.preset,
+                               damper=args.damper, zeta_c=args.zeta_c, rho=args.rho,
+                               tire_damping=not args.no_tire_damping,
+                               velocity_amplitude=args.velocity_amplitude)
+    found = handling_modes(model)
+    if args.json:
+        document = {"vehicle": model.vehicle_name, "model": "handling", "preset": model.preset,
+                    "speed_m_s": model.speed, "dampers": model.dampers,
+                    "tire_damping": model.tire_damping,
+                    "states": list(model.state_names),
+                    "dropped_states": ["X", "Y", "psi", "u"],
+                    "modes": [mode.to_dict() for mode in found]}
+        print(json.dumps(_jsonable(document), indent=2, allow_nan=False))
+        return
+    names = model.coordinate_names + ("v", "r")
+    print(f"modes of the handling model of {model.vehicle_name} at {model.speed:g} m/s "
+          f"({model.speed * 3.6:.0f} km/h), straight running")
+    print(f"  {model.preset} preset, tire damping {'on' if model.tire_damping else 'off'}; "
+          "X, Y, psi ignorable and dropped, u held")
+    print(f"  {'mode':<22s}{'kind':>12s}{'f_n [Hz]':>10s}{'zeta [-]':>10s}{'f_d [Hz]':>10s}   "
+          + "".join(f"{name + ' [' + coordinate_unit(name) + ']':>14s}" for name in names))
+    for mode in found:
+        shape = "".join(f"{_shape_text(mode.shape[name]):>14s}" for name in names)
+        print(f"  {mode.name:<22s}{mode.kind:>12s}{mode.natural_frequency:10.4f}"
+              f"{mode.damping_ratio:10.4f}{mode.damped_frequency:10.4f}   {shape}")
+    print("  overdamped: f_n = sqrt(l1 l2) / 2 pi of the two real eigenvalues; first_order (a "
+          "tire's lag): f_n = |l| / 2 pi, zeta 1")
+
+
 def run_modes(args):
     from ..linear import modes
     from ..results import _jsonable
 
+    if args.speed is not None:
+        return _handling_modes(args)
     linear_model = _linear_model(args)
     found = modes(linear_model)
     if args.json:

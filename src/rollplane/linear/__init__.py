@@ -45,7 +45,9 @@ each axle's ride rate and ride frequency from the linearized model.
 
 The package's parts: ``_tables`` (names, constants, :data:`MODEL_TABLES`), ``_dampers`` (linear
 dampers), ``_state_space`` (operating points, :func:`linearize`, :class:`LinearModel`), ``_modes``
-(:func:`modes`), ``_response`` (:func:`frequency_response`), ``_ride`` (:func:`ride_rates`); every
+(:func:`modes`), ``_handling`` (the handling model about straight running at a speed:
+:func:`linearize_handling`, :func:`handling_modes`, also ``modes(vehicle, model="handling",
+speed=V)``), ``_response`` (:func:`frequency_response`), ``_ride`` (:func:`ride_rates`); every
 public name is imported here.
 
 References
@@ -55,6 +57,7 @@ MODEL.md sections 1, 3.3, 5, 6, 7, 8 (the paper's Eq. 10-18); FULLCAR.md 1, 5, 7
 from __future__ import annotations
 
 from ._dampers import describing_function_coefficient, linear_damper
+from ._handling import HandlingLinearModel, handling_modes, linearize_handling
 from ._modes import BOUNCE_PITCH, Mode, modes
 from ._response import FrequencyResponse, frequency_grid, frequency_response
 from ._ride import AxleRide, ride_rates, stiffness_matrix
@@ -68,7 +71,7 @@ from ._tables import (COORDINATE_NAMES, DEFAULT_OUTPUTS, DEFAULT_SPEED, DISPLACE
                       coordinate_unit, model_table, output_names)
 
 __all__ = [
-    "AxleRide", "BOUNCE_PITCH", "COORDINATE_NAMES", "DEFAULT_OUTPUTS", "DEFAULT_SPEED",
+    "AxleRide", "BOUNCE_PITCH", "HandlingLinearModel", "handling_modes", "linearize_handling", "COORDINATE_NAMES", "DEFAULT_OUTPUTS", "DEFAULT_SPEED",
     "DISPLACEMENT_STEP", "EXCITATIONS", "EXCITATION_NAMES", "FrequencyResponse", "INPUT_NAMES",
     "INPUT_STEPS", "INPUT_UNITS", "LATERAL_STEP", "LIFT_OFF_MARGIN", "LinearModel", "MODEL_TABLES",
     "Mode", "ModelTable", "NEWTON_MAX_ITERATIONS", "NEWTON_MAX_UPDATE", "NEWTON_TOLERANCE",

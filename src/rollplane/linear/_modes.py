@@ -88,6 +88,11 @@ def modes(system=None, **options):
         A linear model, or a vehicle (default: the built-in half-car) to linearize with
         ``options`` (those of :func:`linearize`, e.g. ``preset``, ``damper``, ``a_y``).
 
+    model : {"handling"}, optional
+        ``model="handling"`` with ``speed=V`` [m/s]: the modes of the handling model of a full
+        vehicle about straight running at ``V`` (:func:`rollplane.linear.handling_modes`: the
+        yaw/sideslip pair, the tire lags and the body modes).
+
     Returns
     -------
     list of Mode
@@ -112,6 +117,13 @@ def modes(system=None, **options):
     same pattern rule on that axle's wheels, else ``hop_<corner>``. A repeated name gets a suffix
     ``_2``.
     """
+    if options.get("model") == "handling":
+        from ._handling import handling_modes
+
+        return handling_modes(system, **{k: v for k, v in options.items() if k != "model"})
+    if "model" in options:
+        raise ValueError(f"model: only 'handling' is chosen here (the vehicle's own model runs "
+                         f"without it), got {options['model']!r}")
     linear_model = _as_linear_model(system, options)
     table = linear_model.table
     eigenvalues, vectors = np.linalg.eig(linear_model.A)

@@ -222,4 +222,5 @@ def _index(names, name, kind):
 
 def coordinate_unit(name):
     """Unit of a coordinate (rad for the angles, m for the displacements)."""
-    return _UNITS.get(name) or ("rad" if name in ("theta_s", "phi_s") else "m")
+    return (_UNITS.get(name) or {"v": "m/s", "r": "rad/s"}.get(name)
+            or ("rad" if name in ("theta_s", "phi_s") else "m"))
