@@ -355,7 +355,7 @@ def _damper_cases(vehicle, dampers):
 
 
 def _label(vehicle, name, case):
-    from ..plots import damper_label
+    from ..labels import damper_label
 
     if case["damper"] == name and name in vehicle.front.dampers:
         return damper_label(name, vehicle.front.dampers[name])
