@@ -53,7 +53,9 @@ def add_parser(subparsers):
     parser.add_argument("--cases", default=None, metavar="FILE",
                         help="load cases (TOML; see docs/synthesis.md); default: bump and "
                              "pothole at 3..15 m/s, 6 m/s^2 lateral step, ISO class C road "
-                             "(full vehicle: and a -6 m/s^2 braking step)")
+                             "(full vehicle: and a -6 m/s^2 braking step, the ISO 7401 "
+                             "step steer, the FMVSS 126 sine with dwell and the NHTSA "
+                             "fishhook, run only when an objective needs them)")
     parser.add_argument("--constraints", default=None, metavar="SPEC",
                         help="e.g. min_liftoff_speed=6,max_travel=0.08,max_damper_force=4000 "
                              "[m/s, m, N]")
