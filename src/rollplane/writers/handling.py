@@ -1,7 +1,8 @@
 """The folder of ``rollplane handling``: ``handling.json``, every figure as PNG + SVG with its CSV,
 ``summary.md`` and a self-contained ``report.html``, written as a whole and atomically
 (:func:`rollplane.outputs.write_folder`). Drawn from the data of a
-:class:`rollplane.studies.handling.HandlingStudy`; no physics here.
+:class:`rollplane.studies.handling.HandlingStudy` (figures by :mod:`rollplane.plots.handling`);
+no physics here.
 """
 from __future__ import annotations
 
@@ -81,7 +82,7 @@ def metric_table(study, test):
 
 def _figures(study):
     """name -> (builder, title, text)."""
-    from . import handling as plots
+    from ..plots import handling as plots
 
     st, m, labels = study.settings, study.metrics, dict(study.dampers)
     t = study.tables
@@ -93,10 +94,13 @@ def _figures(study):
     tilt = m["rollover"].get("tilt_table_angle_deg")
     return {
         "ramp_steer": (lambda: plots.ramp_steer_figure(t["ramp_steer"], labels,
-                                                       st["test_speed_m_s"], st["A_deg"]),
+                                                       st["test_speed_m_s"], st["A_deg"],
+                                                       st["ramp"]["steer_rate_deg_s"]),
                        TEST_TITLES["ramp_steer"],
                        "Steering-wheel angle, roll and sideslip against lateral acceleration, "
-                       "13.5 deg/s at 80 km/h. Understeer gradient: "
+                       f"{st['ramp']['steer_rate_deg_s']:g} deg/s at 80 km/h (quasi-steady; A "
+                       f"from the {st['ramp_sis']['steer_rate_deg_s']:g} deg/s ramp of FMVSS 126 "
+                       "S7.6). Understeer gradient: "
                        + by("ramp_steer", "understeer_gradient_deg_per_g", "deg/g")
                        + ". Roll gradient: " + by("ramp_steer", "roll_gradient_deg_per_g",
                                                   "deg/g") + "."),
@@ -166,14 +170,14 @@ def _fmt(value):
 
 def _write_files(study, folder):
     from .. import report
-    from . import save_figure
+    from ..plots import save_figure
 
     figures = {name: entry for name, entry in _figures(study).items() if name in study.tables}
     for name, (build, _, _) in figures.items():
         write_table_and_figure(study.tables[name], build, folder / name, save_figure)
     write_json(folder / "handling.json", handling_json(study))
     tables = [report.Table(metric_table(study, test), caption=TEST_TITLES[test])
-              for test in TEST_TITLES]
+              for test in TEST_TITLES if study.metrics[test]]
     intro = report.Text(
         f"{study.vehicle.name}: the handling and rollover tests of HANDLING.md 5 on the "
         "kineto-dynamic full vehicle, two damper pairs side by side (each on all four struts). "
