@@ -19,7 +19,7 @@ KNEE_LABEL = "knee"
 
 def response_cases(case_set):
     """The runs shown beside the knee: the slowest bump and pothole, the lateral step (and a
-    full vehicle's braking step, when the case set has one).
+    full vehicle's braking step and step steer, when the case set has them).
 
     Taken from the case set when it has them, otherwise the defaults of SYNTHESIS.md 2 at 3 m/s.
     """
@@ -30,6 +30,7 @@ def response_cases(case_set):
     lateral = case_set.by_input("lateral")
     cases.append(lateral[0] if lateral else lateral_case())
     cases.extend(case_set.by_input("braking")[:1])   # full vehicle: the brake dive
+    cases.extend(case_set.by_input("step-steer")[:1])   # and its roll in a step steer
     return cases
 
 
@@ -51,7 +52,8 @@ def knee_responses(problem, knee_design):
         for case in cases:
             result = solve.simulate(vehicle, preset=problem.case_set.preset, damper=damper,
                                     **case.simulate_kwargs(vehicle.model), **problem.solver)
-            result.raise_for_status()
+            if not case.is_steering:   # a steering run that spins out is shown up to its end
+                result.raise_for_status()
             speed = f" {case.speed:g} m/s" if case.speed is not None else ""
             out[label][f"{case.input}{speed}"] = result
     return out
