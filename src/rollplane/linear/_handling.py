@@ -26,8 +26,9 @@ vehicle's yaw inertia) and the tires (their lateral springs, ``K_tl |y_t|^2``). 
   ``overdamped`` as :func:`rollplane.linear.modes` reports every overdamped pair);
 - ``tire_lag_front`` / ``tire_lag_rear`` (kind ``first_order``; a second one of an axle gets
   the suffix ``_2``) when that axle's tire deflections hold most of it: the tires' lag
-  ``lambda ~ -V / sigma`` (the left and right tires of an axle lag together or in opposition); ``natural_frequency`` is its corner frequency ``|lambda| / 2 pi``
-  and the damping ratio 1 by convention;
+  ``lambda ~ -V / sigma`` (the left and right tires of an axle lag together or in
+  opposition); ``natural_frequency`` is its corner frequency ``|lambda| / 2 pi`` and the damping
+  ratio 1 by convention;
 - otherwise a body or wheel mode named as the full vehicle's (:func:`rollplane.linear.modes`):
   ``heave``, ``pitch``, ``roll``, ``hop_front_in_phase``, ...
 
@@ -167,7 +168,7 @@ def linearize_handling(vehicle=None, *, speed, preset="exact", damper=None, zeta
                                  x_dot, work, row)
         if status != module.STATUS_OK or not np.all(np.isfinite(x_dot)):
             raise ValueError(f"the handling model cannot be evaluated at speed {speed:g} m/s "
-                             "near straight running (status {status})")
+                             f"near straight running (status {status})")
         return x_dot
 
     # Newton on the body coordinates: q_ddot(q) = 0 at u = V, every other rate zero
