@@ -463,6 +463,9 @@ def run(quick=False, cyrk=True, synthesis=True, multibody=True):
     from bench_handling import run as bench_handling
 
     results.update(bench_handling(quick, _line))
+    from bench_handling_suite import run as bench_handling_suite
+
+    results.update(bench_handling_suite(quick, _line))
     from bench_measured import run as bench_measured
 
     results.update(bench_measured(quick, _line))
