@@ -20,7 +20,7 @@ ISO 4138:2021 (steady-state circular driving), ISO 7401:2011 (lateral transient 
 FMVSS No. 126 (49 CFR 571.126) / UN GTR No. 8 (ESC: slowly increasing steer, sine with dwell),
 NHTSA's fishhook of the NCAP rollover resistance rating (68 FR 59250, 2003; Forkenbrock, Garrott,
 Heitz & O'Harra, DOT HS 809 513, 2002), ISO 3888-2:2011 (obstacle avoidance lane change).
-docs/handling_inputs.md lists every input, its clause, timing and defaults.
+docs/handling.md lists every input, its clause, timing and defaults.
 """
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ Runs HANDLING.md 5 (:func:`rollplane.studies.handling.handling_study`) for two d
 writes into ``--out DIR``: ``handling.json`` (the metrics under ``ramp_steer``, ``step_steer``,
 ``frequency_response``, ``sine_with_dwell``, ``fishhook``, ``lane_change``, ``rollover``), every
 figure as PNG + SVG with its CSV, ``summary.md`` and a self-contained ``report.html``; the folder is
-replaced as a whole, atomically (docs/handling_tests.md).
+replaced as a whole, atomically (docs/handling.md).
 """
 from __future__ import annotations
 
