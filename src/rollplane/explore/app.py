@@ -12,11 +12,15 @@ updated in one document patch; then the peak curve over speed is computed in a w
 drawn when it is done. A failed run shows its message and leaves the last good figures.
 
 The page follows the vehicle's model: a full vehicle (FULLCAR.md) offers its four wheels and the
-braking step, its measures, dampers A and B on both axles, and the rear view of either axle.
+braking step, its measures, dampers A and B on both axles, and the rear view of either axle; and
+the steering tests (HANDLING.md: the ISO 7401 step steer, the FMVSS 126 sine with dwell), run by
+the handling model through the same :func:`rollplane.simulate`, with their metrics and the top
+view of the path (:mod:`.topview`) beside the rear view, animated in step with it.
 """
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import html
 import io
 import math
@@ -31,7 +35,7 @@ from bokeh.models import ColumnDataSource, Label, Range1d, Span
 from bokeh.plotting import figure
 
 from . import case as cs
-from . import export, poses
+from . import export, poses, topview
 from .widgets import CSS, NumberField, envelope, text_div, widget
 
 COLOURS = {"A": "#1f5fa8", "B": "#d0451b"}
@@ -69,6 +73,7 @@ class AppContext:
         self.axle_geos = ({axle: poses.geometries(vehicle, axle) for axle in ("front", "rear")}
                           if vehicle.model == "full" else {None: poses.geometries(vehicle)})
         self.geos = next(iter(self.axle_geos.values()))
+        self.outline = topview.outline_of(vehicle) if vehicle.model == "full" else None
         self.warm = threading.Event()
         self.warm_error = None
 
@@ -86,6 +91,10 @@ class AppContext:
             sweep = cs.sweep(case, None, self.vehicle)
             with SWEEP_LOCK:
                 cs.run_sweep_chunk(sweep.cases[:2], vehicle)
+            if self.vehicle.model == "full":
+                # the handling model's kernel (steering inputs), and its metrics
+                steer = cs.Case(input="step-steer", wheel=case.wheel, duration=1.0)
+                cs.steering_metrics(steer, cs.run_case(steer, None, vehicle))
         except Exception as exc:  # reported on the page
             self.warm_error = f"{type(exc).__name__}: {exc}"
         finally:
@@ -99,9 +108,9 @@ class Explorer:
         self.ctx = context
         self.vehicle = context.vehicle
         self.full = self.vehicle.model == "full"
-        self.measure_table = cs.measures_of(self.vehicle)
         self.doc = pn.state.curdoc
         self.case = cs.default_case(self.vehicle)
+        self.measure_table = cs.measures_of(self.vehicle, self.case)
         dampers = cs.default_dampers(self.vehicle)
         self.damper_values = {"A": dict(dampers[0]), "B": dict(dampers[1])}
         self.results = {}
@@ -115,6 +124,7 @@ class Explorer:
         self._sweep_generation = 0
         self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rp-sweep")
         self._building = True
+        self._switching = False
         self._build_widgets()
         self._build_figures()
         self.layout = self._layout()
@@ -191,8 +201,7 @@ class Explorer:
         self.readout = text_div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
         # the table of every measure (18 of the half-car, more of a full vehicle), the run
         # status below it
-        rows = len(self.measure_table)
-        self.peaks = text_div("rp-peaks", width=480, height=575 + 22 * max(0, rows - 18))
+        self.peaks = text_div("rp-peaks", width=480, height=self._peaks_height())
         self.sweep_status = text_div("rp-sweep-status", width=360, height=24)
         self.command = text_div("rp-command-box", width=340, height=330)
         self.download_script = widget(
@@ -202,6 +211,11 @@ class Explorer:
             pn.widgets.FileDownload, "Export vehicle (.toml)", button="primary",
             callback=self._vehicle_file, filename=export.VEHICLE_FILE,
             sizing_mode="stretch_width")
+
+    def _peaks_height(self, metrics=0):
+        """[px] of the peaks table of the current measures (and ``metrics`` rows above it)."""
+        rows = len(self.measure_table)
+        return 575 + 22 * max(0, rows - 18) + (44 + 22 * metrics if metrics else 0)
 
     def _make_damper_fields(self, label):
         values = self.damper_values[label]
@@ -301,6 +315,8 @@ class Explorer:
                      line_dash=DASHES[k], legend_label=k)
         fig.legend.location = "top_left"
         self.force_fig = fig
+        self.top_view = (topview.TopView(self.ctx.outline, COLOURS, DASHES) if self.full
+                         else None)
 
     def _make_history_figures(self):
         figures, self.cursor_spans = [], []
@@ -365,12 +381,21 @@ class Explorer:
             self.pose_fig, self.player,
             pn.Row(self.axle_view, self.playback, self.exaggeration, self.show_b), self.readout,
             sizing_mode="stretch_width")
+        self.top_box = pn.Column(
+            pn.pane.HTML("<b>Top view</b> <span class='rp-note'>CG paths, the outline at the "
+                         "animation's time (axle to axle, vehicle width); A solid, B faint"
+                         "</span>", stylesheets=[CSS]),
+            *([self.top_view.figure] if self.full else []), css_classes=["rp-top-view"],
+            visible=self.full and cs.is_steering(self.case))
         peaks = pn.Column(pn.pane.HTML("<b>Peaks</b> <span class='rp-note'>signed peak of each "
                                        "measure; B vs A: change of |peak|</span>",
                                        stylesheets=[CSS]),
                           self.peaks, sizing_mode="stretch_width")
         main = pn.Column(
-            pn.Row(rear, peaks, sizing_mode="stretch_width"),
+            # the top view (steering tests) beside the rear view; the peaks wrap below them on
+            # a narrow window
+            pn.FlexBox(rear, self.top_box, peaks, flex_wrap="wrap",
+                       sizing_mode="stretch_width"),
             self.measures, self.history_box,
             pn.Row(pn.pane.HTML("<b>Peak sweep</b> <span class='rp-note'>the measure's peak "
                                 "against the speed, A_max or A_x (x axis)</span>",
@@ -404,6 +429,9 @@ class Explorer:
         if self._building:
             return
         self._show_case_fields()
+        steering = self.input.value in cs.STEERING_INPUTS
+        if self.full and steering != cs.is_steering(self.case):
+            self._switch_family(steering)
         self.run()
         if self.full and self.results:
             # the default time histories follow the excited wheel unless the user chose others
@@ -412,6 +440,24 @@ class Explorer:
             if tuple(self.measures.value) == tuple(old) and new != old:
                 self.measures.value = list(new)
         self._shown_case = self.case
+
+    def _switch_family(self, steering):
+        """A steering test after a ride input or back: the measures are the other model's
+        (the handling model's columns), the time histories its defaults; a steering test runs
+        at least 5 s (the sine with dwell's yaw-rate ratio at COS + 1.75 s is at 4.2 s)."""
+        if steering and self.fields["duration"].value < 5.0:
+            self.fields["duration"].set(5.0)
+        probe = dataclasses.replace(self.case, input=self.input.value)
+        self.measure_table = cs.measures_of(self.vehicle, probe)
+        self._switching = True   # the figures are redrawn by the run that follows
+        try:
+            self.measures.param.update(
+                options={cs.measure_title(m): m for m in self.measure_table},
+                value=list(cs.default_measures(self.vehicle, probe)))
+        finally:
+            self._switching = False
+        self._make_history_figures()
+        self.top_box.visible = steering
 
     def _changed(self, key):
         if not self._building:
@@ -432,6 +478,8 @@ class Explorer:
         if not event.new:
             self.measures.value = list(event.old)   # at least one plot
             return
+        if self._switching:
+            return
         with pn.io.hold(self.doc):
             self._make_history_figures()
             self._draw_histories()
@@ -446,9 +494,12 @@ class Explorer:
         pulse = self.input.value in ("bump", "pothole")
         lateral = self.input.value == "lateral"
         braking = self.input.value == "braking"
+        steering = self.input.value in cs.STEERING_INPUTS
         visible = {"amplitude": pulse, "x_d": pulse, "a_max": lateral,
                    "sigma": lateral or braking, "a_x": braking, "duration": not road,
-                   "road_length": road, "road_seed": road, "speed": True}
+                   "road_length": road, "road_seed": road, "speed": not steering,
+                   "steer": steering, "steer_rate": self.input.value == "step-steer",
+                   "test_speed": steering}
         for name, f in self.fields.items():
             f.panel.visible = visible[name]
         self.wheel.visible = pulse
@@ -493,7 +544,9 @@ class Explorer:
         start = time.perf_counter()
         results = {k: cs.run_case(case, None, damped[k]) for k in "AB"}
         elapsed = (time.perf_counter() - start) * 1e3
-        failed = [k for k in "AB" if not results[k].ok]
+        # a steering run that spun out or rolled over is shown up to its end, with its status
+        failed = [k for k in "AB" if not results[k].ok
+                  and results[k].status not in cs.ENDED_STATUSES]
         if failed:
             k = failed[0]
             self._show_messages(f"damper {k}: {results[k].message}. The figures show the last "
@@ -509,8 +562,14 @@ class Explorer:
         self.dampers, self.damped = dampers, damped
         self.run_count += 1
         self.last_run_ms = elapsed
-        self._show_messages()
+        ended = [f"damper {k}: {results[k].message}" for k in "AB" if not results[k].ok]
+        self._show_messages("; ".join(ended) if ended else None)
         self._draw_histories()
+        if self.top_view is not None:
+            if cs.is_steering(case):
+                self.top_view.draw_paths(results)
+            else:
+                self.top_view.clear()
         n = len(results["A"].time)
         self._draw_peaks(
             f"<p class='rp-note' data-run-count='{self.run_count}'>run {self.run_count}: "
@@ -539,7 +598,11 @@ class Explorer:
         selected = set(self.measures.value)
         rows = []
         peaks = {k: cs.measure_peaks(self.results[k]) for k in "AB"}
-        for name in self.measure_table:
+        metrics = self._metrics_table() if cs.is_steering(self.case) else ""
+        height = self._peaks_height(len(cs.STEERING_METRICS.get(self.case.input, ())))
+        if self.peaks.height != height:
+            self.peaks.height = height
+        for name in cs.result_measures(self.results["A"]):
             a, b = peaks["A"][name], peaks["B"][name]
             if abs(a) > PEAK_FLOOR:
                 change = (abs(b) - abs(a)) / abs(a) * 100.0
@@ -556,10 +619,29 @@ class Explorer:
                 f"<td data-diff='{name}' data-value='{diff_value}'>{diff}</td></tr>")
         desc = {k: html.escape(cs.describe_damper(self.damper_values[k])) for k in "AB"}
         self._peaks_table = (
-            f"<div class='rp-peaks'><table data-run='{self.run_count}'><tr><th>measure</th>"
+            f"<div class='rp-peaks'>{metrics}<table data-run='{self.run_count}'><tr><th>measure</th>"
             f"<th>A</th><th>B</th><th>B vs A [%]</th></tr>{''.join(rows)}</table>"
             f"<p class='rp-note'>A: {desc['A']}<br>B: {desc['B']}</p></div>")
         self.peaks.text = self._peaks_table + status
+
+    def _metrics_table(self):
+        """The steering test's metrics of A and B (HTML): peaks and the handling study's metrics
+        of the run (:func:`.case.steering_metrics`); '-' where the run does not hold one."""
+        values = {k: cs.steering_metrics(self.case, self.results[k]) for k in "AB"}
+        rows = []
+        for key, (label, unit) in cs.STEERING_METRICS[self.case.input].items():
+            cells = []
+            for k in "AB":
+                v = values[k][key]
+                text = "&ndash;" if v is None else f"{v:.4g}"
+                cells.append(f"<td data-metric='{key}' data-damper='{k}' "
+                             f"data-value='{'' if v is None else repr(v)}'>{text}</td>")
+            title = label if unit == "-" else f"{label} [{unit}]"
+            rows.append(f"<tr><td>{html.escape(title)}</td>{''.join(cells)}</tr>")
+        name = {"step-steer": "step steer (ISO 7401)",
+                "sine-dwell": "sine with dwell (FMVSS 126)"}[self.case.input]
+        return (f"<table class='rp-metrics' data-run='{self.run_count}'><tr><th>{name}</th>"
+                f"<th>A</th><th>B</th></tr>{''.join(rows)}</table><p></p>")
 
     def _draw_forces(self):
         velocity = np.linspace(-1.0, 1.0, 201)
@@ -624,6 +706,8 @@ class Explorer:
                 renderer.visible = bool(self.show_b.value)
             for span in self.cursor_spans:
                 span.location = t
+            if self.top_view is not None and cs.is_steering(self.case):
+                self.top_view.draw_frame(self.results, index, bool(self.show_b.value))
             # a Label, not the title: a new title text would lay the figure out again
             where = ""
             if self.full:
@@ -647,6 +731,10 @@ class Explorer:
                     value = float(r["pitch_deg"][i])
                     pitch = (f"pitch <span data-pitch='{k}' data-value='{value!r}'>"
                              f"{value:+.2f}</span> deg, ")
+                if "psi_deg" in r.columns:
+                    value = float(r["psi_deg"][i])
+                    pitch = (f"yaw <span data-yaw='{k}' data-value='{value!r}'>{value:+.1f}"
+                             f"</span> deg, {pitch}")
                 parts.append(f"{k}: {pitch}roll {r['roll_deg'][i]:+.2f} deg, camber L "
                              f"{r[f'camber_{c}L_deg'][i]:+.2f} / R "
                              f"{r[f'camber_{c}R_deg'][i]:+.2f} deg, tire load L "
@@ -661,6 +749,16 @@ class Explorer:
         ``damped``: label -> the vehicle with that damper on every strut."""
         self._sweep_generation += 1
         generation = self._sweep_generation
+        if cs.is_steering(case):
+            # every speed of a steering test its own tables: no batch (rollplane handling runs
+            # the standards' series)
+            self.sweep_frames = None
+            for src in self.sweep_src.values():
+                src.data = {"x": [], "y": []}
+            self.sweep_status.text = (f"<span class='rp-note' data-sweep='{self.run_count}'>"
+                                      "no peak curve for a steering test (see rollplane "
+                                      "handling)</span>")
+            return
 
         def submit():
             if generation == self._sweep_generation:

@@ -14,10 +14,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
+import numpy as np
+
 from .. import damper as damper_mod
 from .. import models, ride
+from ..models.handling import STOP_MESSAGES
 from ..results import signed_peak
 from ..solve import simulate, simulate_many
+from ..studies import handling as handling_study
 
 
 class FieldError(ValueError):
@@ -97,7 +101,20 @@ CASE_FIELDS = _fields(
     Field("duration", "duration", "s", 0.5, 10.0, 0.5),
     Field("road_length", "road length", "m", 20.0, 500.0, 10.0),
     Field("road_seed", "road seed", "-", 0.0, 10_000.0, 1.0, integer=True),
+    # the steering tests of the full vehicle (HANDLING.md 3): the standards give the speed in
+    # km/h (80 km/h, ISO 7401 and FMVSS 126) and the steering-wheel angle in degrees, positive
+    # to the right; beyond one turn each way no test steers, beyond 2000 deg/s no robot does
+    Field("steer", "steering-wheel angle (step) / amplitude (sine with dwell), + right", "deg",
+          -360.0, 360.0, 1.0),
+    Field("steer_rate", "steering-wheel rate (step)", "deg/s", 10.0, 2000.0, 10.0),
+    Field("test_speed", "test speed (steering tests)", "km/h", 10.0, 160.0, 1.0,
+          scale=1.0 / 3.6),
 )
+# the steering inputs of the page (HANDLING.md 3) and the options each takes
+STEERING_INPUTS = ("step-steer", "sine-dwell")
+# a run of the handling model that ends on purpose (a spin-out, a rollover) is a result to show,
+# with its samples up to that time, not a failed run
+ENDED_STATUSES = tuple(STOP_MESSAGES.values())
 
 DAMPER_FIELDS = {
     "linear": _fields(Field("coefficient", "C_s", "N s/m", 100.0, 20_000.0, 50.0)),
@@ -161,16 +178,39 @@ FULL_MEASURES = {
     "z_G_ddot": MEASURES["z_G_ddot"],
     "y_G_ddot": MEASURES["y_G_ddot"],
 }
-_ALL_MEASURES = {**MEASURES, **FULL_MEASURES}
+# the handling model's (HANDLING.md 4): the full vehicle's and the steering test's own
+HANDLING_MEASURES = {
+    "r_deg_s": ("yaw rate (+ turning right)", "deg/s", 1.0, False),
+    "a_y": ("lateral acceleration a_y (+ right)", "m/s^2", 1.0, False),
+    "beta_deg": ("sideslip angle beta", "deg", 1.0, False),
+    "psi_deg": ("yaw angle psi", "deg", 1.0, False),
+    "delta_sw_deg": ("steering-wheel angle (+ right)", "deg", 1.0, False),
+    "Y": ("lateral position Y (+ right)", "m", 1.0, False),
+    "u": ("forward speed u", "m/s", 1.0, False),
+    **FULL_MEASURES,
+    **{f"F_z{c}": (f"tire vertical force {w}", "N", 1.0, False) for c, w in CORNER_NAMES.items()},
+    **{f"lift_{c}_m": (f"wheel lift {w}", "mm", 1e-3, False) for c, w in CORNER_NAMES.items()},
+    **{f"alpha_{c}_deg": (f"slip angle {w}", "deg", 1.0, False) for c, w in CORNER_NAMES.items()},
+    **{f"F_y{c}": (f"tire lateral force {w}", "N", 1.0, False) for c, w in CORNER_NAMES.items()},
+}
+_ALL_MEASURES = {**MEASURES, **FULL_MEASURES, **HANDLING_MEASURES}
 # the peak curve uses the peaks of simulate_many, which has no series to subtract the static
 # value from
 SWEEP_MEASURES = tuple(name for name, item in MEASURES.items() if not item[3])
 
 
-def measures_of(vehicle):
-    """The measures the page shows for ``vehicle`` (its model's columns): name -> (label, unit,
+def measures_of(vehicle, case=None):
+    """The measures the page shows for ``vehicle`` (its model's columns) and ``case`` (a
+    steering input runs the handling model, whose columns are more): name -> (label, unit,
     scale, from static)."""
-    return FULL_MEASURES if vehicle.model == "full" else MEASURES
+    if vehicle.model != "full":
+        return MEASURES
+    return HANDLING_MEASURES if case is not None and is_steering(case) else FULL_MEASURES
+
+
+def is_steering(case):
+    """Whether a case is a steering test (run by the handling model, HANDLING.md)."""
+    return case.input in STEERING_INPUTS
 
 
 def sweep_measures_of(vehicle):
@@ -197,6 +237,10 @@ def default_measures(vehicle, case):
     """
     if vehicle.model != "full":
         return DEFAULT_MEASURES
+    if is_steering(case):
+        # a right steer loads the left wheels: the inner front wheel is the one that lifts
+        inner = "FR" if case.steer > 0 else "FL"
+        return ("r_deg_s", "a_y", "roll_deg", "beta_deg", "delta_sw_deg", f"F_z{inner}")
     corner = excited_corner(case)
     other = ("R" if corner[0] == "F" else "F") + corner[1]
     if case.input == "braking":
@@ -221,7 +265,14 @@ def measure_values(result, name):
 
 
 def _result_measures(result):
-    return FULL_MEASURES if result.metadata.get("model") == "full" else MEASURES
+    return {"full": FULL_MEASURES, "handling": HANDLING_MEASURES}.get(
+        result.metadata.get("model"), MEASURES)
+
+
+def result_measures(result):
+    """The measures of a result's model (``MEASURES``, ``FULL_MEASURES`` or
+    ``HANDLING_MEASURES``): name -> (label, unit, scale, from static)."""
+    return _result_measures(result)
 
 
 def measure_peaks(result):
@@ -240,6 +291,9 @@ def input_choices(vehicle):
     if vehicle.model == "full":
         choices["braking"] = "braking / acceleration step (A_x)"
     choices["road"] = "random road (ISO 8608)"
+    if vehicle.model == "full":
+        choices["step-steer"] = "step steer (ISO 7401)"
+        choices["sine-dwell"] = "sine with dwell (FMVSS 126)"
     return choices
 
 
@@ -271,6 +325,9 @@ class Case:
     road_class: str = "C"
     road_length: float = 100.0    # [m]
     road_seed: int = 1
+    steer: float = 40.0           # [deg] steering wheel, + right (step-steer, sine-dwell)
+    steer_rate: float = 400.0     # [deg/s] (step-steer; ISO 7401's "as fast as possible")
+    test_speed: float = 80.0 / 3.6   # [m/s] (step-steer, sine-dwell: 80 km/h)
 
     def with_(self, **changes):
         """A copy with fields replaced (each checked like a typed value)."""
@@ -360,7 +417,7 @@ def check_value(spec, value):
 def check_case(case, vehicle=None):
     """Return ``case`` if every field is within its bounds (and its input and wheel are ones of
     ``vehicle``, default: a half-car), else raise :class:`FieldError`."""
-    inputs = ("bump", "pothole", "lateral", "road", "braking")
+    inputs = ("bump", "pothole", "lateral", "road", "braking", *STEERING_INPUTS)
     wheels = tuple(_WHEEL_LABELS)
     if vehicle is not None:
         inputs, wheels = tuple(input_choices(vehicle)), tuple(wheel_choices(vehicle))
@@ -374,6 +431,8 @@ def check_case(case, vehicle=None):
         raise FieldError(f"road class must be one of A..H, got {case.road_class!r}")
     for name, spec in CASE_FIELDS.items():
         check_value(spec, getattr(case, name))
+    if is_steering(case) and case.steer == 0.0:
+        raise FieldError(f"{CASE_FIELDS['steer'].title}: must not be 0 for a steering test")
     return case
 
 
@@ -443,8 +502,13 @@ def road_input(case, vehicle):
 
 
 def simulate_kwargs(case, speed=None, a_max=None, a_x=None):
-    """Keyword arguments of :func:`rollplane.simulate` for a bump, pothole, lateral or braking
-    case."""
+    """Keyword arguments of :func:`rollplane.simulate` for a bump, pothole, lateral, braking or
+    steering case (``speed`` [m/s] replaces the case's; a steering case's is ``test_speed``)."""
+    if is_steering(case):
+        steer = dict(steer=case.steer, steer_rate=case.steer_rate) \
+            if case.input == "step-steer" else dict(steer=case.steer)
+        return dict(preset=case.preset, input=case.input, **steer,
+                    speed=case.test_speed if speed is None else speed, duration=case.duration)
     speed = case.speed if speed is None else speed
     if case.input == "braking":
         return dict(preset=case.preset, input="braking", speed=speed,
@@ -474,7 +538,8 @@ def run_case(case, damper, vehicle):
     Returns
     -------
     SimulationResult
-        Its ``status`` and ``message`` tell a failed run (the linkage cannot assemble).
+        Its ``status`` and ``message`` tell a failed run (the linkage cannot assemble) or a
+        steering run that ended on purpose (:data:`ENDED_STATUSES`: its samples up to then).
     """
     check_case(case, vehicle)
     if case.input == "road":
@@ -507,9 +572,13 @@ def sweep(case, damper, vehicle):
     Returns
     -------
     Sweep
-        ``cases`` are keyword arguments of :func:`rollplane.simulate_many`.
+        ``cases`` are keyword arguments of :func:`rollplane.simulate_many`; none for a steering
+        test.
     """
     check_case(case, vehicle)
+    if is_steering(case):
+        # each speed its own steer and speed tables: no batch of simulate_many (the page says so)
+        return Sweep("test_speed", (), [])
     if case.input == "lateral":
         cases = [dict(simulate_kwargs(case, a_max=a), damper=damper) for a in SWEEP_A_MAX]
         return Sweep("a_max", SWEEP_A_MAX, cases)
@@ -538,3 +607,58 @@ def sweep_peaks(frame, measure):
     scale = _ALL_MEASURES[measure][2]
     return [abs(float(peak)) / scale if status == "ok" else None
             for peak, status in zip(frame[f"peak_{measure}"], frame["status"])]
+
+
+# --- the steering tests' metrics (HANDLING.md 5) -------------------------------------------------
+
+# the metrics the page shows of a steering run: key -> (label, unit); the peaks are the signed
+# peaks of the result's columns (SimulationResult.peaks), the rest the handling study's metrics
+# of that one run (rollplane.studies.handling over rollplane.measures.handling)
+STEERING_METRICS = {
+    "step-steer": {
+        "peak_yaw_rate": ("peak yaw rate", "deg/s"),
+        "peak_a_y": ("peak lateral acceleration a_y", "m/s^2"),
+        "peak_roll": ("peak roll angle", "deg"),
+        "yaw_rate_response_time_s": ("yaw-rate response time (ISO 7401, 90 %)", "s"),
+        "yaw_rate_overshoot_pct": ("yaw-rate overshoot (ISO 7401)", "%"),
+        "yaw_rate_steady_deg_s": ("steady yaw rate", "deg/s"),
+    },
+    "sine-dwell": {
+        "peak_yaw_rate": ("peak yaw rate", "deg/s"),
+        "peak_a_y": ("peak lateral acceleration a_y", "m/s^2"),
+        "peak_roll": ("peak roll angle", "deg"),
+        "yaw_ratio_1_00": ("yaw-rate ratio at COS + 1.00 s (FMVSS 126 S5.2.1, <= 0.35)", "-"),
+        "yaw_ratio_1_75": ("yaw-rate ratio at COS + 1.75 s (FMVSS 126 S5.2.2, <= 0.20)", "-"),
+        "lateral_displacement_m": ("lateral displacement at BOS + 1.07 s (S5.2.3)", "m"),
+    },
+}
+
+
+def steering_metrics(case, result):
+    """The metrics of a steering run as the page shows them: key -> value or None (the run does
+    not hold what the metric needs: too short, or it ended early).
+
+    Peaks: the signed peaks of ``r_deg_s`` [deg/s], ``a_y`` [m/s^2] and ``roll_deg`` [deg]
+    (:meth:`SimulationResult.peaks`). Step steer: the handling study's ISO 7401 clause 10 metrics
+    (:func:`rollplane.studies.handling.step_steer_metrics`: response time [s] from the 50 % steer
+    point, overshoot [%], steady yaw rate [deg/s]). Sine with dwell: FMVSS 126 S5.2's yaw-rate
+    ratios [-] and lateral displacement [m] (:func:`rollplane.studies.handling.
+    sine_with_dwell_series` of this one run, which applies :func:`rollplane.measures.handling.
+    sine_with_dwell_metrics` with the standard's filter and zeroing).
+    """
+    if not is_steering(case):
+        raise FieldError(f"input {case.input!r} is not a steering test")
+    peaks = result.peaks()
+    out = {"peak_yaw_rate": peaks["r_deg_s"], "peak_a_y": peaks["a_y"],
+           "peak_roll": peaks["roll_deg"]}
+    if case.input == "step-steer":
+        metrics = handling_study.step_steer_metrics(result)
+    else:
+        # the scale of A does not matter for one run's ratios and displacement (it only sorts
+        # the runs of the standard's series for its verdict)
+        metrics = handling_study.sine_with_dwell_series([(1.0, case.steer, result)])["runs"][0]
+    for key in STEERING_METRICS[case.input]:
+        if key not in out:
+            value = metrics.get(key)
+            out[key] = None if value is None or not np.isfinite(value) else float(value)
+    return out

@@ -15,7 +15,7 @@ import functools
 import re
 import tomllib
 
-from .case import DAMPER_FIELDS, build_damper, check_case, check_damper
+from .case import DAMPER_FIELDS, build_damper, check_case, check_damper, is_steering
 
 VEHICLE_FILE = "rollplane_explore_vehicle.toml"
 SCRIPT_FILE = "rollplane_explore_case.sh"
@@ -164,7 +164,8 @@ def _shell(word):
 def command_line(case, damper_name, vehicle_file=VEHICLE_FILE, out=None):
     """The ``rollplane`` command that runs ``case`` with the named damper of ``vehicle_file``.
 
-    ``simulate`` for bump, pothole, lateral and braking inputs; ``ride`` (same road realisation:
+    ``simulate`` for bump, pothole, lateral, braking and steering inputs (a steering test's
+    speed in m/s, as ``simulate --speed`` takes it); ``ride`` (same road realisation:
     class, length, seed) for a random road. The vehicle file says its model (a full vehicle's:
     ``model = "full"``).
     """
@@ -176,9 +177,14 @@ def command_line(case, damper_name, vehicle_file=VEHICLE_FILE, out=None):
                  "--class", case.road_class, "--length", _number(case.road_length),
                  "--seed", str(int(case.road_seed)), "--speed", _number(case.speed)]
     else:
+        speed = case.test_speed if is_steering(case) else case.speed
         args += ["simulate", "--vehicle", vehicle_file, "--preset", case.preset,
-                 "--input", case.input, "--speed", _number(case.speed)]
-        if case.input in ("bump", "pothole"):
+                 "--input", case.input, "--speed", _number(speed)]
+        if is_steering(case):
+            args += ["--steer", _number(case.steer)]
+            if case.input == "step-steer":
+                args += ["--steer-rate", _number(case.steer_rate)]
+        elif case.input in ("bump", "pothole"):
             args += ["--amplitude", _number(case.amplitude), "--x-d", _number(case.x_d),
                      "--wheel", case.wheel]
         elif case.input == "braking":
