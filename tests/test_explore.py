@@ -514,3 +514,189 @@ def test_full_vehicle_page_session(full):
         assert 'model = "full"' in page._vehicle_file().read()
     finally:
         page.close()
+
+
+# --- the steering tests of the full vehicle (HANDLING.md; issue 18 item 6) -----------------------
+
+def _page_cells(text, attribute, key, damper):
+    """The data-value of the page's cell ``[attribute=key][data-damper=damper]``."""
+    import re
+
+    match = re.search(rf"data-{attribute}='{key}' data-damper='{damper}' data-value='([^']*)'",
+                      text)
+    assert match, (attribute, key, damper)
+    return float(match.group(1)) if match.group(1) else None
+
+
+@pytest.mark.parametrize("name, text, fragment", [
+    ("steer", "400", "between -360 and 360, got 400"),
+    ("steer", "x", "is not a number"),
+    ("steer_rate", "5", "steering-wheel rate (step) [deg/s]: must be between 10 and 2000"),
+    ("test_speed", "0", "test speed (steering tests) [km/h]: must be between 10 and 160"),
+    ("test_speed", "inf", "finite"),
+])
+def test_steering_fields_refuse_bad_values(name, text, fragment):
+    with pytest.raises(cs.FieldError) as info:
+        cs.parse_field(cs.CASE_FIELDS[name], text)
+    assert fragment in str(info.value)
+    assert cs.parse_field(cs.CASE_FIELDS["test_speed"], "80") == pytest.approx(80.0 / 3.6)
+
+
+def test_steering_inputs_are_the_full_vehicles_and_refuse_a_zero_steer(full, vehicle):
+    assert {"step-steer", "sine-dwell"} <= set(cs.input_choices(full))
+    assert "step-steer" not in cs.input_choices(vehicle)
+    with pytest.raises(cs.FieldError, match="input must be one of"):
+        cs.check_case(cs.Case(input="sine-dwell"), vehicle)
+    with pytest.raises(cs.FieldError, match=r"steering-wheel angle .*must not be 0"):
+        cs.check_case(cs.Case(input="step-steer", wheel="FR", steer=0.0), full)
+    with pytest.raises(cs.FieldError, match="steering-wheel rate"):
+        cs.Case(input="step-steer", wheel="FR").with_(steer_rate=1e4)
+    # the measures of a steering case are the handling model's columns
+    result = rollplane.simulate(full, input="step-steer", steer=10.0, speed=15.0, duration=0.02)
+    assert result.metadata["model"] == "handling"
+    steering = cs.Case(input="step-steer", wheel="FR")
+    assert set(cs.measures_of(full, steering)) <= set(result.columns)
+    assert set(cs.measures_of(full)) < set(cs.measures_of(full, steering))
+    assert set(cs.measure_peaks(result)) == set(cs.HANDLING_MEASURES)
+
+
+@pytest.fixture(scope="module")
+def full_page(full):
+    from rollplane.explore.app import AppContext, Explorer
+
+    context = AppContext(full, rollplane.vehicle.default_full_vehicle_text())
+    context.warm_up()
+    assert context.warm_error is None, context.warm_error
+    page = Explorer(context)
+    yield page
+    page.close()
+
+
+def _page_api_run(page, full, input_name):
+    """``rollplane.simulate`` of the case read from the page's fields (damper A bilinear)."""
+    def value(key):
+        return float(page.fields[key].text.value)
+
+    kind = page.damper_kind["A"].value
+    assert kind == "bilinear"
+    steer = dict(steer=value("steer"))
+    if input_name == "step-steer":
+        steer["steer_rate"] = value("steer_rate")
+    return rollplane.simulate(
+        full, input=input_name, **steer, speed=value("test_speed") / 3.6,
+        duration=value("duration"), preset=page.preset.value, damper="bilinear",
+        zeta_c=float(page.damper_fields["A"]["zeta_c"].text.value),
+        rho=float(page.damper_fields["A"]["rho"].text.value))
+
+
+def test_step_steer_page_shows_the_apis_peaks_and_iso7401_metrics(full_page, full):
+    from rollplane.measures import handling as hm
+
+    page = full_page
+    page.input.value = "step-steer"
+    assert page.top_box.visible and not page.fields["speed"].panel.visible
+    assert page.fields["steer_rate"].panel.visible and page.case.duration >= 5.0
+    assert page.measures.value[:3] == ["r_deg_s", "a_y", "roll_deg"]
+    runs = page.run_count
+    page.fields["steer"].text.value = "30"
+    page.fields["steer_rate"].text.value = "600"
+    page.fields["test_speed"].text.value = "90"
+    assert page.run_count == runs + 3 and not page.message.visible
+    api = _page_api_run(page, full, "step-steer")
+    assert api.ok and api.metadata["steer_rate_deg_s"] == 600.0
+    peaks = api.peaks()
+    text = page.peaks.text
+    for key, column in (("peak_yaw_rate", "r_deg_s"), ("peak_a_y", "a_y"),
+                        ("peak_roll", "roll_deg")):
+        assert _page_cells(text, "metric", key, "A") == peaks[column]
+        assert _page_cells(text, "peak", column, "A") == peaks[column]
+    assert peaks["r_deg_s"] > 5.0 and peaks["roll_deg"] < -1.0   # a right turn, left side down
+    # ISO 7401 clause 10 by the measures module on the API's run (steady: the last second)
+    reference = hm.step_response(api.time, api["delta_sw_deg"], api["r_deg_s"],
+                                 steady_window=1.0)
+    assert _page_cells(text, "metric", "yaw_rate_response_time_s", "A") == pytest.approx(
+        reference["response_time_s"], rel=1e-12)
+    assert _page_cells(text, "metric", "yaw_rate_overshoot_pct", "A") == pytest.approx(
+        reference["overshoot_pct"], rel=1e-12)
+    # the top view: the CG path is the API's X, Y; the outline at the player's time is a
+    # wheelbase-long, vehicle-wide rectangle around the CG, turned by the yaw angle
+    top = page.top_view
+    assert top.path_src["A"].data["x"][-1] == api["X"][-1]
+    assert top.path_src["A"].data["y"][-1] == api["Y"][-1]
+    page.player.value = page.player.end
+    i = min(page.player.value * page._stride(), len(api.time) - 1)
+    xs, ys = (np.array(top.body_src["A"].data[c]) for c in ("x", "y"))
+    sides = np.hypot(np.diff(np.r_[xs, xs[0]]), np.diff(np.r_[ys, ys[0]]))
+    assert sides == pytest.approx([full.width, full.wheelbase, full.width, full.wheelbase])
+    assert (xs.mean(), ys.mean()) != pytest.approx((0.0, 0.0))
+    psi = math.radians(api["psi_deg"][i])
+    centre = np.array([api["X"][i], api["Y"][i]]) + 0.5 * (full.front.x + full.rear.x) * \
+        np.array([math.cos(psi), math.sin(psi)])
+    assert (xs.mean(), ys.mean()) == pytest.approx(tuple(centre), abs=1e-9)
+    front = np.array(top.nose_src["A"].data["x"]), np.array(top.nose_src["A"].data["y"])
+    assert math.atan2(front[1][1] - front[1][0], front[0][1] - front[0][0]) == pytest.approx(psi)
+    assert f"A {api['psi_deg'][i]:+.1f}" in top.label.text
+    assert "data-yaw='A'" in page.readout.text
+
+
+def test_sine_with_dwell_page_shows_fmvss126_metrics_and_a_spin_out(full_page, full):
+    from rollplane.measures import handling as hm
+
+    page = full_page
+    page.input.value = "sine-dwell"
+    assert not page.fields["steer_rate"].panel.visible
+    page.fields["test_speed"].text.value = "80"
+    page.fields["steer"].text.value = "60"
+    assert not page.message.visible
+    api = _page_api_run(page, full, "sine-dwell")
+    assert api.ok
+    text = page.peaks.text
+    assert _page_cells(text, "metric", "peak_yaw_rate", "A") == api.peaks()["r_deg_s"]
+    # FMVSS 126 S7.11 processing by the measures module; the zeroing period ends where the
+    # steer begins (0.5 s, HANDLING.md 3)
+    reference = hm.sine_with_dwell_metrics(api.time, api["delta_sw_deg"], api["r_deg_s"],
+                                           api["a_y"], zero_period_end=0.5)
+    for key in ("yaw_ratio_1_00", "yaw_ratio_1_75", "lateral_displacement_m"):
+        assert _page_cells(text, "metric", key, "A") == pytest.approx(reference[key],
+                                                                      rel=1e-9, abs=1e-12)
+    assert reference["lateral_displacement_m"] > 1.0
+    # a run that spins out is a result: shown to its end with its status, not refused
+    runs = page.run_count
+    page.fields["steer"].text.value = "120"
+    assert page.run_count == runs + 1
+    result = page.results["A"]
+    assert result.status == "spun out" and result.time[-1] < 5.0
+    assert "spun out" in page.message.text
+    assert _page_cells(page.peaks.text, "metric", "peak_yaw_rate", "A") == result.peaks()[
+        "r_deg_s"]
+    page.fields["steer"].text.value = "60"
+    assert not page.message.visible
+
+
+def test_steering_export_reproduces_the_page(full_page, full, tmp_path, monkeypatch):
+    """The exported command line of a step steer, run through ``rollplane simulate``, gives the
+    page's peaks bit for bit."""
+    page = full_page
+    page.input.value = "step-steer"
+    page.fields["steer"].text.value = "-35"     # to the left
+    source = rollplane.vehicle.default_full_vehicle_text()
+    (tmp_path / export.VEHICLE_FILE).write_text(page._vehicle_file().read())
+    monkeypatch.chdir(tmp_path)
+    command = [line for line in page._script_file().read().splitlines()
+               if line.startswith("rollplane ")][0]
+    assert "--input step-steer" in command and "--steer -35 " in command
+    args = shlex.split(command)
+    assert cli.main(args[1:]) == 0
+    peaks = json.loads((tmp_path / args[args.index("--out") + 1] / "peaks.json").read_text())
+    assert peaks["r_deg_s"] == page.results["A"].peaks()["r_deg_s"] < 0.0
+    assert source   # the page's source text is the built-in full vehicle's
+
+
+def test_back_from_a_steering_test_to_a_bump(full_page, full):
+    page = full_page
+    page.input.value = "step-steer"
+    page.input.value = "bump"
+    assert not page.top_box.visible and page.fields["speed"].panel.visible
+    assert page.measures.value == list(cs.default_measures(full, page.case))
+    assert page.results["A"].metadata["model"] == "full"
+    assert "data-metric" not in page.peaks.text and "data-yaw" not in page.readout.text
