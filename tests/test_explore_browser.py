@@ -34,7 +34,9 @@ UPDATE_GUARD_MS = rb.UPDATE_GUARD_MS
 def compiled_kernels():
     """Compile (or load) every kernel the explorer's pages call, for both built-in models, in
     this process before a server starts: the servers then load them from Numba's on-disk cache
-    instead of compiling while a page waits, so no wait below races a cold compile."""
+    instead of compiling while a page waits, so no wait below races a cold compile. The full
+    vehicle's warm-up includes the handling model's kernel (a step steer: the steering tests);
+    the run below states it."""
     from rollplane.explore.app import AppContext
     from rollplane.vehicle import load_vehicle
 
@@ -42,6 +44,9 @@ def compiled_kernels():
         context = AppContext(load_vehicle(model=model), "")
         context.warm_up()
         assert context.warm_error is None, context.warm_error
+    steered = rollplane.simulate(load_vehicle(model="full"), input="step-steer", steer=10.0,
+                                 speed=20.0, duration=0.05)
+    assert steered.ok and steered.metadata["model"] == "handling"
 
 
 @pytest.fixture(scope="module")
@@ -262,6 +267,51 @@ def test_full_vehicle_page_braking_pitch_peak_is_the_api(chromium, compiled_kern
                                timeout=UPDATE_GUARD_MS)
         page.wait_for_selector("[data-peak='nlt'][data-damper='A']", state="attached")
         assert page.locator("[data-peak='pitch_deg']").count() == 0
+        errors = [m for m in page.messages if m[0] in ("error", "pageerror")]
+        assert errors == []
+        page.close()
+    finally:
+        server.stop()
+
+
+def test_full_vehicle_step_steer_shows_the_apis_peak_yaw_rate_and_a_top_view(
+        chromium, compiled_kernels):
+    """A step steer on ``rollplane explore --model full``: the page's peak yaw rate is
+    ``rollplane.simulate``'s for the case read from the page, and the top view is drawn with the
+    run's path."""
+    server = rb.ServerProcess(("--model", "full"))
+    try:
+        page = _open(chromium, server.url)
+        runs = rb.run_count(page)
+        page.locator(".rp-input select").first.select_option(label="step steer (ISO 7401)")
+        runs = rb.wait_for_run(page, runs)
+        rb.type_value(page, "steer", "30")
+        runs = rb.wait_for_run(page, runs)
+        rb.type_value(page, "test_speed", "90")
+        rb.wait_for_run(page, runs)
+
+        def field(key):
+            return float(rb.field_text(page, key))
+
+        expected = rollplane.simulate(
+            rollplane.load_vehicle(model="full"), input="step-steer", steer=field("steer"),
+            steer_rate=field("steer_rate"), speed=field("test_speed") / 3.6,
+            duration=field("duration"), preset="exact", damper="bilinear",
+            zeta_c=field("A-zeta_c"), rho=field("A-rho"))
+        assert expected.ok and field("steer") == 30.0 and field("test_speed") == 90.0
+        value, text = rb.metric(page, "peak_yaw_rate", "A")
+        assert value == pytest.approx(expected.peaks()["r_deg_s"], rel=1e-12) and value > 5.0
+        assert text == f"{value:.4g}"
+        assert rb.metric(page, "yaw_rate_response_time_s", "A")[0] > 0.0
+        # the top view: a visible figure with the run's CG path (its last point: the API's)
+        page.locator(".rp-top-view canvas").first.wait_for(state="visible")
+        path = page.evaluate("() => { const d = Bokeh.documents[0].get_model_by_name("
+                             "'top_path_A').data; return [Array.from(d.x), Array.from(d.y)]; }")
+        assert path[0][-1] == pytest.approx(expected["X"][-1], rel=1e-12)
+        assert path[1][-1] == pytest.approx(expected["Y"][-1], rel=1e-12)
+        body = page.evaluate("() => Array.from(Bokeh.documents[0].get_model_by_name("
+                             "'top_body_A').data.x)")
+        assert len(body) == 4
         errors = [m for m in page.messages if m[0] in ("error", "pageerror")]
         assert errors == []
         page.close()

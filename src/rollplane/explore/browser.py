@@ -114,6 +114,14 @@ def peak(page, measure, damper):
     return float(cell.get_attribute("data-value")), cell.inner_text().strip()
 
 
+def metric(page, key, damper):
+    """A steering test's metric the page shows (``peak_yaw_rate``, ``yaw_ratio_1_75``, ...):
+    (exact value or None, displayed text)."""
+    cell = page.locator(f"[data-metric='{key}'][data-damper='{damper}']").first
+    value = cell.get_attribute("data-value")
+    return (float(value) if value else None), cell.inner_text().strip()
+
+
 def field_text(page, key):
     """The value in a field's text box (``key``: ``speed``, ``A-zeta_c``, ...)."""
     return page.locator(f".rp-input-{key} input").first.input_value()
