@@ -7,7 +7,7 @@ import pytest
 
 from rollplane import solve
 from rollplane.cli import main
-from rollplane.plots.handling_report import MARKER_FILE
+from rollplane.writers.handling import MARKER_FILE
 from rollplane.studies.handling_tables import FIGURES
 
 from handling_standin import standin_simulate

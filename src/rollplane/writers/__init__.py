@@ -14,24 +14,27 @@ study imports a face (docs/architecture.md, tests/test_architecture.py).
 - :func:`write_kinematic_curves`, :func:`write_damper_curves`: ``rollplane kinematics`` and
   ``rollplane damper`` (:mod:`rollplane.writers.kinematics`);
 - :func:`write_synthesis`: the figures and report of ``rollplane synthesize``
-  (:mod:`rollplane.writers.synthesis`).
+  (:mod:`rollplane.writers.synthesis`);
+- :func:`write_handling`: ``rollplane handling`` (:mod:`rollplane.writers.handling`).
 """
 from __future__ import annotations
 
 from functools import singledispatch
 
 from ..studies.damper_curves import DamperCurves
+from ..studies.handling import HandlingStudy
 from ..studies.kinematic_curves import KinematicCurves
 from ..studies.reproduce import Reproduction
 from ..studies.reproduce_full import FullReproduction
 from ..synthesis import SynthesisResult
+from .handling import write_handling
 from .kinematics import write_damper_curves, write_kinematic_curves
 from .reproduce import write_reproduction
 from .reproduce_full import write_full_reproduction
 from .synthesis import write_synthesis
 
-__all__ = ["write", "write_damper_curves", "write_full_reproduction", "write_kinematic_curves",
-           "write_reproduction", "write_synthesis"]
+__all__ = ["write", "write_damper_curves", "write_full_reproduction", "write_handling",
+           "write_kinematic_curves", "write_reproduction", "write_synthesis"]
 
 
 @singledispatch
@@ -51,6 +54,7 @@ write.register(Reproduction, write_reproduction)
 write.register(FullReproduction, write_full_reproduction)
 write.register(KinematicCurves, write_kinematic_curves)
 write.register(DamperCurves, write_damper_curves)
+write.register(HandlingStudy, write_handling)
 
 
 @write.register
