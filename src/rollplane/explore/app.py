@@ -391,11 +391,14 @@ class Explorer:
                                        "measure; B vs A: change of |peak|</span>",
                                        stylesheets=[CSS]),
                           self.peaks, sizing_mode="stretch_width")
+        # a steering test's top view goes beside the rear view, its peaks and metrics below them
+        # (three wide panels do not fit one row); the other inputs keep the peaks beside it
+        self.peaks_box = peaks
+        self.view_row = pn.Row(rear, sizing_mode="stretch_width")
+        self.below_row = pn.Row(sizing_mode="stretch_width")
+        self._place_views(self.full and cs.is_steering(self.case))
         main = pn.Column(
-            # the top view (steering tests) beside the rear view; the peaks wrap below them on
-            # a narrow window
-            pn.FlexBox(rear, self.top_box, peaks, flex_wrap="wrap",
-                       sizing_mode="stretch_width"),
+            self.view_row, self.below_row,
             self.measures, self.history_box,
             pn.Row(pn.pane.HTML("<b>Peak sweep</b> <span class='rp-note'>the measure's peak "
                                 "against the speed, A_max or A_x (x axis)</span>",
@@ -457,7 +460,22 @@ class Explorer:
         finally:
             self._switching = False
         self._make_history_figures()
+        self._place_views(steering)
+
+    def _place_views(self, steering):
+        """Rear view with the top view beside it and the peaks below (a steering test), or the
+        rear view with the peaks beside it."""
+        rear = self.view_row.objects[0]
         self.top_box.visible = steering
+        self.sweep_fig.visible = not steering
+        # the readout's lines carry the yaw angle too: one line more each
+        self.readout.height = 100 if steering else 64
+        if steering:
+            self.view_row.objects = [rear, self.top_box]
+            self.below_row.objects = [self.peaks_box]
+        else:
+            self.view_row.objects = [rear, self.peaks_box]
+            self.below_row.objects = []
 
     def _changed(self, key):
         if not self._building:

@@ -52,6 +52,7 @@ class TopView:
         self.body_src = {k: ColumnDataSource({"x": [], "y": []}, name=f"top_body_{k}")
                          for k in "AB"}
         self.nose_src = {k: ColumnDataSource({"x": [], "y": []}) for k in "AB"}
+        self.cg_src = {k: ColumnDataSource({"x": [], "y": []}) for k in "AB"}
         width, height = TOP_VIEW_SIZE
         fig = figure(frame_width=width, frame_height=height, match_aspect=True,
                      x_range=DataRange1d(range_padding=0.08),
@@ -67,6 +68,9 @@ class TopView:
                       line_color=colours[k], line_width=2, line_alpha=alpha)
             fig.line("x", "y", source=self.nose_src[k], color=colours[k], line_width=3,
                      alpha=alpha)
+            # the CG at the animation's time: visible where the outline (to scale) is small
+            fig.scatter("x", "y", source=self.cg_src[k], size=9, marker="circle_cross",
+                        fill_color="white", line_color=colours[k], line_alpha=alpha)
         fig.legend.location = "bottom_right"
         fig.legend.label_text_font_size = "8pt"
         fig.legend.background_fill_alpha = 0.7
@@ -87,7 +91,7 @@ class TopView:
 
     def clear(self):
         """No steering run shown."""
-        for sources in (self.path_src, self.body_src, self.nose_src):
+        for sources in (self.path_src, self.body_src, self.nose_src, self.cg_src):
             for src in sources.values():
                 src.data = {"x": [], "y": []}
 
@@ -100,6 +104,7 @@ class TopView:
             body, nose = outline_at(result, i, self.outline) if (k == "A" or show_b) else (
                 {"x": [], "y": []}, {"x": [], "y": []})
             self.body_src[k].data, self.nose_src[k].data = body, nose
+            self.cg_src[k].data = {"x": nose["x"][:1], "y": nose["y"][:1]}
             parts.append(f"{k} {float(result['psi_deg'][i]):+.1f}")
         t = float(results["A"].time[min(index, len(results["A"].time) - 1)])
         self.label.text = f"t = {t:.3f} s, yaw psi [deg]: {', '.join(parts)}"
