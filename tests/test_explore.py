@@ -700,3 +700,24 @@ def test_back_from_a_steering_test_to_a_bump(full_page, full):
     assert page.measures.value == list(cs.default_measures(full, page.case))
     assert page.results["A"].metadata["model"] == "full"
     assert "data-metric" not in page.peaks.text and "data-yaw" not in page.readout.text
+
+
+def test_steering_peak_curve_over_the_test_speed_matches_single_runs(full):
+    """The peak curve of a step steer runs 40-120 km/h; its points are |peak| of
+    ``rollplane.simulate`` at those speeds (a spin-out is a gap)."""
+    case = cs.Case(input="step-steer", wheel="FR", steer=30.0, duration=5.0)
+    damped = cs.damped_vehicle({"kind": "bilinear", "zeta_c": 0.1, "rho": 5.0}, full, "x")
+    sweep = cs.sweep(case, None, full)
+    assert sweep.variable == "test_speed"
+    assert [round(v * 3.6, 9) for v in sweep.values] == list(range(40, 121, 10))
+    picked = [0, 4, 8]
+    frame = cs.run_sweep_chunk([sweep.cases[i] for i in picked], damped)
+    curve = cs.sweep_peaks(frame, "r_deg_s")
+    for i, value in zip(picked, curve):
+        single = rollplane.simulate(full, input="step-steer", steer=30.0, steer_rate=400.0,
+                                    speed=sweep.values[i], duration=5.0, damper="bilinear",
+                                    zeta_c=0.1, rho=5.0)
+        if single.ok:
+            assert value == abs(single.peaks()["r_deg_s"])
+        else:
+            assert value is None and frame["status"][picked.index(i)] == single.status

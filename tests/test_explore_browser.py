@@ -312,6 +312,16 @@ def test_full_vehicle_step_steer_shows_the_apis_peak_yaw_rate_and_a_top_view(
         body = page.evaluate("() => Array.from(Bokeh.documents[0].get_model_by_name("
                              "'top_body_A').data.x)")
         assert len(body) == 4
+        # the peak curve over the test speed (yaw rate first): its point at the page's speed is
+        # |peak| of the API's run
+        runs = rb.run_count(page)
+        page.wait_for_selector(f"[data-sweep='{runs}']", state="attached",
+                               timeout=UPDATE_GUARD_MS)
+        curve = page.evaluate("() => { const d = Bokeh.documents[0].get_model_by_name("
+                              "'sweep_A').data; return [Array.from(d.x), Array.from(d.y)]; }")
+        near = min(range(len(curve[0])), key=lambda i: abs(curve[0][i] - 90.0))
+        assert curve[0][near] == pytest.approx(90.0, rel=1e-12)
+        assert curve[1][near] == pytest.approx(abs(expected.peaks()["r_deg_s"]), rel=1e-12)
         errors = [m for m in page.messages if m[0] in ("error", "pageerror")]
         assert errors == []
         page.close()

@@ -58,7 +58,8 @@ AXLE_VIEWS = {"front axle": "front", "rear axle": "rear"}
 # input, ~1e-15 deg): no B-vs-A change is computed from rounding noise
 PEAK_FLOOR = 1e-9
 SWEEP_LABELS = {"a_max": "lateral acceleration A_max [m/s^2]",
-                "a_x": "longitudinal acceleration A_x [m/s^2]", "speed": "speed [m/s]"}
+                "a_x": "longitudinal acceleration A_x [m/s^2]", "speed": "speed [m/s]",
+                "test_speed": "test speed [km/h]"}
 
 class AppContext:
     """What every session shares: the vehicle and its source text, the warm-up state, a worker."""
@@ -169,7 +170,8 @@ class Explorer:
         self.sweep_measure = widget(
             select, "peak curve of", value="z_s_ddot", width=300,
             options={cs.measure_title(m): m for m in cs.sweep_measures_of(v)})
-        self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
+        self.sweep_measure.param.watch(
+            lambda e: None if self._switching else self._draw_sweep(), "value")
         # a full vehicle's rear view shows one axle at a time
         self.axle_view = widget(select, "rear view of", options=AXLE_VIEWS, value="front",
                                 width=140, css_classes=["rp-axle"], visible=self.full)
@@ -401,7 +403,7 @@ class Explorer:
             self.view_row, self.below_row,
             self.measures, self.history_box,
             pn.Row(pn.pane.HTML("<b>Peak sweep</b> <span class='rp-note'>the measure's peak "
-                                "against the speed, A_max or A_x (x axis)</span>",
+                                "against the speed, A_max, A_x or test speed (x axis)</span>",
                                 stylesheets=[CSS]),
                    self.sweep_measure, self.sweep_status),
             self.sweep_fig, sizing_mode="stretch_width")
@@ -457,6 +459,11 @@ class Explorer:
             self.measures.param.update(
                 options={cs.measure_title(m): m for m in self.measure_table},
                 value=list(cs.default_measures(self.vehicle, probe)))
+            self.sweep_frames = None   # the old curve's measures are the other model's
+            self.sweep_measure.param.update(
+                options={cs.measure_title(m): m for m in cs.sweep_measures_of(self.vehicle,
+                                                                               probe)},
+                value="r_deg_s" if steering else "z_s_ddot")
         finally:
             self._switching = False
         self._make_history_figures()
@@ -467,7 +474,6 @@ class Explorer:
         rear view with the peaks beside it."""
         rear = self.view_row.objects[0]
         self.top_box.visible = steering
-        self.sweep_fig.visible = not steering
         # the readout's lines carry the yaw angle too: one line more each
         self.readout.height = 100 if steering else 64
         if steering:
@@ -596,8 +602,9 @@ class Explorer:
         self._set_player_range(time_s=self._frame_time(self.player.value))
         self._draw_frame()
         self._draw_export()
-        self.sweep_span.location = {"lateral": case.a_max, "braking": case.a_x}.get(
-            case.input, case.speed)
+        self.sweep_span.location = {"lateral": case.a_max, "braking": case.a_x,
+                                    **{i: case.test_speed * 3.6 for i in cs.STEERING_INPUTS}
+                                    }.get(case.input, case.speed)
         self._start_sweep(case, damped)
 
     def _draw_histories(self):
@@ -767,17 +774,6 @@ class Explorer:
         ``damped``: label -> the vehicle with that damper on every strut."""
         self._sweep_generation += 1
         generation = self._sweep_generation
-        if cs.is_steering(case):
-            # every speed of a steering test its own tables: no batch (rollplane handling runs
-            # the standards' series)
-            self.sweep_frames = None
-            for src in self.sweep_src.values():
-                src.data = {"x": [], "y": []}
-            self.sweep_status.text = (f"<span class='rp-note' data-sweep='{self.run_count}'>"
-                                      "no peak curve for a steering test (see rollplane "
-                                      "handling)</span>")
-            return
-
         def submit():
             if generation == self._sweep_generation:
                 self._executor.submit(self._sweep_job, generation, case, damped)
@@ -834,7 +830,8 @@ class Explorer:
         if not self.sweep_frames:
             return
         measure = self.sweep_measure.value
-        xs = list(self.sweep_values)
+        # the steering tests' speeds are drawn in km/h, as the field shows them
+        xs = [v * 3.6 if self.sweep_variable == "test_speed" else v for v in self.sweep_values]
         failed = 0
         with pn.io.hold(self.doc) if hold else contextlib.nullcontext():
             for k in "AB":

@@ -213,9 +213,10 @@ def is_steering(case):
     return case.input in STEERING_INPUTS
 
 
-def sweep_measures_of(vehicle):
-    """The measures the peak curve offers for ``vehicle`` (those not counted from static)."""
-    return tuple(name for name, item in measures_of(vehicle).items() if not item[3])
+def sweep_measures_of(vehicle, case=None):
+    """The measures the peak curve offers for ``vehicle`` and ``case`` (those not counted from
+    static)."""
+    return tuple(name for name, item in measures_of(vehicle, case).items() if not item[3])
 
 
 def excited_corner(case):
@@ -563,22 +564,25 @@ SWEEP_A_MAX = tuple(0.5 * k for k in range(1, 21))               # [m/s^2]
 SWEEP_ROAD_SPEEDS = tuple(float(v) for v in range(5, 31, 2))    # [m/s]
 SWEEP_BRAKING = tuple(-0.5 * k for k in range(1, 25))            # [m/s^2]
 SWEEP_TRACTION = tuple(0.5 * k for k in range(1, 13))            # [m/s^2]
+# the steering tests' speeds, 40-120 km/h (the standards' 80 km/h among them) [m/s]
+SWEEP_TEST_SPEEDS = tuple(kmh / 3.6 for kmh in range(40, 121, 10))
 
 
 def sweep(case, damper, vehicle):
     """The cases of the peak curve of a case: speed for road inputs, A_max for the lateral step
-    and A_x for braking (whose responses do not depend on speed).
+    and A_x for braking (whose responses do not depend on speed), the test speed for a steering
+    test (40-120 km/h).
 
     Returns
     -------
     Sweep
-        ``cases`` are keyword arguments of :func:`rollplane.simulate_many`; none for a steering
-        test.
+        ``cases`` are keyword arguments of :func:`rollplane.simulate_many` (a steering test's:
+        of :func:`rollplane.simulate`, one run each, see :func:`run_sweep_chunk`).
     """
     check_case(case, vehicle)
     if is_steering(case):
-        # each speed its own steer and speed tables: no batch of simulate_many (the page says so)
-        return Sweep("test_speed", (), [])
+        cases = [dict(simulate_kwargs(case, speed=v), damper=damper) for v in SWEEP_TEST_SPEEDS]
+        return Sweep("test_speed", SWEEP_TEST_SPEEDS, cases)
     if case.input == "lateral":
         cases = [dict(simulate_kwargs(case, a_max=a), damper=damper) for a in SWEEP_A_MAX]
         return Sweep("a_max", SWEEP_A_MAX, cases)
@@ -597,7 +601,20 @@ def sweep(case, damper, vehicle):
 
 def run_sweep_chunk(cases, vehicle):
     """Peaks of some sweep cases (:func:`rollplane.simulate_many` with ``series=False``, all
-    cores): a DataFrame with ``peak_<signal>``, ``status``, ``message`` per case."""
+    cores): a DataFrame with ``peak_<signal>``, ``status``, ``message`` per case.
+
+    Steering cases are run one by one with :func:`rollplane.simulate` (every speed has its own
+    steer and speed tables, which one batch of ``simulate_many`` cannot hold) and give the same
+    columns (``SimulationResult.peaks``)."""
+    if cases and cases[0].get("input") in STEERING_INPUTS:
+        import pandas as pd
+
+        rows = []
+        for kwargs in cases:
+            result = simulate(vehicle, **kwargs)
+            rows.append({**{f"peak_{k}": v for k, v in result.peaks().items()},
+                         "status": result.status, "message": result.message})
+        return pd.DataFrame(rows)
     return simulate_many(cases, vehicle, series=False)
 
 
