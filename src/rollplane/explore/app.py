@@ -217,7 +217,9 @@ class Explorer:
     def _peaks_height(self, metrics=0):
         """[px] of the peaks table of the current measures (and ``metrics`` rows above it)."""
         rows = len(self.measure_table)
-        return 575 + 22 * max(0, rows - 18) + (44 + 22 * metrics if metrics else 0)
+        if metrics:   # a steering test: about 20 px a row, both headers, the notes below
+            return 20 * (rows + metrics + 2) + 70
+        return 575 + 22 * max(0, rows - 18)
 
     def _make_damper_fields(self, label):
         values = self.damper_values[label]
@@ -384,9 +386,9 @@ class Explorer:
             pn.Row(self.axle_view, self.playback, self.exaggeration, self.show_b), self.readout,
             sizing_mode="stretch_width")
         self.top_box = pn.Column(
-            pn.pane.HTML("<b>Top view</b> <span class='rp-note'>CG paths, the outline at the "
-                         "animation's time (axle to axle, vehicle width); A solid, B faint"
-                         "</span>", stylesheets=[CSS]),
+            pn.pane.HTML("<b>Top view</b> <span class='rp-note'>CG paths; the outline (axle to "
+                         "axle, vehicle width) at the animation's time</span>",
+                         stylesheets=[CSS]),
             *([self.top_view.figure] if self.full else []), css_classes=["rp-top-view"],
             visible=self.full and cs.is_steering(self.case))
         peaks = pn.Column(pn.pane.HTML("<b>Peaks</b> <span class='rp-note'>signed peak of each "
@@ -841,9 +843,12 @@ class Explorer:
                                                          for y in ys]}
             self.sweep_fig.xaxis.axis_label = SWEEP_LABELS[self.sweep_variable]
             self.sweep_fig.yaxis.axis_label = f"|peak| {cs.measure_title(measure)}"
-            note = f", {failed} run(s) failed (gaps)" if failed else ""
+            ended = "failed or spun out / rolled over" if self.sweep_variable == "test_speed" \
+                else "failed"
+            note = f", {failed} run(s) {ended} (gaps)" if failed else ""
+            variable = self.sweep_variable.replace("_", " ")
             self.sweep_status.text = (f"<span class='rp-note' data-sweep='{self.run_count}'>"
-                                        f"{len(xs)} {self.sweep_variable} values x 2 dampers"
+                                        f"{len(xs)} {variable} values x 2 dampers"
                                         f"{note}</span>")
 
     # --- export ---------------------------------------------------------------------------
