@@ -35,7 +35,7 @@ from bokeh.models import ColumnDataSource, Label, Range1d, Span
 from bokeh.plotting import figure
 
 from . import case as cs
-from . import export, poses, topview
+from . import export, poses, tables, topview
 from .widgets import CSS, NumberField, envelope, text_div, widget
 
 COLOURS = {"A": "#1f5fa8", "B": "#d0451b"}
@@ -54,9 +54,6 @@ SWEEP_CHUNK = 2               # cases per simulate_many call of a sweep: a stale
 # region at a time, and two tabs may sweep together
 SWEEP_LOCK = threading.Lock()
 AXLE_VIEWS = {"front axle": "front", "rear axle": "rear"}
-# |peak| in display units below which a measure is a numerical zero (the roll of a symmetric
-# input, ~1e-15 deg): no B-vs-A change is computed from rounding noise
-PEAK_FLOOR = 1e-9
 SWEEP_LABELS = {"a_max": "lateral acceleration A_max [m/s^2]",
                 "a_x": "longitudinal acceleration A_x [m/s^2]", "speed": "speed [m/s]",
                 "test_speed": "test speed [km/h]"}
@@ -621,54 +618,18 @@ class Explorer:
             self.history_src[k].data = data
 
     def _draw_peaks(self, status):
-        """The peaks table of A and B, and ``status`` (HTML) below it."""
-        selected = set(self.measures.value)
-        rows = []
-        peaks = {k: cs.measure_peaks(self.results[k]) for k in "AB"}
-        metrics = self._metrics_table() if cs.is_steering(self.case) else ""
+        """The peaks table of A and B (a steering test's metrics above it), and ``status``
+        (HTML) below it."""
+        steering = cs.is_steering(self.case)
         height = self._peaks_height(len(cs.STEERING_METRICS.get(self.case.input, ())))
         if self.peaks.height != height:
             self.peaks.height = height
-        for name in cs.result_measures(self.results["A"]):
-            a, b = peaks["A"][name], peaks["B"][name]
-            if abs(a) > PEAK_FLOOR:
-                change = (abs(b) - abs(a)) / abs(a) * 100.0
-                klass = "rp-lower" if change < 0 else "rp-higher"
-                diff = f"<span class='{klass}'>{change:+.1f}</span>"
-                diff_value = repr(change)
-            else:
-                diff, diff_value = "&ndash;", ""
-            rows.append(
-                f"<tr class='{'rp-selected' if name in selected else ''}'>"
-                f"<td>{html.escape(cs.measure_title(name))}</td>"
-                f"<td data-peak='{name}' data-damper='A' data-value='{a!r}'>{a:.4g}</td>"
-                f"<td data-peak='{name}' data-damper='B' data-value='{b!r}'>{b:.4g}</td>"
-                f"<td data-diff='{name}' data-value='{diff_value}'>{diff}</td></tr>")
-        desc = {k: html.escape(cs.describe_damper(self.damper_values[k])) for k in "AB"}
-        self._peaks_table = (
-            f"<div class='rp-peaks'>{metrics}<table data-run='{self.run_count}'><tr><th>measure</th>"
-            f"<th>A</th><th>B</th><th>B vs A [%]</th></tr>{''.join(rows)}</table>"
-            f"<p class='rp-note'>A: {desc['A']}<br>B: {desc['B']}</p></div>")
+        metrics = (tables.metrics_table(self.case, self.results, self.run_count) if steering
+                   else "")
+        peaks = tables.peaks_table(self.results, self.damper_values, set(self.measures.value),
+                                   self.run_count)
+        self._peaks_table = f"<div class='rp-peaks'>{metrics}{peaks}</div>"
         self.peaks.text = self._peaks_table + status
-
-    def _metrics_table(self):
-        """The steering test's metrics of A and B (HTML): peaks and the handling study's metrics
-        of the run (:func:`.case.steering_metrics`); '-' where the run does not hold one."""
-        values = {k: cs.steering_metrics(self.case, self.results[k]) for k in "AB"}
-        rows = []
-        for key, (label, unit) in cs.STEERING_METRICS[self.case.input].items():
-            cells = []
-            for k in "AB":
-                v = values[k][key]
-                text = "&ndash;" if v is None else f"{v:.4g}"
-                cells.append(f"<td data-metric='{key}' data-damper='{k}' "
-                             f"data-value='{'' if v is None else repr(v)}'>{text}</td>")
-            title = label if unit == "-" else f"{label} [{unit}]"
-            rows.append(f"<tr><td>{html.escape(title)}</td>{''.join(cells)}</tr>")
-        name = {"step-steer": "step steer (ISO 7401)",
-                "sine-dwell": "sine with dwell (FMVSS 126)"}[self.case.input]
-        return (f"<table class='rp-metrics' data-run='{self.run_count}'><tr><th>{name}</th>"
-                f"<th>A</th><th>B</th></tr>{''.join(rows)}</table><p></p>")
 
     def _draw_forces(self):
         velocity = np.linspace(-1.0, 1.0, 201)
