@@ -82,7 +82,8 @@ H_LIFT_LIMIT = H + 25     # both wheels of a side lifted this high: rolled over 
 H_TRACK = H + 26          # front track [m] (Ackermann)
 H_SIGMA_RULE = H + 27     # 1.0: sigma_y = C_alpha(F_z) / K_tl per tire at its current load
 H_FZ_STATIC = H + 28      # static tire loads FL, FR, RL, RR [N]
-N_HANDLING = 32
+H_ASSEMBLE_ONLY = H + 32  # 1.0: evaluate stops after assembling the system (system_matrices)
+N_HANDLING = 33
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
@@ -118,7 +119,7 @@ K_SDOT = 8                        # contact-patch lateral velocity ds/dt [m/s]
 K_FZ = 9                          # tire load [N]
 K_PATCH_Y = 11                    # contact-patch lateral position [m]
 K_FY, K_MZ = 12, 13               # pure-slip lateral force and aligning moment, SAE [N, N m]
-K_DELTA = 14                      # road-wheel steer angle [rad]
+K_DELTA, K_SIN = 14, 10           # cos and sin of the road-wheel steer angle
 K_DS_ZS, K_DS_PH, K_DS_ZU = 15, 16, 17   # d s / d(z_a, phi_s, z_u)
 K_T = 18                          # dz_a/dtheta_s of the wheel's axle
 
@@ -493,7 +494,8 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         # longitudinal demand (HANDLING.md 2; docs/handling.md: demand, not wheel spin)
         work[w + K_FY] = fy_w
         work[w + K_MZ] = mz_w
-        work[w + K_DELTA] = delta
+        work[w + K_DELTA] = cd
+        work[w + K_SIN] = sd
         resist += -fy_w * sd
         if fill:
             row[COL_DELTA + k] = delta * RAD2DEG
@@ -517,7 +519,8 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         a = k // 2
         fy_w = work[w + K_FY]
         mz_w = work[w + K_MZ]
-        delta = work[w + K_DELTA]
+        cd = work[w + K_DELTA]
+        sd = work[w + K_SIN]
         if drive > 0.0:
             rear = p[H_DRIVEN_REAR]
             share = 0.5 * (rear if a == 1 else 1.0 - rear)
@@ -533,8 +536,6 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         room = limit * limit - fx_w * fx_w
         if fy_w * fy_w > room and p[H_TILT_RATE] == 0.0:
             fy_w = math.copysign(math.sqrt(room), fy_w) if room > 0.0 else 0.0
-        cd = math.cos(delta)
-        sd = math.sin(delta)
         fx_v = fx_w * cd - fy_w * sd
         fy_v = fx_w * sd + fy_w * cd
         patch_y = work[w + K_PATCH_Y]
@@ -606,6 +607,8 @@ def evaluate(t, x, p, road, table, xdot, work, row):
     A[5 * m + 5] = I_zz
     A[5 * m + 6] = (M_z - 2.0 * r * S_yydot - SX_conv - u * r * S_x - v * r * S_y
                     + S_x * g_y)
+    if p[H_ASSEMBLE_ONLY] != 0.0:
+        return STATUS_OK      # system_matrices: the assembled rows, before the elimination
     # wheel rows: d_k a_k + w_k . c = rhs_k with w_k = (B_k, 0, e_k, x_k e_k)
     for k in range(4):
         wk = W_WHEEL + k * N_WHEEL_WORK
@@ -832,7 +835,11 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
     if rule[0] != rule[1]:
         raise ValueError("axles.*.tire_forces.sigma_y: give both axles a length or both the "
                          "rule C_alpha/K_tl")
-    p[H_SIGMA_RULE] = 1.0 if rule[0] else 0.0
+    # the rule at the current load changes nothing for a tire whose stiffness does not depend
+    # on the load (a linear tire that is not load-sensitive): its constant length is exact
+    varies = [axle.tire_forces.model != "linear" or bool(axle.tire_forces.load_sensitive)
+              for axle in vehicle.axles]
+    p[H_SIGMA_RULE] = 1.0 if rule[0] and any(varies) else 0.0
     for a, axle in enumerate(vehicle.axles):
         data = axle.tire_forces
         tire = data.tire
@@ -958,3 +965,46 @@ def run_summary(series):
             if names:
                 clipped[c] = names
     return {"tire_range_clipping": clipped}
+
+
+def system_matrices(spec, x, t=0.0):
+    """The handling model's coupled system at state ``x`` of a prepared run (analysis and tests):
+    ``(mass, rhs)``, the 10 x 10 matrix and right-hand side of ``mass @ [q_ddot, u_dot, v_dot,
+    r_dot] = rhs`` (unknowns in the order ``STATE_NAMES``' rates and ``u, v, r``) as the compiled
+    model assembles it, before it eliminates the wheels.
+
+    Parameters
+    ----------
+    spec : rollplane.solve.RunSpec
+        A prepared handling run (``rollplane.solve.prepare``).
+    x : array (24,)
+        State.
+    t : float
+        Time [s].
+    """
+    p = spec.params.copy()
+    p[H_ASSEMBLE_ONLY] = 1.0
+    work = np.zeros(WORK_SIZE)
+    status = evaluate(t, np.asarray(x, dtype=float), p, spec.road_table, spec.lateral_table,
+                      np.zeros(N_STATE), work, np.empty(0))
+    if status != STATUS_OK:
+        raise ValueError(f"the model cannot evaluate state {list(x)} (status {status})")
+    a = work[W_SYSTEM:W_SYSTEM + 42].reshape(6, 7)
+    # the 6 unknowns of ``a``: z_s, theta_s, phi_s, u, v, r; the full order: q (7), u, v, r
+    index = (0, 1, 2, 7, 8, 9)
+    mass = np.zeros((10, 10))
+    rhs = np.zeros(10)
+    for i, row in enumerate(index):
+        rhs[row] = a[i, 6]
+        for j, col in enumerate(index):
+            mass[row, col] = a[i, j]
+    for k in range(4):
+        w = W_WHEEL + k * N_WHEEL_WORK
+        coupling = (work[w + K_B0], work[w + K_B1], work[w + K_B2], 0.0, work[w + K_E],
+                    work[w + K_X] * work[w + K_E])
+        for i, row in enumerate(index):
+            mass[row, 3 + k] = coupling[i]
+            mass[3 + k, row] = coupling[i]
+        mass[3 + k, 3 + k] = work[w + K_D]
+        rhs[3 + k] = work[w + K_RHS]
+    return mass, rhs
