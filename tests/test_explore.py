@@ -721,3 +721,35 @@ def test_steering_peak_curve_over_the_test_speed_matches_single_runs(full):
             assert value == abs(single.peaks()["r_deg_s"])
         else:
             assert value is None and frame["status"][picked.index(i)] == single.status
+
+
+def test_a_full_vehicle_without_handling_data_opens_without_the_steering_tests(tmp_path):
+    """A full-vehicle file without its tire-force tables runs every ride input; the page offers
+    no steering test (the handling model would refuse it) and starts."""
+    from rollplane.explore.app import AppContext, Explorer
+
+    text = rollplane.vehicle.default_full_vehicle_text()
+    kept, skip = [], False
+    for line in text.splitlines():
+        if line.startswith("["):
+            skip = line.startswith(("[axles.front.tire_forces]", "[steering]"))
+        if not skip:
+            kept.append(line)
+    path = tmp_path / "no_handling.toml"
+    path.write_text("\n".join(kept) + "\n")
+    vehicle = rollplane.load_vehicle(path)
+    assert vehicle.model == "full"
+    with pytest.raises(ValueError, match="tire_forces"):
+        rollplane.simulate(vehicle, input="step-steer", steer=10.0, speed=20.0, duration=0.05)
+    assert not cs.can_steer(vehicle) and cs.can_steer(rollplane.load_vehicle(model="full"))
+    assert "step-steer" not in cs.input_choices(vehicle) and "braking" in cs.input_choices(vehicle)
+    with pytest.raises(cs.FieldError, match="input must be one of"):
+        cs.check_case(cs.Case(input="step-steer", wheel="FR"), vehicle)
+    context = AppContext(vehicle, path.read_text())
+    context.warm_up()
+    assert context.warm_error is None
+    page = Explorer(context)
+    try:
+        assert "step-steer" not in page.input.options.values() and page.results["A"].ok
+    finally:
+        page.close()

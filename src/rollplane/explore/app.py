@@ -89,7 +89,7 @@ class AppContext:
             sweep = cs.sweep(case, None, self.vehicle)
             with SWEEP_LOCK:
                 cs.run_sweep_chunk(sweep.cases[:2], vehicle)
-            if self.vehicle.model == "full":
+            if cs.can_steer(self.vehicle):
                 # the handling model's kernel (steering inputs), and its metrics
                 steer = cs.Case(input="step-steer", wheel=case.wheel, duration=1.0)
                 cs.steering_metrics(steer, cs.run_case(steer, None, vehicle))

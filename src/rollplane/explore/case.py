@@ -285,17 +285,29 @@ def measure_peaks(result):
 def input_choices(vehicle):
     """The inputs the page offers for ``vehicle``: key -> label.
 
-    A function of the vehicle: a full vehicle (FULLCAR.md 5) adds the braking step.
+    A function of the vehicle: a full vehicle (FULLCAR.md 5) adds the braking step, and with
+    its handling data (HANDLING.md) the step steer and the sine with dwell.
     """
     choices = {"bump": "bump (Eq. 19)", "pothole": "pothole (Eq. 19)",
                "lateral": "lateral step (Eq. 20)"}
     if vehicle.model == "full":
         choices["braking"] = "braking / acceleration step (A_x)"
     choices["road"] = "random road (ISO 8608)"
-    if vehicle.model == "full":
+    if can_steer(vehicle):
         choices["step-steer"] = "step steer (ISO 7401)"
         choices["sine-dwell"] = "sine with dwell (FMVSS 126)"
     return choices
+
+
+def can_steer(vehicle):
+    """Whether ``vehicle`` runs the steering tests: a full vehicle with its handling data (tire
+    forces, steering; :func:`rollplane.models.model_for`). A full-vehicle file without them
+    opens the page without the steering tests."""
+    try:
+        models.model_for(vehicle, STEERING_INPUTS[0])
+    except ValueError:
+        return False
+    return True
 
 
 _WHEEL_LABELS = {"right": "right wheel", "left": "left wheel", "both": "both wheels",
