@@ -753,3 +753,24 @@ def test_a_full_vehicle_without_handling_data_opens_without_the_steering_tests(t
         assert "step-steer" not in page.input.options.values() and page.results["A"].ok
     finally:
         page.close()
+
+
+def test_the_animation_runs_to_the_end_of_the_longer_run(full_page):
+    """A sine with dwell that spins out with both dampers at different times: the player steps
+    through the longer run; the shorter one holds its last sample (top view and rear view)."""
+    page = full_page
+    page.input.value = "sine-dwell"
+    page.fields["test_speed"].text.value = "80"
+    page.fields["steer"].text.value = "100"
+    a, b = page.results["A"], page.results["B"]
+    assert a.status in cs.ENDED_STATUSES and b.status in cs.ENDED_STATUSES
+    longer, shorter = (a, b) if len(a.time) > len(b.time) else (b, a)
+    assert len(longer.time) != len(shorter.time)
+    page.player.value = page.player.end
+    index = page.player.value * page._stride()
+    assert index <= len(longer.time) - 1 < index + page._stride()
+    assert f"t = {longer.time[index]:.3f} s" in page.top_view.label.text
+    label = "A" if shorter is a else "B"
+    body = page.top_view.cg_src[label].data
+    assert (body["x"][0], body["y"][0]) == (shorter["X"][-1], shorter["Y"][-1])
+    page.fields["steer"].text.value = "60"

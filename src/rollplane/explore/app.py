@@ -641,23 +641,31 @@ class Explorer:
                                       "f": self.dampers[k].force_at(velocity) / 1e3}
 
     # --- animation ------------------------------------------------------------------------
+    def _clock(self):
+        """The run whose samples the player steps through: the longer of A and B (a steering
+        run that spun out ends sooner; the other is animated to its end, the shorter one holds
+        its last sample)."""
+        return max(self.results.values(), key=lambda result: len(result.time))
+
     def _stride(self):
         """Samples per animation frame."""
-        result = self.results["A"]
+        result = self._clock()
         dt = float(result.time[1] - result.time[0]) if len(result.time) > 1 else 1e-3
         return max(1, int(round(self.playback.value * ANIMATION_INTERVAL_MS * 1e-3 / dt)))
 
     def _frame_time(self, frame):
         if not self.results:
             return 0.0
-        index = min(int(frame) * self._stride(), len(self.results["A"].time) - 1)
-        return float(self.results["A"].time[index])
+        clock = self._clock()
+        index = min(int(frame) * self._stride(), len(clock.time) - 1)
+        return float(clock.time[index])
 
     def _set_player_range(self, time_s=0.0):
-        n = len(self.results["A"].time)
+        clock = self._clock()
+        n = len(clock.time)
         stride = self._stride()
         end = max(1, (n - 1) // stride)
-        dt = float(self.results["A"].time[1] - self.results["A"].time[0])
+        dt = float(clock.time[1] - clock.time[0])
         frame = min(end, int(round(time_s / dt / stride)))
         changes = {name: value for name, value in (("end", end), ("value", frame))
                    if getattr(self.player, name) != value}
@@ -667,9 +675,9 @@ class Explorer:
     def _draw_frame(self):
         if not self.results:
             return
-        result_a = self.results["A"]
-        index = min(int(self.player.value) * self._stride(), len(result_a.time) - 1)
-        t = float(result_a.time[index])
+        result_a, clock = self.results["A"], self._clock()
+        index = min(int(self.player.value) * self._stride(), len(clock.time) - 1)
+        t = float(clock.time[index])
         exact = self.case.preset == "exact"
         k_motion = float(self.exaggeration.value)
         axle = self.axle_view.value if self.full else None
@@ -841,8 +849,8 @@ def create_app(context):
         return _explorer_page(context)
     holder = pn.Column(pn.pane.HTML(
         "<h3>rollplane explore</h3><p class='rp-loading'>Compiling the model kernel (the first "
-        "start after installing or upgrading takes about 20 s; later starts load it from the "
-        "cache in under a second). The page opens by itself when it is ready.</p>"),
+        "start after installing or upgrading takes about 20 s, a full vehicle's with its "
+        "handling model about a minute; later starts load it from the cache in seconds). The page opens by itself when it is ready.</p>"),
         sizing_mode="stretch_width")
     def check():
         if context.warm.is_set():

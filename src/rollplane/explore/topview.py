@@ -106,5 +106,6 @@ class TopView:
             self.body_src[k].data, self.nose_src[k].data = body, nose
             self.cg_src[k].data = {"x": nose["x"][:1], "y": nose["y"][:1]}
             parts.append(f"{k} {float(result['psi_deg'][i]):+.1f}")
-        t = float(results["A"].time[min(index, len(results["A"].time) - 1)])
+        clock = max(results.values(), key=lambda result: len(result.time))
+        t = float(clock.time[min(index, len(clock.time) - 1)])
         self.label.text = f"t = {t:.3f} s, yaw psi [deg]: {', '.join(parts)}"
