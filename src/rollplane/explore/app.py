@@ -12,11 +12,15 @@ updated in one document patch; then the peak curve over speed is computed in a w
 drawn when it is done. A failed run shows its message and leaves the last good figures.
 
 The page follows the vehicle's model: a full vehicle (FULLCAR.md) offers its four wheels and the
-braking step, its measures, dampers A and B on both axles, and the rear view of either axle.
+braking step, its measures, dampers A and B on both axles, and the rear view of either axle; and
+the steering tests (HANDLING.md: the ISO 7401 step steer, the FMVSS 126 sine with dwell), run by
+the handling model through the same :func:`rollplane.simulate`, with their metrics and the top
+view of the path (:mod:`.topview`) beside the rear view, animated in step with it.
 """
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import html
 import io
 import math
@@ -31,7 +35,7 @@ from bokeh.models import ColumnDataSource, Label, Range1d, Span
 from bokeh.plotting import figure
 
 from . import case as cs
-from . import export, poses
+from . import export, poses, tables, topview
 from .widgets import CSS, NumberField, envelope, text_div, widget
 
 COLOURS = {"A": "#1f5fa8", "B": "#d0451b"}
@@ -50,11 +54,9 @@ SWEEP_CHUNK = 2               # cases per simulate_many call of a sweep: a stale
 # region at a time, and two tabs may sweep together
 SWEEP_LOCK = threading.Lock()
 AXLE_VIEWS = {"front axle": "front", "rear axle": "rear"}
-# |peak| in display units below which a measure is a numerical zero (the roll of a symmetric
-# input, ~1e-15 deg): no B-vs-A change is computed from rounding noise
-PEAK_FLOOR = 1e-9
 SWEEP_LABELS = {"a_max": "lateral acceleration A_max [m/s^2]",
-                "a_x": "longitudinal acceleration A_x [m/s^2]", "speed": "speed [m/s]"}
+                "a_x": "longitudinal acceleration A_x [m/s^2]", "speed": "speed [m/s]",
+                "test_speed": "test speed [km/h]"}
 
 class AppContext:
     """What every session shares: the vehicle and its source text, the warm-up state, a worker."""
@@ -69,6 +71,7 @@ class AppContext:
         self.axle_geos = ({axle: poses.geometries(vehicle, axle) for axle in ("front", "rear")}
                           if vehicle.model == "full" else {None: poses.geometries(vehicle)})
         self.geos = next(iter(self.axle_geos.values()))
+        self.outline = topview.outline_of(vehicle) if vehicle.model == "full" else None
         self.warm = threading.Event()
         self.warm_error = None
 
@@ -86,6 +89,10 @@ class AppContext:
             sweep = cs.sweep(case, None, self.vehicle)
             with SWEEP_LOCK:
                 cs.run_sweep_chunk(sweep.cases[:2], vehicle)
+            if cs.can_steer(self.vehicle):
+                # the handling model's kernel (steering inputs), and its metrics
+                steer = cs.Case(input="step-steer", wheel=case.wheel, duration=1.0)
+                cs.steering_metrics(steer, cs.run_case(steer, None, vehicle))
         except Exception as exc:  # reported on the page
             self.warm_error = f"{type(exc).__name__}: {exc}"
         finally:
@@ -99,9 +106,9 @@ class Explorer:
         self.ctx = context
         self.vehicle = context.vehicle
         self.full = self.vehicle.model == "full"
-        self.measure_table = cs.measures_of(self.vehicle)
         self.doc = pn.state.curdoc
         self.case = cs.default_case(self.vehicle)
+        self.measure_table = cs.measures_of(self.vehicle, self.case)
         dampers = cs.default_dampers(self.vehicle)
         self.damper_values = {"A": dict(dampers[0]), "B": dict(dampers[1])}
         self.results = {}
@@ -115,6 +122,7 @@ class Explorer:
         self._sweep_generation = 0
         self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rp-sweep")
         self._building = True
+        self._switching = False
         self._build_widgets()
         self._build_figures()
         self.layout = self._layout()
@@ -159,7 +167,8 @@ class Explorer:
         self.sweep_measure = widget(
             select, "peak curve of", value="z_s_ddot", width=300,
             options={cs.measure_title(m): m for m in cs.sweep_measures_of(v)})
-        self.sweep_measure.param.watch(lambda e: self._draw_sweep(), "value")
+        self.sweep_measure.param.watch(
+            lambda e: None if self._switching else self._draw_sweep(), "value")
         # a full vehicle's rear view shows one axle at a time
         self.axle_view = widget(select, "rear view of", options=AXLE_VIEWS, value="front",
                                 width=140, css_classes=["rp-axle"], visible=self.full)
@@ -191,8 +200,7 @@ class Explorer:
         self.readout = text_div("rp-readout", width=REAR_VIEW_WIDTH + 60, height=64)
         # the table of every measure (18 of the half-car, more of a full vehicle), the run
         # status below it
-        rows = len(self.measure_table)
-        self.peaks = text_div("rp-peaks", width=480, height=575 + 22 * max(0, rows - 18))
+        self.peaks = text_div("rp-peaks", width=480, height=self._peaks_height())
         self.sweep_status = text_div("rp-sweep-status", width=360, height=24)
         self.command = text_div("rp-command-box", width=340, height=330)
         self.download_script = widget(
@@ -202,6 +210,13 @@ class Explorer:
             pn.widgets.FileDownload, "Export vehicle (.toml)", button="primary",
             callback=self._vehicle_file, filename=export.VEHICLE_FILE,
             sizing_mode="stretch_width")
+
+    def _peaks_height(self, metrics=0):
+        """[px] of the peaks table of the current measures (and ``metrics`` rows above it)."""
+        rows = len(self.measure_table)
+        if metrics:   # a steering test: about 20 px a row, both headers, the notes below
+            return 20 * (rows + metrics + 2) + 70
+        return 575 + 22 * max(0, rows - 18)
 
     def _make_damper_fields(self, label):
         values = self.damper_values[label]
@@ -301,6 +316,8 @@ class Explorer:
                      line_dash=DASHES[k], legend_label=k)
         fig.legend.location = "top_left"
         self.force_fig = fig
+        self.top_view = (topview.TopView(self.ctx.outline, COLOURS, DASHES) if self.full
+                         else None)
 
     def _make_history_figures(self):
         figures, self.cursor_spans = [], []
@@ -365,15 +382,27 @@ class Explorer:
             self.pose_fig, self.player,
             pn.Row(self.axle_view, self.playback, self.exaggeration, self.show_b), self.readout,
             sizing_mode="stretch_width")
+        self.top_box = pn.Column(
+            pn.pane.HTML("<b>Top view</b> <span class='rp-note'>CG paths; the outline (axle to "
+                         "axle, vehicle width) at the animation's time</span>",
+                         stylesheets=[CSS]),
+            *([self.top_view.figure] if self.full else []), css_classes=["rp-top-view"],
+            visible=self.full and cs.is_steering(self.case))
         peaks = pn.Column(pn.pane.HTML("<b>Peaks</b> <span class='rp-note'>signed peak of each "
                                        "measure; B vs A: change of |peak|</span>",
                                        stylesheets=[CSS]),
                           self.peaks, sizing_mode="stretch_width")
+        # a steering test's top view goes beside the rear view, its peaks and metrics below them
+        # (three wide panels do not fit one row); the other inputs keep the peaks beside it
+        self.peaks_box = peaks
+        self.view_row = pn.Row(rear, sizing_mode="stretch_width")
+        self.below_row = pn.Row(sizing_mode="stretch_width")
+        self._place_views(self.full and cs.is_steering(self.case))
         main = pn.Column(
-            pn.Row(rear, peaks, sizing_mode="stretch_width"),
+            self.view_row, self.below_row,
             self.measures, self.history_box,
             pn.Row(pn.pane.HTML("<b>Peak sweep</b> <span class='rp-note'>the measure's peak "
-                                "against the speed, A_max or A_x (x axis)</span>",
+                                "against the speed, A_max, A_x or test speed (x axis)</span>",
                                 stylesheets=[CSS]),
                    self.sweep_measure, self.sweep_status),
             self.sweep_fig, sizing_mode="stretch_width")
@@ -404,6 +433,9 @@ class Explorer:
         if self._building:
             return
         self._show_case_fields()
+        steering = self.input.value in cs.STEERING_INPUTS
+        if self.full and steering != cs.is_steering(self.case):
+            self._switch_family(steering)
         self.run()
         if self.full and self.results:
             # the default time histories follow the excited wheel unless the user chose others
@@ -412,6 +444,43 @@ class Explorer:
             if tuple(self.measures.value) == tuple(old) and new != old:
                 self.measures.value = list(new)
         self._shown_case = self.case
+
+    def _switch_family(self, steering):
+        """A steering test after a ride input or back: the measures are the other model's
+        (the handling model's columns), the time histories its defaults; a steering test runs
+        at least 5 s (the sine with dwell's yaw-rate ratio at COS + 1.75 s is at 4.2 s)."""
+        if steering and self.fields["duration"].value < 5.0:
+            self.fields["duration"].set(5.0)
+        probe = dataclasses.replace(self.case, input=self.input.value)
+        self.measure_table = cs.measures_of(self.vehicle, probe)
+        self._switching = True   # the figures are redrawn by the run that follows
+        try:
+            self.measures.param.update(
+                options={cs.measure_title(m): m for m in self.measure_table},
+                value=list(cs.default_measures(self.vehicle, probe)))
+            self.sweep_frames = None   # the old curve's measures are the other model's
+            self.sweep_measure.param.update(
+                options={cs.measure_title(m): m for m in cs.sweep_measures_of(self.vehicle,
+                                                                               probe)},
+                value="r_deg_s" if steering else "z_s_ddot")
+        finally:
+            self._switching = False
+        self._make_history_figures()
+        self._place_views(steering)
+
+    def _place_views(self, steering):
+        """Rear view with the top view beside it and the peaks below (a steering test), or the
+        rear view with the peaks beside it."""
+        rear = self.view_row.objects[0]
+        self.top_box.visible = steering
+        # the readout's lines carry the yaw angle too: one line more each
+        self.readout.height = 100 if steering else 64
+        if steering:
+            self.view_row.objects = [rear, self.top_box]
+            self.below_row.objects = [self.peaks_box]
+        else:
+            self.view_row.objects = [rear, self.peaks_box]
+            self.below_row.objects = []
 
     def _changed(self, key):
         if not self._building:
@@ -432,6 +501,8 @@ class Explorer:
         if not event.new:
             self.measures.value = list(event.old)   # at least one plot
             return
+        if self._switching:
+            return
         with pn.io.hold(self.doc):
             self._make_history_figures()
             self._draw_histories()
@@ -446,9 +517,12 @@ class Explorer:
         pulse = self.input.value in ("bump", "pothole")
         lateral = self.input.value == "lateral"
         braking = self.input.value == "braking"
+        steering = self.input.value in cs.STEERING_INPUTS
         visible = {"amplitude": pulse, "x_d": pulse, "a_max": lateral,
                    "sigma": lateral or braking, "a_x": braking, "duration": not road,
-                   "road_length": road, "road_seed": road, "speed": True}
+                   "road_length": road, "road_seed": road, "speed": not steering,
+                   "steer": steering, "steer_rate": self.input.value == "step-steer",
+                   "test_speed": steering}
         for name, f in self.fields.items():
             f.panel.visible = visible[name]
         self.wheel.visible = pulse
@@ -493,7 +567,9 @@ class Explorer:
         start = time.perf_counter()
         results = {k: cs.run_case(case, None, damped[k]) for k in "AB"}
         elapsed = (time.perf_counter() - start) * 1e3
-        failed = [k for k in "AB" if not results[k].ok]
+        # a steering run that spun out or rolled over is shown up to its end, with its status
+        failed = [k for k in "AB" if not results[k].ok
+                  and results[k].status not in cs.ENDED_STATUSES]
         if failed:
             k = failed[0]
             self._show_messages(f"damper {k}: {results[k].message}. The figures show the last "
@@ -509,8 +585,14 @@ class Explorer:
         self.dampers, self.damped = dampers, damped
         self.run_count += 1
         self.last_run_ms = elapsed
-        self._show_messages()
+        ended = [f"damper {k}: {results[k].message}" for k in "AB" if not results[k].ok]
+        self._show_messages("; ".join(ended) if ended else None)
         self._draw_histories()
+        if self.top_view is not None:
+            if cs.is_steering(case):
+                self.top_view.draw_paths(results)
+            else:
+                self.top_view.clear()
         n = len(results["A"].time)
         self._draw_peaks(
             f"<p class='rp-note' data-run-count='{self.run_count}'>run {self.run_count}: "
@@ -519,8 +601,9 @@ class Explorer:
         self._set_player_range(time_s=self._frame_time(self.player.value))
         self._draw_frame()
         self._draw_export()
-        self.sweep_span.location = {"lateral": case.a_max, "braking": case.a_x}.get(
-            case.input, case.speed)
+        self.sweep_span.location = {"lateral": case.a_max, "braking": case.a_x,
+                                    **{i: case.test_speed * 3.6 for i in cs.STEERING_INPUTS}
+                                    }.get(case.input, case.speed)
         self._start_sweep(case, damped)
 
     def _draw_histories(self):
@@ -535,30 +618,17 @@ class Explorer:
             self.history_src[k].data = data
 
     def _draw_peaks(self, status):
-        """The peaks table of A and B, and ``status`` (HTML) below it."""
-        selected = set(self.measures.value)
-        rows = []
-        peaks = {k: cs.measure_peaks(self.results[k]) for k in "AB"}
-        for name in self.measure_table:
-            a, b = peaks["A"][name], peaks["B"][name]
-            if abs(a) > PEAK_FLOOR:
-                change = (abs(b) - abs(a)) / abs(a) * 100.0
-                klass = "rp-lower" if change < 0 else "rp-higher"
-                diff = f"<span class='{klass}'>{change:+.1f}</span>"
-                diff_value = repr(change)
-            else:
-                diff, diff_value = "&ndash;", ""
-            rows.append(
-                f"<tr class='{'rp-selected' if name in selected else ''}'>"
-                f"<td>{html.escape(cs.measure_title(name))}</td>"
-                f"<td data-peak='{name}' data-damper='A' data-value='{a!r}'>{a:.4g}</td>"
-                f"<td data-peak='{name}' data-damper='B' data-value='{b!r}'>{b:.4g}</td>"
-                f"<td data-diff='{name}' data-value='{diff_value}'>{diff}</td></tr>")
-        desc = {k: html.escape(cs.describe_damper(self.damper_values[k])) for k in "AB"}
-        self._peaks_table = (
-            f"<div class='rp-peaks'><table data-run='{self.run_count}'><tr><th>measure</th>"
-            f"<th>A</th><th>B</th><th>B vs A [%]</th></tr>{''.join(rows)}</table>"
-            f"<p class='rp-note'>A: {desc['A']}<br>B: {desc['B']}</p></div>")
+        """The peaks table of A and B (a steering test's metrics above it), and ``status``
+        (HTML) below it."""
+        steering = cs.is_steering(self.case)
+        height = self._peaks_height(len(cs.STEERING_METRICS.get(self.case.input, ())))
+        if self.peaks.height != height:
+            self.peaks.height = height
+        metrics = (tables.metrics_table(self.case, self.results, self.run_count) if steering
+                   else "")
+        peaks = tables.peaks_table(self.results, self.damper_values, set(self.measures.value),
+                                   self.run_count)
+        self._peaks_table = f"<div class='rp-peaks'>{metrics}{peaks}</div>"
         self.peaks.text = self._peaks_table + status
 
     def _draw_forces(self):
@@ -571,23 +641,31 @@ class Explorer:
                                       "f": self.dampers[k].force_at(velocity) / 1e3}
 
     # --- animation ------------------------------------------------------------------------
+    def _clock(self):
+        """The run whose samples the player steps through: the longer of A and B (a steering
+        run that spun out ends sooner; the other is animated to its end, the shorter one holds
+        its last sample)."""
+        return max(self.results.values(), key=lambda result: len(result.time))
+
     def _stride(self):
         """Samples per animation frame."""
-        result = self.results["A"]
+        result = self._clock()
         dt = float(result.time[1] - result.time[0]) if len(result.time) > 1 else 1e-3
         return max(1, int(round(self.playback.value * ANIMATION_INTERVAL_MS * 1e-3 / dt)))
 
     def _frame_time(self, frame):
         if not self.results:
             return 0.0
-        index = min(int(frame) * self._stride(), len(self.results["A"].time) - 1)
-        return float(self.results["A"].time[index])
+        clock = self._clock()
+        index = min(int(frame) * self._stride(), len(clock.time) - 1)
+        return float(clock.time[index])
 
     def _set_player_range(self, time_s=0.0):
-        n = len(self.results["A"].time)
+        clock = self._clock()
+        n = len(clock.time)
         stride = self._stride()
         end = max(1, (n - 1) // stride)
-        dt = float(self.results["A"].time[1] - self.results["A"].time[0])
+        dt = float(clock.time[1] - clock.time[0])
         frame = min(end, int(round(time_s / dt / stride)))
         changes = {name: value for name, value in (("end", end), ("value", frame))
                    if getattr(self.player, name) != value}
@@ -597,9 +675,9 @@ class Explorer:
     def _draw_frame(self):
         if not self.results:
             return
-        result_a = self.results["A"]
-        index = min(int(self.player.value) * self._stride(), len(result_a.time) - 1)
-        t = float(result_a.time[index])
+        result_a, clock = self.results["A"], self._clock()
+        index = min(int(self.player.value) * self._stride(), len(clock.time) - 1)
+        t = float(clock.time[index])
         exact = self.case.preset == "exact"
         k_motion = float(self.exaggeration.value)
         axle = self.axle_view.value if self.full else None
@@ -624,6 +702,8 @@ class Explorer:
                 renderer.visible = bool(self.show_b.value)
             for span in self.cursor_spans:
                 span.location = t
+            if self.top_view is not None and cs.is_steering(self.case):
+                self.top_view.draw_frame(self.results, index, bool(self.show_b.value))
             # a Label, not the title: a new title text would lay the figure out again
             where = ""
             if self.full:
@@ -647,6 +727,10 @@ class Explorer:
                     value = float(r["pitch_deg"][i])
                     pitch = (f"pitch <span data-pitch='{k}' data-value='{value!r}'>"
                              f"{value:+.2f}</span> deg, ")
+                if "psi_deg" in r.columns:
+                    value = float(r["psi_deg"][i])
+                    pitch = (f"yaw <span data-yaw='{k}' data-value='{value!r}'>{value:+.1f}"
+                             f"</span> deg, {pitch}")
                 parts.append(f"{k}: {pitch}roll {r['roll_deg'][i]:+.2f} deg, camber L "
                              f"{r[f'camber_{c}L_deg'][i]:+.2f} / R "
                              f"{r[f'camber_{c}R_deg'][i]:+.2f} deg, tire load L "
@@ -661,7 +745,6 @@ class Explorer:
         ``damped``: label -> the vehicle with that damper on every strut."""
         self._sweep_generation += 1
         generation = self._sweep_generation
-
         def submit():
             if generation == self._sweep_generation:
                 self._executor.submit(self._sweep_job, generation, case, damped)
@@ -718,7 +801,8 @@ class Explorer:
         if not self.sweep_frames:
             return
         measure = self.sweep_measure.value
-        xs = list(self.sweep_values)
+        # the steering tests' speeds are drawn in km/h, as the field shows them
+        xs = [v * 3.6 if self.sweep_variable == "test_speed" else v for v in self.sweep_values]
         failed = 0
         with pn.io.hold(self.doc) if hold else contextlib.nullcontext():
             for k in "AB":
@@ -728,9 +812,12 @@ class Explorer:
                                                          for y in ys]}
             self.sweep_fig.xaxis.axis_label = SWEEP_LABELS[self.sweep_variable]
             self.sweep_fig.yaxis.axis_label = f"|peak| {cs.measure_title(measure)}"
-            note = f", {failed} run(s) failed (gaps)" if failed else ""
+            ended = "failed or spun out / rolled over" if self.sweep_variable == "test_speed" \
+                else "failed"
+            note = f", {failed} run(s) {ended} (gaps)" if failed else ""
+            variable = self.sweep_variable.replace("_", " ")
             self.sweep_status.text = (f"<span class='rp-note' data-sweep='{self.run_count}'>"
-                                        f"{len(xs)} {self.sweep_variable} values x 2 dampers"
+                                        f"{len(xs)} {variable} values x 2 dampers"
                                         f"{note}</span>")
 
     # --- export ---------------------------------------------------------------------------
@@ -762,8 +849,8 @@ def create_app(context):
         return _explorer_page(context)
     holder = pn.Column(pn.pane.HTML(
         "<h3>rollplane explore</h3><p class='rp-loading'>Compiling the model kernel (the first "
-        "start after installing or upgrading takes about 20 s; later starts load it from the "
-        "cache in under a second). The page opens by itself when it is ready.</p>"),
+        "start after installing or upgrading takes about 20 s, a full vehicle's with its "
+        "handling model about a minute; later starts load it from the cache in seconds). The page opens by itself when it is ready.</p>"),
         sizing_mode="stretch_width")
     def check():
         if context.warm.is_set():
