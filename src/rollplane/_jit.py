@@ -17,7 +17,7 @@ from pathlib import Path
 import numba
 
 COMPILED_MODULES = ("kinematics", "damper", "tire", "inputs", "integrator", "models/corner",
-                    "models/halfcar", "models/fullcar", "models/handling",
+                    "models/halfcar", "models/fullcar", "models/handling_core", "models/handling",
                     "solve", "tires/_layout", "tires/magic_formula", "tires/linear",
                     "tires/compiled")
 
