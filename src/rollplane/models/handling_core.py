@@ -37,7 +37,7 @@ from numba import njit
 from .. import integrator
 from ..inputs import series_value
 from ..tires import compiled as tires_compiled
-from ..tires.compiled import N_TIRE_BLOCK, tire_forces
+from ..tires.compiled import N_TIRE_BLOCK, relaxed_tire_forces, tire_forces
 from . import corner
 from . import fullcar
 from .corner import STATUS_OK
@@ -459,37 +459,46 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         vy_patch = v + r * x_a + s_dot
         vxw = vx_patch * cd + vy_patch * sd
         vyw = -vx_patch * sd + vy_patch * cd
+        deflection = x[X_TIRE + k]
+        tilt_table = p[H_TILT_RATE] > 0.0
+        spring = p[off + corner.S_K_TL]
         sigma = p[H_SIGMA + k]
+        fy_iso = mz_iso = 0.0
+        flags = 0
+        shared = False
         if p[H_SIGMA_RULE] != 0.0:
             # sigma_y = C_alpha(F_z) / K_tl at the current load (HANDLING.md 2), the load held
             # above a tenth of the static one so that a lifting wheel keeps a finite length
             load = max(F_t, 0.1 * p[H_FZ_STATIC + k])
-            sigma = abs(tires_compiled.cornering_stiffness(p, TIRE_OFFSET[k], load, phik)) / p[
-                off + corner.S_K_TL]
-        deflection = x[X_TIRE + k]
+            if tilt_table:
+                sigma = abs(tires_compiled.cornering_stiffness(p, TIRE_OFFSET[k], load, phik)
+                            ) / spring
+            else:
+                # the stiffness and the forces in one call: they share the load terms
+                fx_w, fy_iso, mz_iso, flags, sigma, alpha_iso = relaxed_tire_forces(
+                    p, TIRE_OFFSET[k], F_t, 0.0, phik, vxw, deflection, spring, load)
+                shared = True
+        if not shared:
+            alpha_iso = math.atan(deflection / sigma)
         xdot[X_TIRE + k] = -(abs(vxw) / sigma) * deflection - vyw
-        alpha_iso = math.atan(deflection / sigma)
-        if p[H_TILT_RATE] > 0.0:
+        if tilt_table:
             # the tilt table's tire: the lateral spring K_tl on the deflection, sliding
             # (elasto-plastic) beyond TILT_FRICTION F_z, so that a lifting wheel's force fades
             # with its load instead of jumping to zero
             limit = TILT_FRICTION * F_t
-            spring = p[off + corner.S_K_TL]
             if spring * abs(deflection) >= limit and deflection * vyw < 0.0:
                 xdot[X_TIRE + k] = -(deflection - math.copysign(limit / spring, deflection)
                                      ) / TILT_SLIP_TIME
-        # ISO inclination: the spindle's absolute angle (right side down = top to the right)
-        if p[H_TILT_RATE] > 0.0:
             # on the tilt table the tire stands on a high-friction surface: the paper's lateral
             # spring K_tl on the deflection, limited to TILT_FRICTION F_z
-            limit = TILT_FRICTION * F_t
-            fy_w = p[off + corner.S_K_TL] * deflection
+            fy_w = spring * deflection
             fy_w = max(-limit, min(limit, fy_w))
             mz_w = 0.0
-            flags = 0
         else:
-            fx_w, fy_iso, mz_iso, flags = tire_forces(p, TIRE_OFFSET[k], F_t, 0.0, alpha_iso,
-                                                      phik, vxw)
+            # ISO inclination: the spindle's absolute angle (right side down = top to the right)
+            if not shared:
+                fx_w, fy_iso, mz_iso, flags = tire_forces(p, TIRE_OFFSET[k], F_t, 0.0,
+                                                          alpha_iso, phik, vxw)
             fy_w = -fy_iso          # W-axis y is to the left; SAE to the right
             mz_w = -mz_iso          # about z up -> about z down
         # longitudinal demand (HANDLING.md 2; docs/handling.md: demand, not wheel spin)

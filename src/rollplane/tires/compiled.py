@@ -9,6 +9,9 @@ parameter vector at an offset ``off``.
 
 * :func:`tire_forces` ``(block, off, fz, kappa, alpha, gamma, vx) -> (fx, fy, mz, clip_flags)``
 * :func:`cornering_stiffness` ``(block, off, fz, gamma) -> dFy/dalpha`` at ``alpha = 0``
+* :func:`relaxed_tire_forces` ``(block, off, fz, kappa, gamma, vx, deflection, carcass_stiffness,
+  stiffness_load) -> (fx, fy, mz, clip_flags, sigma, alpha)``: both of the above for a tire whose
+  slip angle is its lateral deflection over a load-dependent relaxation length, in one call
 
 Inputs and outputs are in the tire's TYDEX W-axis frame (:mod:`rollplane.tires.magic_formula`).
 
@@ -28,6 +31,8 @@ a run can report it.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -37,9 +42,11 @@ from ._layout import (CLIP_ALPHA, CLIP_FZ, CLIP_GAMMA, CLIP_KAPPA, KIND_LINEAR, 
                       TB_ALPMAX, TB_ALPMIN, TB_CAMMAX, TB_CAMMIN, TB_FZMAX, TB_FZMIN, TB_KIND,
                       TB_KPUMAX, TB_KPUMIN, TB_MIRROR)
 from .linear import linear_cornering_stiffness, linear_forces
-from .magic_formula import magic_formula, mf_cornering_stiffness
+from .magic_formula import (cornering_stiffness_at, load_point, magic_formula,
+                            magic_formula_at, mf_cornering_stiffness)
 
-__all__ = ["N_TIRE_BLOCK", "tire_forces", "cornering_stiffness", "check_side",
+__all__ = ["N_TIRE_BLOCK", "tire_forces", "cornering_stiffness", "relaxed_tire_forces",
+           "check_side",
            "evaluate_block", "stiffness_block"] + [f"TB_{name}" for name in _layout.BLOCK_NAMES]
 
 SIDES = ("left", "right")
@@ -133,6 +140,60 @@ def cornering_stiffness(block, off, fz, gamma):
     fz, kappa, alpha, gamma, scale, flags = _mf_inputs(block, off, fz, 0.0, 0.0, gamma)
     # mirrored: d/dalpha [-Fy(-alpha, -gamma)] = Fy'(-alpha, -gamma), the same sign
     return mf_cornering_stiffness(block, off, fz, gamma) * scale
+
+
+@njit(cache=True)
+def relaxed_tire_forces(block, off, fz, kappa, gamma, vx, deflection, carcass_stiffness,
+                        stiffness_load):
+    """A tire with a lateral relaxation length at its current load, in one call.
+
+    ``sigma = |C_alpha(stiffness_load, gamma)| / carcass_stiffness`` (:func:`cornering_stiffness`;
+    the relaxation-length rule of HANDLING.md 2), the slip angle of the deflection state
+    ``alpha = atan(deflection / sigma)``, and the forces :func:`tire_forces` ``(fz, kappa, alpha,
+    gamma, vx)`` there. The same numbers as those two calls; when ``stiffness_load == fz`` (the
+    usual case) the Magic Formula's load terms (:func:`rollplane.tires.magic_formula.load_point`)
+    are computed once for both, the clipping and mirroring of ``fz`` and ``gamma`` too.
+
+    Parameters
+    ----------
+    block, off, fz, kappa, gamma, vx
+        As :func:`tire_forces` (``fz`` [N], ``kappa`` [-], ``gamma`` [rad], ``vx`` [m/s]).
+    deflection : float
+        The lateral deflection state [m], in the slip angle's sign convention.
+    carcass_stiffness : float
+        Lateral stiffness of the carcass ``K_tl`` [N/m], > 0.
+    stiffness_load : float
+        The load at which ``C_alpha`` is taken [N], > 0 (a lifting wheel's floor).
+
+    Returns
+    -------
+    (fx [N], fy [N], mz [N m], clip_flags, sigma [m], alpha [rad])
+    """
+    if fz != stiffness_load or fz <= 0.0 or block[off + TB_KIND] == KIND_LINEAR:
+        sigma = abs(cornering_stiffness(block, off, stiffness_load, gamma)) / carcass_stiffness
+        alpha = math.atan(deflection / sigma)
+        fx, fy, mz, flags = tire_forces(block, off, fz, kappa, alpha, gamma, vx)
+        return fx, fy, mz, flags, sigma, alpha
+    # the load terms at (fz, gamma) as both calls clip and mirror them (alpha = 0 here: its
+    # clipping follows once alpha is known)
+    fz_file, k_unused, a_unused, gamma_file, scale, flags = _mf_inputs(block, off, fz, 0.0, 0.0,
+                                                                      gamma)
+    flags &= CLIP_FZ | CLIP_GAMMA       # alpha and kappa: clipped below, at their values
+    point = load_point(block, off, fz_file, gamma_file)
+    sigma = abs(cornering_stiffness_at(block, off, point) * scale) / carcass_stiffness
+    alpha = math.atan(deflection / sigma)
+    alpha_file = -alpha if block[off + TB_MIRROR] != 0.0 else alpha
+    alpha_file, clipped = _clip(alpha_file, block[off + TB_ALPMIN], block[off + TB_ALPMAX])
+    if clipped:
+        flags |= CLIP_ALPHA
+    kappa, clipped = _clip(kappa, block[off + TB_KPUMIN], block[off + TB_KPUMAX])
+    if clipped:
+        flags |= CLIP_KAPPA
+    fx, fy, mz = magic_formula_at(block, off, point, fz_file, kappa, alpha_file, vx)
+    if block[off + TB_MIRROR] != 0.0:
+        fy = -fy
+        mz = -mz
+    return fx * scale, fy * scale, mz * scale, flags, sigma, alpha
 
 
 @njit(cache=True)

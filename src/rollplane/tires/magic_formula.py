@@ -148,14 +148,10 @@ def fx_pure(p, o, fz, kappa, dfz, dpi, gx):
     return dx * math.sin(_shape(bx, cx, ex, kx)) + svx, kxk                           # 4.E9
 
 
-@njit(cache=True)
-def fy_pure_coefficients(p, o, fz, alpha_s, fz0p, dfz, dpi, gy):
-    """The lateral Magic Formula's factors: ``(By, Cy, Dy, Ey, SHy, SVy, K_ya, mu_y)``.
-
-    MF 6.1: 4.E20-4.E30. PAC2002: ``K_ya = PKY1 F_z0' sin(2 arctan(F_z / (PKY2 F_z0')))
-    (1 - PKY3 |gamma_y|) LKY``, ``S_Hy = (PHY1 + PHY2 df_z) LHY + PHY3 gamma_y``, ``S_Vy = F_z
-    ((PVY1 + PVY2 df_z) LVY + (PVY3 + PVY4 df_z) gamma_y) LMUY``. ``alpha_s`` is ``alpha*``.
-    """
+@njit(cache=True, inline="always")
+def _fy_load_terms(p, o, fz, fz0p, dfz, dpi, gy):
+    """The lateral factors that do not depend on the slip: ``(By, Cy, Dy, SHy, SVy, K_ya, mu_y)``
+    (see :func:`fy_pure_coefficients`)."""
     lmuy, lmuy_p = _composite_mu(p, o, TB_LMUY)
     cy = p[o + TB_PCY1] * p[o + TB_LCY]                                               # 4.E21
     muy = ((p[o + TB_PDY1] + p[o + TB_PDY2] * dfz)
@@ -182,13 +178,47 @@ def fy_pure_coefficients(p, o, fz, alpha_s, fz0p, dfz, dpi, gy):
         shy = (p[o + TB_PHY1] + p[o + TB_PHY2] * dfz) * p[o + TB_LHY] + p[o + TB_PHY3] * gy
         svy = fz * ((p[o + TB_PVY1] + p[o + TB_PVY2] * dfz) * p[o + TB_LVY]
                     + (p[o + TB_PVY3] + p[o + TB_PVY4] * dfz) * gy) * lmuy
-    ay = alpha_s + shy                                                                # 4.E20
+    by = kya / (cy * dy + EPS)                                                        # 4.E26
+    return by, cy, dy, shy, svy, kya, muy
+
+
+@njit(cache=True, inline="always")
+def _fy_curvature(p, o, dfz, gy, ay):
+    """``E_y`` (4.E24) at ``alpha_y = ay`` (4.E20): the only lateral factor that depends on the
+    slip (through the sign of ``alpha_y``)."""
     ey = ((p[o + TB_PEY1] + p[o + TB_PEY2] * dfz)
           * (1.0 + p[o + TB_PEY5] * gy * gy - (p[o + TB_PEY3] + p[o + TB_PEY4] * gy) * _sign(ay))
           * p[o + TB_LEY])                                                            # 4.E24
-    ey = min(ey, 1.0)
-    by = kya / (cy * dy + EPS)                                                        # 4.E26
+    return min(ey, 1.0)
+
+
+@njit(cache=True)
+def fy_pure_coefficients(p, o, fz, alpha_s, fz0p, dfz, dpi, gy):
+    """The lateral Magic Formula's factors: ``(By, Cy, Dy, Ey, SHy, SVy, K_ya, mu_y)``.
+
+    MF 6.1: 4.E20-4.E30. PAC2002: ``K_ya = PKY1 F_z0' sin(2 arctan(F_z / (PKY2 F_z0')))
+    (1 - PKY3 |gamma_y|) LKY``, ``S_Hy = (PHY1 + PHY2 df_z) LHY + PHY3 gamma_y``, ``S_Vy = F_z
+    ((PVY1 + PVY2 df_z) LVY + (PVY3 + PVY4 df_z) gamma_y) LMUY``. ``alpha_s`` is ``alpha*``.
+    """
+    by, cy, dy, shy, svy, kya, muy = _fy_load_terms(p, o, fz, fz0p, dfz, dpi, gy)
+    ey = _fy_curvature(p, o, dfz, gy, alpha_s + shy)                                  # 4.E20
     return by, cy, dy, ey, shy, svy, kya, muy
+
+
+@njit(cache=True)
+def load_point(p, o, fz, gamma):
+    """Every term of the formula that depends on the load and inclination only, not on the slip:
+    ``(fz0p, dfz, dpi, gx, gy, gz, By, Cy, Dy, SHy, SVy, K_ya, mu_y)``
+    (:func:`operating_point`, :func:`fy_pure_coefficients` without ``E_y``).
+
+    :func:`magic_formula_at` (the forces) and :func:`cornering_stiffness_at` (``dFy/dalpha``)
+    both start from it, so that a caller needing both at one load (the handling model's
+    relaxation length ``sigma_y = C_alpha(F_z) / K_tl``, then the forces) computes it once.
+    ``fz`` [N] > 0, ``gamma`` [rad] as :func:`magic_formula`.
+    """
+    fz0p, dfz, dpi, gx, gy, gz = operating_point(p, o, fz, gamma)
+    by, cy, dy, shy, svy, kya, muy = _fy_load_terms(p, o, fz, fz0p, dfz, dpi, gy)
+    return fz0p, dfz, dpi, gx, gy, gz, by, cy, dy, shy, svy, kya, muy
 
 
 @njit(cache=True)
@@ -217,7 +247,13 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx):
         lateral velocity ``V_cy = |V_cx| tan(alpha)``; ``+-inf`` is the limit of speed
         (``cos'(alpha) = +-cos(alpha)``). At ``V_cx = 0`` trail and residual moment vanish.
     """
-    fz0p, dfz, dpi, gx, gy, gz = operating_point(p, o, fz, gamma)
+    return magic_formula_at(p, o, load_point(p, o, fz, gamma), fz, kappa, alpha, vx)
+
+
+@njit(cache=True)
+def magic_formula_at(p, o, point, fz, kappa, alpha, vx):
+    """:func:`magic_formula` at the :func:`load_point` ``point`` of ``(fz, gamma)``."""
+    fz0p, dfz, dpi, gx, gy, gz, by, cy, dy, shy, svy, kya, muy = point
     alpha_s = math.tan(alpha)                                                         # 4.E3
     if math.isinf(vx):
         vx_sign = 1.0 if vx > 0.0 else -1.0
@@ -231,8 +267,7 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx):
 
     # pure slip
     fx0, kxk = fx_pure(p, o, fz, kappa, dfz, dpi, gx)
-    by, cy, dy, ey, shy, svy, kya, muy = fy_pure_coefficients(p, o, fz, alpha_s, fz0p, dfz, dpi,
-                                                              gy)
+    ey = _fy_curvature(p, o, dfz, gy, alpha_s + shy)                                  # 4.E20
     fy0 = dy * math.sin(_shape(by, cy, ey, alpha_s + shy)) + svy                      # 4.E19
 
     # combined slip, longitudinal (4.E50-4.E57)
@@ -318,7 +353,13 @@ def magic_formula(p, o, fz, kappa, alpha, gamma, vx):
 def mf_cornering_stiffness(p, o, fz, gamma):
     """``dFy/dalpha`` [N/rad] at ``alpha = 0``, ``kappa = 0`` (pure slip, 4.E19 differentiated;
     ``d alpha*/d alpha = 1`` at 0). Equals ``K_ya`` (4.E25) when ``S_Hy`` is 0."""
-    fz0p, dfz, dpi, gx, gy, gz = operating_point(p, o, fz, gamma)
-    by, cy, dy, ey, shy, svy, kya, muy = fy_pure_coefficients(p, o, fz, 0.0, fz0p, dfz, dpi, gy)
+    return cornering_stiffness_at(p, o, load_point(p, o, fz, gamma))
+
+
+@njit(cache=True)
+def cornering_stiffness_at(p, o, point):
+    """:func:`mf_cornering_stiffness` at the :func:`load_point` ``point``."""
+    fz0p, dfz, dpi, gx, gy, gz, by, cy, dy, shy, svy, kya, muy = point
+    ey = _fy_curvature(p, o, dfz, gy, shy)          # alpha_y = S_Hy at alpha = 0 (4.E20)
     # at alpha = 0 and kappa = 0: G_yk = 1, S_Vyk = 0 (sin 0), so Fy = Fy0 locally
     return dy * math.cos(_shape(by, cy, ey, shy)) * _shape_slope(by, cy, ey, shy)
