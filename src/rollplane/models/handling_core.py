@@ -424,7 +424,7 @@ def evaluate(t, x, p, road, table, xdot, work, row):
     # at R = L / tan(delta) from the rear-axle centre: tan(delta_k) = L tan(delta) / (L - y_k
     # tan(delta)) (y_k = +-t/2; rollplane.vehicle.Steering)
     delta0 = delta_sw / p[H_RATIO]
-    tan0 = math.tan(delta0)
+    tan0 = math.tan(delta0) if p[H_ACKERMANN] != 0.0 else 0.0
     wheelbase = p[fullcar.P_WHEELBASE]
     half_track = 0.5 * p[H_TRACK]
     ack = p[H_ACKERMANN]
@@ -432,6 +432,7 @@ def evaluate(t, x, p, road, table, xdot, work, row):
     # --- tire forces: slip of each contact patch in its wheel's frame ----------------------------
     F_x = F_y = M_z = 0.0
     resist = 0.0
+    delta_left = cd = sd = 0.0
     for k in range(4):
         w = W_WHEEL + k * N_WHEEL_WORK
         a = k // 2
@@ -452,8 +453,12 @@ def evaluate(t, x, p, road, table, xdot, work, row):
             full = math.atan(wheelbase * tan0 / (wheelbase - y_wheel * tan0)) if ack != 0.0 \
                 else delta0
             delta += delta0 + ack * (full - delta0)
-        cd = math.cos(delta)
-        sd = math.sin(delta)
+        # the wheels of an axle without toe or roll steer share their angle: its cosine and
+        # sine once per axle
+        if side == 0 or delta != delta_left:
+            cd = math.cos(delta)
+            sd = math.sin(delta)
+        delta_left = delta
         # contact-patch velocity in the vehicle frame (SAE), then in the wheel's frame
         vx_patch = u - r * patch_y
         vy_patch = v + r * x_a + s_dot
