@@ -8,7 +8,10 @@
    Formula tire, at the states of its step steer: ``handling_rhs_eval_ns`` (and the linear tire's,
    ``handling_rhs_eval_linear_ns``);
 3. a batch of 5-s step steers over a (zeta_c, rho) grid, peaks only, on all cores:
-   ``handling_runs_per_min_all_cores``.
+   ``handling_runs_per_min_all_cores``, with the processor time it got over its wall time
+   (``handling_batch_cpu_utilisation``: well below the core count, the machine was shared) and
+   the runs per processor-minute (``handling_runs_per_cpu_min``: the rate per core the code
+   allows, whatever else ran).
 """
 from __future__ import annotations
 
@@ -102,15 +105,22 @@ def run(quick, line=print):
     rollplane.simulate_many(cases[:4], full, series=False)
     seconds = math.inf
     for _ in range(1 if quick else 2):
-        start = time.perf_counter()
+        cpu, start = time.process_time(), time.perf_counter()
         frame = rollplane.simulate_many(cases, full, series=False)
-        seconds = min(seconds, time.perf_counter() - start)
+        wall = time.perf_counter() - start
+        if wall < seconds:
+            seconds = wall
+            cpu_s = time.process_time() - cpu
     if not (frame["status"] == "ok").all():
         raise RuntimeError("a run of the handling batch failed")
     out["handling_batch_runs"] = len(cases)
     out["handling_runs_per_min_all_cores"] = 60.0 * len(cases) / seconds
+    out["handling_batch_cpu_utilisation"] = cpu_s / seconds
+    out["handling_runs_per_cpu_min"] = 60.0 * len(cases) / cpu_s
     line(f"handling model, batch of {len(cases)} 5-s step steers (peaks only) on all cores: "
-         f"{out['handling_runs_per_min_all_cores']:.0f} runs per minute")
+         f"{out['handling_runs_per_min_all_cores']:.0f} runs per minute "
+         f"({out['handling_batch_cpu_utilisation']:.2f} cores busy; "
+         f"{out['handling_runs_per_cpu_min']:.0f} runs per processor-minute)")
     return out
 
 
