@@ -89,11 +89,17 @@ def _weight_at_shift(b, c, e, shift):
 
 
 @njit(cache=True, inline="always")
-def _shape_slope(b, c, e, x):
-    """Derivative of :func:`_shape` with respect to ``x`` (for the cornering stiffness)."""
+def _shape_and_slope(b, c, e, x):
+    """:func:`_shape` and its derivative with respect to ``x`` (for the cornering stiffness),
+    sharing ``arctan(Bx)``."""
     bx = b * x
-    u = bx - e * (bx - math.atan(bx))
-    return c * (b - e * (b - b / (1.0 + bx * bx))) / (1.0 + u * u)
+    if e == 0.0:
+        u = bx
+        shape = c * math.atan(bx)
+    else:
+        u = bx - e * (bx - math.atan(bx))
+        shape = c * math.atan(u)
+    return shape, c * (b - e * (b - b / (1.0 + bx * bx))) / (1.0 + u * u)
 
 
 @njit(cache=True)
@@ -362,4 +368,5 @@ def cornering_stiffness_at(p, o, point):
     fz0p, dfz, dpi, gx, gy, gz, by, cy, dy, shy, svy, kya, muy = point
     ey = _fy_curvature(p, o, dfz, gy, shy)          # alpha_y = S_Hy at alpha = 0 (4.E20)
     # at alpha = 0 and kappa = 0: G_yk = 1, S_Vyk = 0 (sin 0), so Fy = Fy0 locally
-    return dy * math.cos(_shape(by, cy, ey, shy)) * _shape_slope(by, cy, ey, shy)
+    shape, slope = _shape_and_slope(by, cy, ey, shy)
+    return dy * math.cos(shape) * slope
