@@ -18,16 +18,22 @@ the right); ``direction = "right"`` mirrors the course.
 Coordinates: ``X`` [m] forward along the course from the start of section 1, ``Y`` [m] positive
 to the RIGHT (SAE, HANDLING.md 1), ``Y = 0`` on the entry lane's centreline. The centreline path
 (:meth:`LaneChange.path_table`) follows each lane's centre and blends between them through the
-offset sections with a half-cosine (continuous slope), the reference of a preview driver. The
-standard's driver releases the throttle at the entry; this tool holds the speed (HANDLING.md 3),
-and the test's result is the highest speed through the course without a cone hit.
+offset sections with a half-cosine (continuous slope): the course as drawn. The line the
+handling model's driver follows is :meth:`LaneChange.driving_line`: the smooth line of least peak
+curvature on which the vehicle's plan outline stays inside every lane (a linear programme over a
+cubic spline), the line a test driver takes through the gates. The standard's driver releases the
+throttle at the entry; this tool holds the speed (HANDLING.md 3), and the test's result is the
+highest speed through the course without a cone hit.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import ClassVar
 
 import numpy as np
+from scipy.interpolate import BSpline
+from scipy.optimize import linprog
 
 from .steering import KMH, _SteeringInput, _duration, _positive, _speed
 
@@ -36,6 +42,17 @@ SIDE_LANE_GAP = 1.0                                # [m], entry lane edge to sid
 RUN_IN = 50.0        # [m] of straight path before the course (the driver settles)
 RUN_OUT = 50.0       # [m] after it
 PATH_STEP = 0.25     # [m] between the points of the path table
+# the driving line (LaneChange.driving_line): the lanes narrowed on each side by what the line
+# cannot know, the body's sideslip (3-4 deg at the limit over the 1.5 m from the reference to
+# an axle: 0.1 m) and the driver's tracking error
+LINE_MARGIN = 0.1    # [m]
+LINE_KNOT_STEP = 1.0     # [m] between the spline's knots: well below the lanes' 11-13.5 m
+LINE_START = -15.0       # [m] the line is straight on the entry lane's centre before this X
+LINE_BODY_POINTS = 7     # points along each side of the outline that the lanes hold
+# the line's curvature grows from zero to its peak over no less than this time at the course's
+# speed: a driver's steering and the car's yaw response take that long (ISO 7401 yaw-rate
+# response times of cars: 0.2-0.4 s)
+LINE_RAMP_TIME = 0.3     # [s]
 
 
 def lane_widths(width):
@@ -155,6 +172,45 @@ class LaneChange(_SteeringInput):
         x = np.linspace(-RUN_IN, self.length + RUN_OUT, n)
         return np.ascontiguousarray(np.vstack((x, self.path_y(x))))
 
+    def driving_line(self, length_front, length_rear, margin=LINE_MARGIN):
+        """The line the driver follows, ``2 x n`` ``[X [m], Y [m]]`` on the grid of
+        :meth:`path_table`: the smooth line of least peak curvature on which a vehicle's plan
+        outline stays inside every lane.
+
+        The vehicle is the rectangle of :func:`rollplane.measures.handling.cone_hits` (from
+        ``length_rear`` behind the reference point to ``length_front`` ahead of it, the course's
+        ``width`` wide) moving along the line with its heading on the line's tangent (no
+        sideslip: ``margin`` [m] off each lane edge stands for it). The line is a cubic spline
+        (knots every ``LINE_KNOT_STEP``), straight on the entry lane's centre up to
+        ``LINE_START`` and straight after the course; the linear programme (SciPy's HiGHS)
+        minimises the largest ``|Y''|`` under the lanes' bounds on ``Y + s Y' +- width/2`` at
+        ``LINE_BODY_POINTS`` points ``s`` along the body (small heading angles: ``cos psi`` taken
+        as 1). Its peak curvature times the speed squared is the lateral acceleration the course
+        needs: on a 1.8 m wide car with 1.25 m / 1.45 m to the axles, 0.025 1/m, 6.9 m/s^2 at
+        60 km/h and 12 m/s^2 at 80 km/h.
+
+        Parameters
+        ----------
+        length_front, length_rear : float
+            Reference point (the frame origin) to the front and rear axle [m] (> 0).
+        margin : float
+            Clearance kept from every lane edge [m] (>= 0).
+
+        Raises
+        ------
+        ValueError
+            Naming ``length_front``, ``length_rear`` or ``margin`` when out of range or when the
+            lanes cannot hold the vehicle.
+        """
+        length_front = _positive(length_front, "length_front")
+        length_rear = _positive(length_rear, "length_rear")
+        if not (isinstance(margin, (int, float)) and margin >= 0.0):
+            raise ValueError(f"margin: expected a clearance >= 0 m, got {margin!r}")
+        y = _driving_line(self.lanes(), float(self.width), float(length_front),
+                          float(length_rear), float(margin), LINE_RAMP_TIME * self.speed)
+        x = self.path_table()[0]
+        return np.ascontiguousarray(np.vstack((x, y(x))))
+
     def arrival_time(self, x):
         """Time [s] at which the vehicle reaches ``X`` at the held speed (``X = -RUN_IN`` at 0)."""
         return (float(x) + RUN_IN) / self.speed
@@ -164,3 +220,80 @@ class LaneChange(_SteeringInput):
         duration = _duration(duration)
         return np.array([[0.0, duration], [0.0, 0.0]])
 
+
+
+@lru_cache(maxsize=32)
+def _driving_line(lanes, width, length_front, length_rear, margin, ramp):
+    """The least-peak-curvature line of :meth:`LaneChange.driving_line` as a callable
+    ``Y(X)`` (straight outside the spline's span)."""
+    end = lanes[-1][1] + length_rear + 2.0 * LINE_KNOT_STEP
+    start = LINE_START
+    inner = np.arange(start, end + LINE_KNOT_STEP, LINE_KNOT_STEP)
+    end = float(inner[-1])
+    knots = np.concatenate(([start] * 3, inner, [end] * 3))
+    n = len(knots) - 4
+    xs = np.arange(start, end + 1e-9, PATH_STEP)
+    eye = np.eye(n)
+    splines = [BSpline(knots, eye[i], 3) for i in range(n)]
+    basis = [np.stack([s.derivative(d)(xs) if d else s(xs) for s in splines], axis=1)
+             for d in range(3)]
+    # the lanes' bounds on the outline, rows over the spline's n coefficients
+    rows, bounds_ub = [], []
+    half = 0.5 * width + margin
+    for x0, x1, y0, y1 in lanes:
+        if y1 - y0 < 2.0 * half:
+            raise ValueError(f"margin: a lane {y1 - y0:.3g} m wide cannot hold the vehicle's "
+                             f"{width:.3g} m with {margin:.3g} m each side")
+    for s in np.linspace(-length_rear, length_front, LINE_BODY_POINTS):
+        y_body = basis[0] + s * basis[1]
+        for x0, x1, y0, y1 in lanes:
+            block = y_body[(xs + s >= x0) & (xs + s <= x1)]
+            rows += [block, -block]
+            bounds_ub += [np.full(len(block), y1 - half), np.full(len(block), -(y0 + half))]
+    lane_rows, lane_bounds = np.vstack(rows), np.concatenate(bounds_ub)
+    # straight on the entry lane's centre at the start (value, slope, curvature: the first three
+    # coefficients), straight at the end (the last three equal)
+    centre = 0.5 * (lanes[0][2] + lanes[0][3])
+    fixed = [(centre, centre)] * 3 + [(None, None)] * (n - 3)
+    ends = np.zeros((2, n))
+    ends[0, n - 1], ends[0, n - 2] = 1.0, -1.0
+    ends[1, n - 1], ends[1, n - 3] = 1.0, -1.0
+    m = len(xs)
+    curvature = basis[2]
+    middles = 0.5 * (inner[1:] + inner[:-1])
+    rate = np.stack([s.derivative(3)(middles) for s in splines], axis=1)   # dY''/dX per interval
+
+    def solve(cost, rows, bounds_ub, bounds):
+        """The linear programme over the coefficients and ``len(bounds)`` more variables."""
+        extra = len(bounds)
+        a_ub = np.vstack([np.hstack((lane_rows, np.zeros((len(lane_rows), extra))))] + rows)
+        result = linprog(cost, A_ub=a_ub, b_ub=np.concatenate([lane_bounds] + bounds_ub),
+                         A_eq=np.hstack((ends, np.zeros((2, extra)))), b_eq=np.zeros(2),
+                         bounds=fixed + bounds, method="highs")
+        if result.status != 0:
+            raise ValueError(f"length_front, length_rear: no line keeps a "
+                             f"{length_rear + length_front:.3g} m long vehicle inside the lanes "
+                             f"({result.message})")
+        return result
+    # first the least peak curvature c: |Y''| <= c everywhere and |dY''/dX| <= c / ramp (the
+    # curvature builds up over at least the ramp length)
+    ones = np.ones((m, 1))
+    slow = np.full((len(middles), 1), 1.0 / ramp)
+    peak = solve(np.concatenate((np.zeros(n), [1.0])),
+                 [np.hstack((curvature, -ones)), np.hstack((-curvature, -ones)),
+                  np.hstack((rate, -slow)), np.hstack((-rate, -slow))],
+                 [np.zeros(m)] * 2 + [np.zeros(len(middles))] * 2, [(0.0, None)]).x[-1]
+    # then, among the lines within a thousandth of it, the one of least total curvature (no
+    # needless weaving): w_j >= |Y''(x_j)|, sum w_j least
+    peak *= 1.001
+    eye_m = np.eye(m)
+    zero_m = np.zeros((len(middles), m))
+    result = solve(np.concatenate((np.zeros(n), np.ones(m))),
+                   [np.hstack((curvature, -eye_m)), np.hstack((-curvature, -eye_m)),
+                    np.hstack((rate, zero_m)), np.hstack((-rate, zero_m))],
+                   [np.zeros(m)] * 2 + [np.full(len(middles), peak / ramp)] * 2,
+                   [(0.0, peak)] * m)
+    line = BSpline(knots, result.x[:n], 3)
+    first, last = float(line(start)), float(line(end))
+    return lambda x: np.where(x <= start, first, np.where(x >= end, last,
+                                                          line(np.clip(x, start, end))))

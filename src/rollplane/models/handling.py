@@ -18,9 +18,10 @@ from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
 from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
                             H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
-                            H_I_Z, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO, H_ROLL_LIMIT,
+                            H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO, H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
-                            H_SPIN_BETA, H_STEER_KIND, H_TILT_MAX, H_TILT_RATE, H_TRACK, K_B0,
+                            H_SPIN_BETA, H_SPIN_YAW, H_STEER_KIND, H_TILT_MAX, H_TILT_RATE,
+                            H_TRACK, H_UNDERSTEER, K_B0,
                             K_B1, K_B2, K_D, K_E, K_RHS, K_X, NAME, N_OUTPUTS, N_PARAMS, N_Q,
                             N_STATE, N_WHEEL_WORK, OUTPUT_COLUMNS, RATE_NAMES, SPEED_AX,
                             SPEED_COAST, SPEED_HOLD, STATE_NAMES, STATUS_OK, STEER_DRIVER,
@@ -45,7 +46,15 @@ DEFAULT_SPEED_GAIN = 2.0        # [1/s]: the speed controller's bandwidth (hold 
 DEFAULT_SPIN_BETA_DEG = 30.0    # [deg]
 DEFAULT_ROLL_LIMIT_DEG = 45.0   # [deg]
 DEFAULT_LIFT_LIMIT = 0.25       # [m]
-DEFAULT_PREVIEW_TIME = 0.6      # [s]
+# a spin-out: the yaw rate beyond twice what friction allows a steady turn, |r| u > 2 mu g; a
+# controlled car's transient overshoots its steady yaw rate by tens of per cent (ISO 7401), so
+# the factor needs no time held (docs/handling.md, "runs that end early")
+DEFAULT_SPIN_YAW_FACTOR = 2.0   # [-]
+# the driver's preview time: the error loop's natural frequency sqrt(2)/T_p = 2.8 rad/s
+# (0.45 Hz), well below the car's yaw-rate bandwidth (above 1 Hz), so the car follows its
+# steering and the loop stays the driver's (docs/handling.md, "the driver")
+DEFAULT_PREVIEW_TIME = 0.5      # [s]
+DEFAULT_PREVIEW_LEAD = 0.2      # [s]
 SPEED_MODES = {"coast": SPEED_COAST, "hold": SPEED_HOLD, "a_x": SPEED_AX}
 
 
@@ -73,7 +82,9 @@ class HandlingInput:
     tilt_max : float
         Largest tilt [rad].
     preview_time : float
-        The driver's preview time [s].
+        The driver's preview time [s]: its preview distance over the speed.
+    preview_lead : float
+        How far ahead in time [s] the driver takes the path's curvature it steers for.
     initial_x : float
         The frame origin's ground position ``X`` at the start [m] (the lane change starts its
         run-in before the course's origin).
@@ -86,6 +97,7 @@ class HandlingInput:
     tilt_rate: float = 0.0
     tilt_max: float = 0.0
     preview_time: float = DEFAULT_PREVIEW_TIME
+    preview_lead: float = DEFAULT_PREVIEW_LEAD
     initial_x: float = 0.0
 
 
@@ -146,6 +158,7 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
     p[H_BRAKE_FRONT] = vehicle.longitudinal.brake_balance_front
     p[H_DRIVEN_REAR] = 1.0 if vehicle.longitudinal.driven_axle == "rear" else 0.0
     p[H_SPIN_BETA] = math.radians(DEFAULT_SPIN_BETA_DEG)
+    p[H_SPIN_YAW] = DEFAULT_SPIN_YAW_FACTOR
     p[H_ROLL_LIMIT] = math.radians(DEFAULT_ROLL_LIMIT_DEG)
     p[H_LIFT_LIMIT] = DEFAULT_LIFT_LIMIT
     p[H_TRACK] = 2.0 * vehicle.front.half_track
@@ -170,7 +183,21 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
             p[H_SIGMA + k] = data.relaxation_length(stiffness,
                                                     axle.corner(name).tire.lateral_stiffness)
         p[H_MU + a] = _friction(data, tire, statics[a].tire_load[0])
+    p[H_UNDERSTEER] = understeer_gradient(vehicle, statics)
     return set_inputs(p, road=road, run=run, speed=speed)
+
+
+def understeer_gradient(vehicle, statics):
+    """The linear understeer gradient ``K = F_zf / C_f - F_zr / C_r`` [rad per g] (HANDLING.md
+    6.1): axle static loads [N] over axle cornering stiffnesses [N/rad] at those loads (two
+    tires each), the steady yaw gain ``(u/L) / (1 + K u^2/(g L))`` the driver inverts."""
+    K = 0.0
+    for a, axle in enumerate(vehicle.axles):
+        loads = statics[a].tire_load
+        tire = axle.tire_forces.tire
+        stiffness = sum(abs(float(np.asarray(tire.cornering_stiffness(load)))) for load in loads)
+        K += (1.0 if a == 0 else -1.0) * sum(loads) / stiffness
+    return K
 
 
 def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
@@ -187,6 +214,7 @@ def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
     p[H_TILT_RATE] = run.tilt_rate
     p[H_TILT_MAX] = run.tilt_max
     p[H_PREVIEW] = run.preview_time
+    p[H_LEAD] = run.preview_lead
     return p
 
 

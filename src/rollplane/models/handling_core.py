@@ -84,11 +84,19 @@ H_TRACK = H + 26          # front track [m] (Ackermann)
 H_SIGMA_RULE = H + 27     # 1.0: sigma_y = C_alpha(F_z) / K_tl per tire at its current load
 H_FZ_STATIC = H + 28      # static tire loads FL, FR, RL, RR [N]
 H_ASSEMBLE_ONLY = H + 32  # 1.0: evaluate stops after assembling the system (system_matrices)
-N_HANDLING = 33
+H_UNDERSTEER = H + 33     # the driver's understeer gradient K = F_zf/C_f - F_zr/C_r [rad per g]
+H_SPIN_YAW = H + 34       # spun out when |r| u > this factor times mu g [-]
+H_LEAD = H + 35           # the driver's curvature feedforward leads the car by this time [s]
+N_HANDLING = 36
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
 STEER_TABLE, STEER_DRIVER = 0.0, 1.0
+# the driver's preview distance at walking pace [m] (the preview time sets it at speed), and the
+# step of its path derivatives [m]: the lane change's path step (rollplane.lane_change.PATH_STEP),
+# many times the resampled table's spacing (1 ms of travel) and well below the path's bends
+DRIVER_MIN_PREVIEW = 2.0
+DRIVER_DIFF_STEP = 0.25
 # the tilt table's surface (docs/handling.md): friction well above any tilt a car survives
 # (tan 60 deg = 1.73), and the time over which a sliding tire's deflection returns to its limit
 TILT_FRICTION = 3.0      # [-]
@@ -181,24 +189,54 @@ RAD2DEG = 180.0 / math.pi
 # --- compiled core ---------------------------------------------------------------------------
 
 @njit(cache=True, inline='always')
+def _driver_steer(x, p, table):
+    """The path-following driver's steering-wheel angle [rad] (docs/handling.md, "the driver").
+
+    Curvature feedforward from the path at the car plus a single-point preview on the path's
+    tangent: ``kappa = kappa_path + 2 e / D^2`` with ``e = e_0 + D sin(psi_path - psi)`` the miss
+    at the preview distance ``D = max(T_p u, D_MIN)`` (Sharp, Casanova & Symonds 2000, section 2;
+    linearised, the lateral error obeys ``e'' + (2/D) e' + (2/D^2) e = 0`` in distance, damping
+    ratio 1/sqrt(2) at any speed), turned into a road-wheel angle by the vehicle's own steady
+    yaw gain, ``delta = kappa (L + K u^2 / g)`` (the inverse of ``(u/L) / (1 + K u^2/(g L))``).
+    """
+    u = x[X_U]
+    distance = max(p[H_PREVIEW] * u, DRIVER_MIN_PREVIEW)
+    psi = x[X_PSI]
+    x0 = table[3, 0]
+    dx = table[3, 1] - x0
+    here = x[X_X]
+    h = DRIVER_DIFF_STEP
+    y_mid = series_value(here, x0, dx, table[4])
+    y_ahead = series_value(here + h, x0, dx, table[4])
+    y_back = series_value(here - h, x0, dx, table[4])
+    slope = (y_ahead - y_back) / (2.0 * h)
+    bend = (y_ahead - 2.0 * y_mid + y_back) / (h * h)
+    root = math.sqrt(1.0 + slope * slope)
+    kappa_path = bend / (root * root * root)
+    lead = here + p[H_LEAD] * u
+    ya = series_value(lead + h, x0, dx, table[4])
+    yb = series_value(lead - h, x0, dx, table[4])
+    ym = series_value(lead, x0, dx, table[4])
+    sl = (ya - yb) / (2.0 * h)
+    rr = math.sqrt(1.0 + sl * sl)
+    kappa_path = (ya - 2.0 * ym + yb) / (h * h) / (rr * rr * rr)
+    heading_path = math.atan(slope)
+    # the error across the path at the car, and the miss at the preview point along the
+    # direction the car moves (its course angle psi + beta: a sliding body's heading is not it)
+    course = psi + math.atan2(x[X_V], u) if u > 0.0 else psi
+    error = (y_mid - x[X_Y]) / root + distance * math.sin(heading_path - course)
+    kappa = kappa_path + 2.0 * error / (distance * distance)
+    gain = p[fullcar.P_WHEELBASE] + p[H_UNDERSTEER] * u * u / p[fullcar.P_G]
+    return p[H_RATIO] * kappa * gain
+
+
+@njit(cache=True, inline='always')
 def _inputs_at(t, x, p, table):
     """Steering-wheel angle [rad], speed reference or a_x demand, tilt [rad] at time ``t``."""
     t0 = table[0, 0]
     dt = table[0, 1] - table[0, 0]
     if p[H_STEER_KIND] == STEER_DRIVER:
-        # single-point preview (HANDLING.md 3; docs/handling.md): aim the car so that it meets
-        # the path at the preview point; the circular arc through it has curvature 2 e / D^2
-        u = x[X_U]
-        distance = max(p[H_PREVIEW] * u, 1.0)
-        psi = x[X_PSI]
-        xp = x[X_X] + distance * math.cos(psi)
-        yp = x[X_Y] + distance * math.sin(psi)
-        x0 = table[3, 0]
-        y_path = series_value(xp, x0, table[3, 1] - x0, table[4])
-        # the error is measured across the car's heading
-        error = (y_path - yp) * math.cos(psi)
-        delta_sw = (series_value(t, t0, dt, table[1])
-                    + p[H_RATIO] * 2.0 * p[fullcar.P_WHEELBASE] * error / (distance * distance))
+        delta_sw = series_value(t, t0, dt, table[1]) + _driver_steer(x, p, table)
     else:
         delta_sw = series_value(t, t0, dt, table[1])
     demand = series_value(t, t0, dt, table[2])
@@ -700,7 +738,8 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         row[COL_U + 8] = r_dot * RAD2DEG
         row[COL_U + 9] = tilt * RAD2DEG
         # a run that spins out or rolls over ends here, cleanly (docs/handling.md)
-        if u > 1.0 and abs(beta) > p[H_SPIN_BETA]:
+        if u > 1.0 and (abs(beta) > p[H_SPIN_BETA]
+                        or abs(r) * u > p[H_SPIN_YAW] * max(p[H_MU], p[H_MU + 1]) * g_full):
             return STATUS_SPUN_OUT
         if abs(phi_s) > p[H_ROLL_LIMIT]:
             return STATUS_ROLLED_OVER

@@ -3,7 +3,7 @@
 ``rollplane.simulate(vehicle, input="step-steer", steer=<deg>, ...)`` and the CLI come here. The
 steering inputs themselves are :mod:`rollplane.steering`'s (``steering_input(name, ...)``: each
 has ``steer_table(duration)`` -> ``2 x n [t [s], delta_sw [rad]]``, ``speed_mode`` and
-``speed``; the lane change's ``path_table()`` -> ``2 x n [X [m], Y_path [m]]`` is followed by
+``speed``; the lane change's ``driving_line(length_front, length_rear)`` -> ``2 x n [X [m], Y [m]]`` is followed by
 the model's preview driver); an input object may be passed as it is (``steering=``).
 Steering-wheel angles are in degrees, positive to the RIGHT (SAE). This module only turns them
 into the model's tables; the tilt table (a vehicle at rest, gravity turning in the roll plane
@@ -76,7 +76,7 @@ def resolve(vehicle, input, *, steering=None, steer=None, steer_rate=None, frequ
                              "object carries its own)")
         if input is not None and input != getattr(steering, "kind", input):
             raise ValueError(f"input={input!r} contradicts steering= (a {steering.kind!r})")
-        return _from_object(steering, speed, duration)
+        return _from_object(steering, speed, duration, vehicle)
     if input not in INPUT_NAMES:
         raise ValueError(f"input must be one of {', '.join(INPUT_NAMES)}, got {input!r}")
     if input == TILT_INPUT:
@@ -101,11 +101,12 @@ def resolve(vehicle, input, *, steering=None, steer=None, steer_rate=None, frequ
     width = vehicle_width(vehicle) if input == "lane-change" else None
     obj = steering_mod.steering_input(input, steer=steer, steer_rate=steer_rate, speed=speed,
                                       frequency=frequency, width=width)
-    return _from_object(obj, None, duration)
+    return _from_object(obj, None, duration, vehicle)
 
 
-def _from_object(steering, speed, duration):
-    """A :mod:`rollplane.steering` input object's tables, speed mode and speed."""
+def _from_object(steering, speed, duration, vehicle):
+    """A :mod:`rollplane.steering` input object's tables, speed mode and speed; a lane change's
+    path is its driving line for the vehicle's axles (``LaneChange.driving_line``)."""
     own = getattr(steering, "speed", None)
     if speed is not None and own is not None and speed != own:
         raise ValueError(f"speed={speed!r} contradicts the steering input's own speed {own!r}")
@@ -118,7 +119,9 @@ def _from_object(steering, speed, duration):
         mode, demand = "hold", np.asarray(steering.speed_table(duration), float)
     elif mode == "a_x-table":
         mode, demand = "a_x", np.asarray(steering.a_x_table(duration), float)
-    path = np.asarray(steering.path_table(), float) if hasattr(steering, "path_table") else None
+    path = None
+    if hasattr(steering, "driving_line"):
+        path = np.asarray(steering.driving_line(vehicle.front.x, -vehicle.rear.x), float)
     initial_x = float(getattr(steering, "initial_x", 0.0))
     table = np.asarray(steering.steer_table(duration), float)
     return HandlingInput(steer=table, path=path, speed_mode=mode, demand=demand,
