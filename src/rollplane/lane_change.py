@@ -43,9 +43,9 @@ RUN_IN = 50.0        # [m] of straight path before the course (the driver settle
 RUN_OUT = 50.0       # [m] after it
 PATH_STEP = 0.25     # [m] between the points of the path table
 # the driving line (LaneChange.driving_line): the lanes narrowed on each side by what the line
-# cannot know, the body's sideslip (3-4 deg at the limit over the 1.5 m from the reference to
-# an axle: 0.1 m) and the driver's tracking error
-LINE_MARGIN = 0.1    # [m]
+# cannot know, the body's sideslip (3 deg at 0.65 g over the 1.45 m from the reference to the
+# rear axle: 0.08 m) and the driver's tracking error (a few cm)
+LINE_MARGIN = 0.12   # [m]
 LINE_KNOT_STEP = 1.0     # [m] between the spline's knots: well below the lanes' 11-13.5 m
 LINE_START = -15.0       # [m] the line is straight on the entry lane's centre before this X
 LINE_BODY_POINTS = 7     # points along each side of the outline that the lanes hold

@@ -18,7 +18,7 @@ from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
 from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
                             H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
-                            H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO, H_ROLL_LIMIT,
+                            H_I_Z, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO, H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
                             H_SPIN_BETA, H_SPIN_YAW, H_STEER_KIND, H_TILT_MAX, H_TILT_RATE,
                             H_TRACK, H_UNDERSTEER, K_B0,
@@ -50,11 +50,10 @@ DEFAULT_LIFT_LIMIT = 0.25       # [m]
 # controlled car's transient overshoots its steady yaw rate by tens of per cent (ISO 7401), so
 # the factor needs no time held (docs/handling.md, "runs that end early")
 DEFAULT_SPIN_YAW_FACTOR = 2.0   # [-]
-# the driver's preview time: the error loop's natural frequency sqrt(2)/T_p = 2.8 rad/s
-# (0.45 Hz), well below the car's yaw-rate bandwidth (above 1 Hz), so the car follows its
-# steering and the loop stays the driver's (docs/handling.md, "the driver")
-DEFAULT_PREVIEW_TIME = 0.5      # [s]
-DEFAULT_PREVIEW_LEAD = 0.2      # [s]
+# the driver's preview time: the error loop's natural frequency sqrt(2)/T_p = 4.7 rad/s
+# (0.75 Hz) stays below the car's yaw-rate bandwidth (1-1.5 Hz), so the car follows its
+# steering; a longer preview cuts the gates' corners (docs/handling.md, "the driver")
+DEFAULT_PREVIEW_TIME = 0.3      # [s]
 SPEED_MODES = {"coast": SPEED_COAST, "hold": SPEED_HOLD, "a_x": SPEED_AX}
 
 
@@ -83,8 +82,6 @@ class HandlingInput:
         Largest tilt [rad].
     preview_time : float
         The driver's preview time [s]: its preview distance over the speed.
-    preview_lead : float
-        How far ahead in time [s] the driver takes the path's curvature it steers for.
     initial_x : float
         The frame origin's ground position ``X`` at the start [m] (the lane change starts its
         run-in before the course's origin).
@@ -97,7 +94,6 @@ class HandlingInput:
     tilt_rate: float = 0.0
     tilt_max: float = 0.0
     preview_time: float = DEFAULT_PREVIEW_TIME
-    preview_lead: float = DEFAULT_PREVIEW_LEAD
     initial_x: float = 0.0
 
 
@@ -214,7 +210,6 @@ def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
     p[H_TILT_RATE] = run.tilt_rate
     p[H_TILT_MAX] = run.tilt_max
     p[H_PREVIEW] = run.preview_time
-    p[H_LEAD] = run.preview_lead
     return p
 
 

@@ -86,17 +86,13 @@ H_FZ_STATIC = H + 28      # static tire loads FL, FR, RL, RR [N]
 H_ASSEMBLE_ONLY = H + 32  # 1.0: evaluate stops after assembling the system (system_matrices)
 H_UNDERSTEER = H + 33     # the driver's understeer gradient K = F_zf/C_f - F_zr/C_r [rad per g]
 H_SPIN_YAW = H + 34       # spun out when |r| u > this factor times mu g [-]
-H_LEAD = H + 35           # the driver's curvature feedforward leads the car by this time [s]
-N_HANDLING = 36
+N_HANDLING = 35
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
 STEER_TABLE, STEER_DRIVER = 0.0, 1.0
-# the driver's preview distance at walking pace [m] (the preview time sets it at speed), and the
-# step of its path derivatives [m]: the lane change's path step (rollplane.lane_change.PATH_STEP),
-# many times the resampled table's spacing (1 ms of travel) and well below the path's bends
+# the driver's preview distance at walking pace [m]: its preview time sets it at speed
 DRIVER_MIN_PREVIEW = 2.0
-DRIVER_DIFF_STEP = 0.25
 # the tilt table's surface (docs/handling.md): friction well above any tilt a car survives
 # (tan 60 deg = 1.73), and the time over which a sliding tire's deflection returns to its limit
 TILT_FRICTION = 3.0      # [-]
@@ -192,40 +188,24 @@ RAD2DEG = 180.0 / math.pi
 def _driver_steer(x, p, table):
     """The path-following driver's steering-wheel angle [rad] (docs/handling.md, "the driver").
 
-    Curvature feedforward from the path at the car plus a single-point preview on the path's
-    tangent: ``kappa = kappa_path + 2 e / D^2`` with ``e = e_0 + D sin(psi_path - psi)`` the miss
-    at the preview distance ``D = max(T_p u, D_MIN)`` (Sharp, Casanova & Symonds 2000, section 2;
-    linearised, the lateral error obeys ``e'' + (2/D) e' + (2/D^2) e = 0`` in distance, damping
-    ratio 1/sqrt(2) at any speed), turned into a road-wheel angle by the vehicle's own steady
-    yaw gain, ``delta = kappa (L + K u^2 / g)`` (the inverse of ``(u/L) / (1 + K u^2/(g L))``).
+    Single-point preview (Kondo's; Sharp, Casanova & Symonds 2000, section 2): the driver looks
+    the preview distance ``D = max(T_p u, DRIVER_MIN_PREVIEW)`` ahead along the direction the car
+    moves (its course angle ``psi + beta``: a sliding body's heading is not where it goes), takes
+    the miss ``e`` of that point from the path, across that direction, and asks for the arc
+    through the path point, ``kappa = 2 e / D^2``; linearised on a straight path the lateral
+    error obeys ``e'' + (2/D) e' + (2/D^2) e = 0`` in distance (damping ratio 1/sqrt(2) at any
+    speed). The curvature becomes a road-wheel angle by the vehicle's own steady yaw gain,
+    ``delta = kappa (L + K u^2 / g)`` (the inverse of ``(u/L) / (1 + K u^2/(g L))``, ``K`` the
+    linear understeer gradient [rad per g]).
     """
     u = x[X_U]
     distance = max(p[H_PREVIEW] * u, DRIVER_MIN_PREVIEW)
-    psi = x[X_PSI]
+    course = x[X_PSI] + (math.atan2(x[X_V], u) if u > 0.0 else 0.0)
+    cos_c = math.cos(course)
     x0 = table[3, 0]
-    dx = table[3, 1] - x0
-    here = x[X_X]
-    h = DRIVER_DIFF_STEP
-    y_mid = series_value(here, x0, dx, table[4])
-    y_ahead = series_value(here + h, x0, dx, table[4])
-    y_back = series_value(here - h, x0, dx, table[4])
-    slope = (y_ahead - y_back) / (2.0 * h)
-    bend = (y_ahead - 2.0 * y_mid + y_back) / (h * h)
-    root = math.sqrt(1.0 + slope * slope)
-    kappa_path = bend / (root * root * root)
-    lead = here + p[H_LEAD] * u
-    ya = series_value(lead + h, x0, dx, table[4])
-    yb = series_value(lead - h, x0, dx, table[4])
-    ym = series_value(lead, x0, dx, table[4])
-    sl = (ya - yb) / (2.0 * h)
-    rr = math.sqrt(1.0 + sl * sl)
-    kappa_path = (ya - 2.0 * ym + yb) / (h * h) / (rr * rr * rr)
-    heading_path = math.atan(slope)
-    # the error across the path at the car, and the miss at the preview point along the
-    # direction the car moves (its course angle psi + beta: a sliding body's heading is not it)
-    course = psi + math.atan2(x[X_V], u) if u > 0.0 else psi
-    error = (y_mid - x[X_Y]) / root + distance * math.sin(heading_path - course)
-    kappa = kappa_path + 2.0 * error / (distance * distance)
+    y_path = series_value(x[X_X] + distance * cos_c, x0, table[3, 1] - x0, table[4])
+    error = (y_path - x[X_Y]) * cos_c - distance * math.sin(course)
+    kappa = 2.0 * error / (distance * distance)
     gain = p[fullcar.P_WHEELBASE] + p[H_UNDERSTEER] * u * u / p[fullcar.P_G]
     return p[H_RATIO] * kappa * gain
 
