@@ -18,10 +18,10 @@ from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
 from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
                             H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
-                            H_I_Z, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO, H_ROLL_LIMIT,
+                            H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO, H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
                             H_SPIN_BETA, H_SPIN_YAW, H_STEER_KIND, H_TILT_MAX, H_TILT_RATE,
-                            H_TRACK, H_UNDERSTEER, K_B0,
+                            H_TRACK, H_UNDERSTEER, H_YAW_A, H_YAW_B, K_B0,
                             K_B1, K_B2, K_D, K_E, K_RHS, K_X, NAME, N_OUTPUTS, N_PARAMS, N_Q,
                             N_STATE, N_WHEEL_WORK, OUTPUT_COLUMNS, RATE_NAMES, SPEED_AX,
                             SPEED_COAST, SPEED_HOLD, STATE_NAMES, STATUS_OK, STEER_DRIVER,
@@ -50,10 +50,15 @@ DEFAULT_LIFT_LIMIT = 0.25       # [m]
 # controlled car's transient overshoots its steady yaw rate by tens of per cent (ISO 7401), so
 # the factor needs no time held (docs/handling.md, "runs that end early")
 DEFAULT_SPIN_YAW_FACTOR = 2.0   # [-]
-# the driver's preview time: the error loop's natural frequency sqrt(2)/T_p = 4.7 rad/s
-# (0.75 Hz) stays below the car's yaw-rate bandwidth (1-1.5 Hz), so the car follows its
-# steering; a longer preview cuts the gates' corners (docs/handling.md, "the driver")
-DEFAULT_PREVIEW_TIME = 0.3      # [s]
+# the driver's error loop runs at a quarter of the car's yaw natural frequency: slow enough
+# that the car follows its steering at any speed (a loop within a factor 2-3 of the car's yaw
+# mode oscillates on the default car at 25 m/s), the path's curvature feedforward doing the
+# tracking (docs/handling.md, "the driver")
+DEFAULT_PREVIEW_RATIO = 4.0     # [-]
+# the feedforward takes the curvature this far ahead: about the car's lag of a_y behind its
+# steer (the default full vehicle's 10 deg/s ramp steer at 60 km/h reaches the steady gain's
+# a_y 0.2-0.25 s late; less at the lane change's lower speeds)
+DEFAULT_PREVIEW_LEAD = 0.15     # [s]
 SPEED_MODES = {"coast": SPEED_COAST, "hold": SPEED_HOLD, "a_x": SPEED_AX}
 
 
@@ -80,8 +85,11 @@ class HandlingInput:
         side going down.
     tilt_max : float
         Largest tilt [rad].
-    preview_time : float
-        The driver's preview time [s]: its preview distance over the speed.
+    preview_ratio : float
+        The car's yaw natural frequency over the driver's error loop's [-] (> 1): sets the
+        preview distance.
+    preview_lead : float
+        How far ahead in time [s] the driver takes the path's curvature it steers for.
     initial_x : float
         The frame origin's ground position ``X`` at the start [m] (the lane change starts its
         run-in before the course's origin).
@@ -93,7 +101,8 @@ class HandlingInput:
     demand: np.ndarray | None = None
     tilt_rate: float = 0.0
     tilt_max: float = 0.0
-    preview_time: float = DEFAULT_PREVIEW_TIME
+    preview_ratio: float = DEFAULT_PREVIEW_RATIO
+    preview_lead: float = DEFAULT_PREVIEW_LEAD
     initial_x: float = 0.0
 
 
@@ -180,6 +189,7 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
                                                     axle.corner(name).tire.lateral_stiffness)
         p[H_MU + a] = _friction(data, tire, statics[a].tire_load[0])
     p[H_UNDERSTEER] = understeer_gradient(vehicle, statics)
+    p[H_YAW_A], p[H_YAW_B] = yaw_frequency_terms(vehicle, statics)
     return set_inputs(p, road=road, run=run, speed=speed)
 
 
@@ -196,6 +206,26 @@ def understeer_gradient(vehicle, statics):
     return K
 
 
+def yaw_frequency_terms(vehicle, statics):
+    """``(A [m^2/s^4], B [1/s^2])`` of the linear bicycle model's yaw natural frequency
+    ``omega^2 = A / u^2 + B`` (two-DOF bicycle, HANDLING.md 6.2): ``A = C_f C_r L^2 / (M I_z)``,
+    ``B = (b C_r - a C_f) / I_z``, axle cornering stiffnesses ``C`` [N/rad] at the static loads,
+    ``a, b`` the frame origin to the axles [m], ``M`` the total mass, ``I_z`` the whole vehicle's
+    yaw inertia about the frame origin (the unsprung masses as points at their axles)."""
+    stiff = []
+    for a, axle in enumerate(vehicle.axles):
+        tire = axle.tire_forces.tire
+        stiff.append(sum(abs(float(np.asarray(tire.cornering_stiffness(load))))
+                         for load in statics[a].tire_load))
+    front, rear = vehicle.front.x, -vehicle.rear.x
+    wheelbase = front + rear
+    inertia = vehicle.sprung.yaw_inertia + sum(
+        (axle.left.unsprung_mass + axle.right.unsprung_mass) * axle.x ** 2
+        for axle in vehicle.axles)
+    A = stiff[0] * stiff[1] * wheelbase ** 2 / (vehicle.total_mass * inertia)
+    return A, (rear * stiff[1] - front * stiff[0]) / inertia
+
+
 def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
     """Write a run's road, steering and speed inputs into ``p`` (in place; returns it)."""
     run = HandlingInput() if run is None else run
@@ -209,7 +239,8 @@ def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
     p[H_SPEED_MODE] = SPEED_MODES[run.speed_mode]
     p[H_TILT_RATE] = run.tilt_rate
     p[H_TILT_MAX] = run.tilt_max
-    p[H_PREVIEW] = run.preview_time
+    p[H_PREVIEW] = run.preview_ratio
+    p[H_LEAD] = run.preview_lead
     return p
 
 

@@ -76,7 +76,7 @@ H_MU = H + 14             # front, rear friction coefficient of the longitudinal
 H_SIGMA = H + 16          # relaxation lengths FL, FR, RL, RR [m]
 H_TILT_RATE = H + 20      # tilt-table rate [rad/s] (0: no tilt)
 H_TILT_MAX = H + 21       # largest tilt [rad]
-H_PREVIEW = H + 22        # preview time of the path-following driver [s]
+H_PREVIEW = H + 22        # the driver's yaw natural frequency over its loop's [-]
 H_SPIN_BETA = H + 23      # sideslip beyond which the run ends as spun out [rad]
 H_ROLL_LIMIT = H + 24     # roll beyond which the run ends as rolled over [rad]
 H_LIFT_LIMIT = H + 25     # both wheels of a side lifted this high: rolled over [m]
@@ -86,13 +86,19 @@ H_FZ_STATIC = H + 28      # static tire loads FL, FR, RL, RR [N]
 H_ASSEMBLE_ONLY = H + 32  # 1.0: evaluate stops after assembling the system (system_matrices)
 H_UNDERSTEER = H + 33     # the driver's understeer gradient K = F_zf/C_f - F_zr/C_r [rad per g]
 H_SPIN_YAW = H + 34       # spun out when |r| u > this factor times mu g [-]
-N_HANDLING = 35
+H_LEAD = H + 35           # the driver's feedforward takes the path's curvature this far ahead [s]
+H_YAW_A = H + 36          # the car's yaw natural frequency^2 = A / u^2 + B: A [m^2/s^4]
+H_YAW_B = H + 37          # B [1/s^2]
+N_HANDLING = 38
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
 STEER_TABLE, STEER_DRIVER = 0.0, 1.0
-# the driver's preview distance at walking pace [m]: its preview time sets it at speed
+# the driver's preview distance at walking pace [m] (its loop sets it at speed), and the step
+# of its path derivatives [m]: the lane change's path step (rollplane.lane_change.PATH_STEP),
+# many times the resampled table's spacing (1 ms of travel) and well below the path's bends
 DRIVER_MIN_PREVIEW = 2.0
+DRIVER_DIFF_STEP = 0.25
 # the tilt table's surface (docs/handling.md): friction well above any tilt a car survives
 # (tan 60 deg = 1.73), and the time over which a sliding tire's deflection returns to its limit
 TILT_FRICTION = 3.0      # [-]
@@ -185,27 +191,45 @@ RAD2DEG = 180.0 / math.pi
 # --- compiled core ---------------------------------------------------------------------------
 
 @njit(cache=True, inline='always')
+def _path_at(X, x0, dx, path):
+    """The path's ``Y`` [m], slope [-] and curvature [1/m] at ``X`` (central differences)."""
+    h = DRIVER_DIFF_STEP
+    y_mid = series_value(X, x0, dx, path)
+    y_ahead = series_value(X + h, x0, dx, path)
+    y_back = series_value(X - h, x0, dx, path)
+    slope = (y_ahead - y_back) / (2.0 * h)
+    root = math.sqrt(1.0 + slope * slope)
+    return y_mid, slope, (y_ahead - 2.0 * y_mid + y_back) / (h * h * root * root * root)
+
+
+@njit(cache=True, inline='always')
 def _driver_steer(x, p, table):
     """The path-following driver's steering-wheel angle [rad] (docs/handling.md, "the driver").
 
-    Single-point preview (Kondo's; Sharp, Casanova & Symonds 2000, section 2): the driver looks
-    the preview distance ``D = max(T_p u, DRIVER_MIN_PREVIEW)`` ahead along the direction the car
-    moves (its course angle ``psi + beta``: a sliding body's heading is not where it goes), takes
-    the miss ``e`` of that point from the path, across that direction, and asks for the arc
-    through the path point, ``kappa = 2 e / D^2``; linearised on a straight path the lateral
-    error obeys ``e'' + (2/D) e' + (2/D^2) e = 0`` in distance (damping ratio 1/sqrt(2) at any
-    speed). The curvature becomes a road-wheel angle by the vehicle's own steady yaw gain,
-    ``delta = kappa (L + K u^2 / g)`` (the inverse of ``(u/L) / (1 + K u^2/(g L))``, ``K`` the
-    linear understeer gradient [rad per g]).
+    The path's curvature ``T_lead`` ahead (feedforward: the line the car should turn on) plus a
+    single-point preview on the path's tangent (Sharp, Casanova & Symonds 2000, section 2):
+    ``kappa = kappa_path(X + u T_lead) + 2 e / D^2``, ``e = e_0 + D sin(chi_path - chi)`` the miss
+    at the preview distance ``D`` of the direction the car moves (its course angle
+    ``chi = psi + beta``: a sliding body's heading is not where it goes) from the path's tangent,
+    ``e_0`` its offset from the path. Linearised, the error obeys ``e'' + (2/D) e' + (2/D^2) e =
+    0`` in distance: damping 1/sqrt(2), natural frequency ``sqrt(2) u / D`` in time, held at
+    ``1 / H_PREVIEW`` times the car's own yaw natural frequency ``omega_z^2 = A / u^2 + B`` (the
+    bicycle model's), so the preview distance grows with speed as the car's yaw response slows.
+    The curvature becomes a road-wheel angle by the vehicle's own steady yaw gain,
+    ``delta = kappa (L + K u^2 / g)`` (the inverse of ``(u/L) / (1 + K u^2/(g L))``).
     """
     u = x[X_U]
-    distance = max(p[H_PREVIEW] * u, DRIVER_MIN_PREVIEW)
-    course = x[X_PSI] + (math.atan2(x[X_V], u) if u > 0.0 else 0.0)
-    cos_c = math.cos(course)
+    speed = max(u, 0.1)
+    omega2 = max(p[H_YAW_A] / (speed * speed) + p[H_YAW_B], 0.1 * p[H_YAW_A] / (speed * speed))
+    distance = max(p[H_PREVIEW] * math.sqrt(2.0) * speed / math.sqrt(omega2), DRIVER_MIN_PREVIEW)
     x0 = table[3, 0]
-    y_path = series_value(x[X_X] + distance * cos_c, x0, table[3, 1] - x0, table[4])
-    error = (y_path - x[X_Y]) * cos_c - distance * math.sin(course)
-    kappa = 2.0 * error / (distance * distance)
+    dx = table[3, 1] - x0
+    y_here, slope, _ = _path_at(x[X_X], x0, dx, table[4])
+    _, _, kappa_path = _path_at(x[X_X] + p[H_LEAD] * u, x0, dx, table[4])
+    course = x[X_PSI] + (math.atan2(x[X_V], u) if u > 0.0 else 0.0)
+    error = ((y_here - x[X_Y]) / math.sqrt(1.0 + slope * slope)
+             + distance * math.sin(math.atan(slope) - course))
+    kappa = kappa_path + 2.0 * error / (distance * distance)
     gain = p[fullcar.P_WHEELBASE] + p[H_UNDERSTEER] * u * u / p[fullcar.P_G]
     return p[H_RATIO] * kappa * gain
 
