@@ -182,12 +182,14 @@ class LaneChange(_SteeringInput):
         ``width`` wide) moving along the line with its heading on the line's tangent (no
         sideslip: ``margin`` [m] off each lane edge stands for it). The line is a cubic spline
         (knots every ``LINE_KNOT_STEP``), straight on the entry lane's centre up to
-        ``LINE_START`` and straight after the course; the linear programme (SciPy's HiGHS)
-        minimises the largest ``|Y''|`` under the lanes' bounds on ``Y + s Y' +- width/2`` at
-        ``LINE_BODY_POINTS`` points ``s`` along the body (small heading angles: ``cos psi`` taken
-        as 1). Its peak curvature times the speed squared is the lateral acceleration the course
-        needs: on a 1.8 m wide car with 1.25 m / 1.45 m to the axles, 0.025 1/m, 6.9 m/s^2 at
-        60 km/h and 12 m/s^2 at 80 km/h.
+        ``LINE_START`` and straight after the course, its curvature growing from zero to its
+        peak over no less than ``LINE_RAMP_TIME`` at the course's ``speed``. Two linear
+        programmes (SciPy's HiGHS) under the lanes' bounds on ``Y + s Y' +- width/2`` at
+        ``LINE_BODY_POINTS`` points ``s`` along the body (small heading angles: ``cos psi``
+        taken as 1): the least peak ``|Y''|``, then, within a thousandth of it, the least total
+        curvature (no needless weaving). Its peak curvature times the speed squared is the
+        lateral acceleration the course needs: on a 1.8 m wide car with 1.25 m / 1.45 m to the
+        axles, 0.026-0.029 1/m, 7.5 m/s^2 at 60 km/h and 14 m/s^2 at 80 km/h.
 
         Parameters
         ----------
