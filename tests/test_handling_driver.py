@@ -167,14 +167,14 @@ def test_study_lane_change_metric_is_a_number(full):
 
 
 def test_spin_out_by_a_yaw_rate_friction_cannot_give(full):
-    # a 40 deg step at 90 km/h: the yaw rate goes beyond 2 mu g / u (a_y = u r would be twice what
-    # mu = 1 allows) before the sideslip reaches 30 deg: a spin
+    # a 40 deg step at 90 km/h: the yaw rate goes beyond 3 mu g / u (a_y = u r would be three
+    # times what mu = 1 allows) before the sideslip reaches 30 deg: a spin
     result = rollplane.simulate(full, input="step-steer", steer=40.0, speed=90.0 * KMH,
                                 duration=5.0)
     assert result.status == "spun out"
     frame = result.to_pandas()
     last = frame.iloc[-1]
-    assert abs(np.radians(last["r_deg_s"])) * last["u"] > 1.99 * G
+    assert abs(np.radians(last["r_deg_s"])) * last["u"] > 2.99 * G
     assert abs(last["beta_deg"]) < 30.0
     assert frame["t"].iloc[-1] < 5.0
     # a controlled step steer runs to its end, its yaw rate within what friction allows
@@ -183,3 +183,8 @@ def test_spin_out_by_a_yaw_rate_friction_cannot_give(full):
     assert calm.status == "ok"
     frame = calm.to_pandas()
     assert np.max(np.abs(np.radians(frame["r_deg_s"]) * frame["u"])) < G
+    # a sine with dwell at 6.5 A (A = 27 deg) that recovers: its yaw-rate transient (2 mu g)
+    # is not a spin
+    recovers = rollplane.simulate(full, input="sine-dwell", steer=6.5 * 27.0, speed=80.0 * KMH,
+                                  duration=5.0, damper="bilinear", zeta_c=0.1, rho=5.0)
+    assert recovers.status == "ok" and recovers.to_pandas()["t"].iloc[-1] == pytest.approx(5.0)

@@ -46,10 +46,11 @@ DEFAULT_SPEED_GAIN = 2.0        # [1/s]: the speed controller's bandwidth (hold 
 DEFAULT_SPIN_BETA_DEG = 30.0    # [deg]
 DEFAULT_ROLL_LIMIT_DEG = 45.0   # [deg]
 DEFAULT_LIFT_LIMIT = 0.25       # [m]
-# a spin-out: the yaw rate beyond twice what friction allows a steady turn, |r| u > 2 mu g; a
-# controlled car's transient overshoots its steady yaw rate by tens of per cent (ISO 7401), so
+# a spin-out: the yaw rate beyond three times what friction allows a steady turn, |r| u > 3 mu g.
+# On the default car the controlled runs' transients stay below 2.3 mu g (the sine with dwell at
+# 4.5-6.5 A, that recovers or spins only later by its sideslip), a spinning car passes 3.8, so
 # the factor needs no time held (docs/handling.md, "runs that end early")
-DEFAULT_SPIN_YAW_FACTOR = 2.0   # [-]
+DEFAULT_SPIN_YAW_FACTOR = 3.0   # [-]
 # the driver's error loop runs at a quarter of the car's yaw natural frequency: slow enough
 # that the car follows its steering at any speed (a loop within a factor 2-3 of the car's yaw
 # mode oscillates on the default car at 25 m/s), the path's curvature feedforward doing the
