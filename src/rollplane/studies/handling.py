@@ -25,7 +25,8 @@ The runs (speeds in m/s; 80 km/h = 22.2 m/s):
   each capped at 300 deg;
 - ``fishhook`` (NHTSA roll-rate-feedback fishhook): 6.5 A at 720 deg/s, coasting from 35, 40, 45,
   50 mph;
-- ``lane_change`` (ISO 3888-2): the preview driver through the course at :data:`LANE_SPEEDS_KMH`;
+- ``lane_change`` (ISO 3888-2): the model's driver on the driving line through the course at
+  :data:`LANE_SPEEDS_KMH`;
 - ``rollover``: SSF ``T / 2h`` from the vehicle data, the tilt table (``input="tilt-table"``), the
   ramp steer's ``a_y`` at the first wheel lift.
 """
