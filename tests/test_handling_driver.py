@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 
 import rollplane
-from rollplane.measures import handling as hm
 from rollplane.steering import KMH, LaneChange
 from rollplane.studies import handling as study
 
@@ -140,7 +139,7 @@ def test_driver_converges_to_an_offset_path_without_oscillating(full, speed, off
     result = rollplane.simulate(full, steering=_OffsetPath(offset, speed), duration=8.0)
     assert result.status == "ok"
     frame = result.to_pandas()
-    X, Y = frame["X"].to_numpy(), frame["Y"].to_numpy()
+    Y = frame["Y"].to_numpy()
     # settles on the path: within 1 mm after 8 s, heading straight
     assert abs(Y[-1] - offset) < 1e-3 and abs(frame["psi_deg"].iloc[-1]) < 0.05
     # without oscillating: the preview loop's damping ratio is 1/sqrt(2) (4.3 % overshoot in

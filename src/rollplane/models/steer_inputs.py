@@ -3,8 +3,8 @@
 ``rollplane.simulate(vehicle, input="step-steer", steer=<deg>, ...)`` and the CLI come here. The
 steering inputs themselves are :mod:`rollplane.steering`'s (``steering_input(name, ...)``: each
 has ``steer_table(duration)`` -> ``2 x n [t [s], delta_sw [rad]]``, ``speed_mode`` and
-``speed``; the lane change's ``driving_line(length_front, length_rear)`` -> ``2 x n [X [m], Y [m]]`` is followed by
-the model's preview driver); an input object may be passed as it is (``steering=``).
+``speed``; the lane change's ``driving_line(length_front, length_rear)`` -> ``2 x n [X [m],
+Y [m]]`` is followed by the model's driver); an input object may be passed as it is (``steering=``).
 Steering-wheel angles are in degrees, positive to the RIGHT (SAE). This module only turns them
 into the model's tables; the tilt table (a vehicle at rest, gravity turning in the roll plane
 at ``tilt_rate``, default 0.5 deg/s) is the model's own input.
