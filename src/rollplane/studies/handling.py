@@ -25,7 +25,8 @@ The runs (speeds in m/s; 80 km/h = 22.2 m/s):
   each capped at 300 deg;
 - ``fishhook`` (NHTSA roll-rate-feedback fishhook): 6.5 A at 720 deg/s, coasting from 35, 40, 45,
   50 mph;
-- ``lane_change`` (ISO 3888-2): the preview driver through the course at :data:`LANE_SPEEDS_KMH`;
+- ``lane_change`` (ISO 3888-2): the model's driver on the driving line through the course at
+  :data:`LANE_SPEEDS_KMH`;
 - ``rollover``: SSF ``T / 2h`` from the vehicle data, the tilt table (``input="tilt-table"``), the
   ramp steer's ``a_y`` at the first wheel lift.
 """
@@ -63,7 +64,9 @@ FISHHOOK_SCALE = 6.5               # x A
 FISHHOOK_RATE_DEG_S = 720.0
 FISHHOOK_SPEEDS_MPH = (35.0, 40.0, 45.0, 50.0)
 FISHHOOK_DURATION_S = 6.0
-LANE_SPEEDS_KMH = (60.0, 70.0, 80.0, 90.0)
+# from a speed every car drives cleanly up past the limit of the default one (clean to 45 km/h:
+# docs/handling.md), in 5 km/h steps
+LANE_SPEEDS_KMH = (40.0, 45.0, 50.0, 55.0, 60.0, 70.0, 80.0)
 TILT_RATE_DEG_S = 2.5              # [deg/s]: slow against the 1-2 Hz body modes
 TILT_DURATION_S = 24.0             # [s]: up to 60 deg
 DEFAULT_DAMPERS = ("linear", "bilinear_0.1_5")
