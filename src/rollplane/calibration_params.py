@@ -33,7 +33,8 @@ _FIELD_UNITS = {
     "rho": "-", "compression_low": "N s/m", "compression_high": "N s/m", "rebound_low": "N s/m",
     "rebound_high": "N s/m", "compression_knee": "m/s", "rebound_knee": "m/s",
     "strut_lower_mount_ratio": "-", "arb_link_ratio": "-", "x_to_front_axle": "m",
-    "x_to_rear_axle": "m", "wheelbase": "m",
+    "x_to_rear_axle": "m", "wheelbase": "m", "C_alpha": "N/rad", "C_gamma": "N/rad",
+    "C_kappa": "N", "mu": "-",
 }
 
 
@@ -71,6 +72,15 @@ def load_vehicle_data(vehicle=None, model="half"):
         raise TypeError("vehicle: give the vehicle file's path (the fitted vehicle file is "
                         f"written from it), got {type(vehicle).__name__}")
     return read_toml(vehicle, "vehicle file", VehicleError), str(vehicle)
+
+
+def vehicle_path(name, full):
+    """The vehicle-file path of a parameter name: on a full vehicle an axle's short name
+    (``front.tire_forces.C_alpha``) is ``axles.front.tire_forces.C_alpha``; else the name."""
+    axle, sep, rest = name.partition(".")
+    if full and sep and axle in AXLES and _split_axle(name)[0] is None:
+        return f"axles.{axle}.{rest}"
+    return name
 
 
 def damper_names(name):
@@ -125,13 +135,13 @@ def parse_parameters(spec, vehicle_data, vehicle):
             current, unit = damper_start[key], "-"
         elif "." in name:
             try:
-                current = quantity_si(_lookup(lookup_data, name), name)
+                current = quantity_si(_lookup(lookup_data, vehicle_path(name, full)), name)
             except DesignSpaceError as exc:
                 raise CalibrationError(_params_message(exc)) from None
             except VehicleError as exc:
                 raise CalibrationError(f"--params: parameter {exc}") from None
             unit = _FIELD_UNITS.get(name.rsplit(".", 1)[-1], "SI")
-            _check_damper_path(name, vehicle, fitted_axles)
+            _check_damper_path(vehicle_path(name, full), vehicle, fitted_axles)
         else:
             axles = "zeta_c, rho, front.zeta_c, rear.rho" if full else "zeta_c, rho"
             example = ("sprung.pitch_inertia or axles.rear.corners.right.tire.vertical_damping"
@@ -251,8 +261,10 @@ def fitted_vehicle_data(vehicle_data, values):
     values : dict
         ``{name: value}``.
     """
-    paths = {k: v for k, v in values.items() if _split_axle(k)[1] not in BILINEAR}
-    dampers = {k: v for k, v in values.items() if k not in paths}
+    full = file_model(vehicle_data) == "full"
+    paths = {vehicle_path(k, full): v for k, v in values.items()
+             if _split_axle(k)[1] not in BILINEAR}
+    dampers = {k: v for k, v in values.items() if _split_axle(k)[1] in BILINEAR}
     data = apply_vehicle_values(vehicle_data, paths)
     if not dampers:
         return data

@@ -29,6 +29,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .. import models
+
 from .channels import (ChannelMap, ChannelMapError, SignalSpec, channel_map, identity_map,
                        read_channel_map, read_signal, to_si)
 from .compare import (Comparison, channel_metrics, check_model, compare, load_runs,
@@ -88,25 +90,31 @@ def read_measured(path, name=None, *, channels=None, model="half", kind=None, sp
     if not (isinstance(rate, (int, float)) and rate > 0 and rate < float("inf")):
         raise MeasuredRunError(f"{where}: the resampling rate must be a number > 0 [Hz], got "
                                f"{rate!r}")
-    cmap = _as_map(channels, model)
+    cmap = _as_map(channels, model, kind)
+    kind = kind if kind is not None or cmap is None else cmap.kind
+    if kind is not None and kind not in models.run_kinds(model):
+        raise MeasuredRunError(f"{where}: run kind {kind!r} is not one of the {model} model's "
+                               f"({', '.join(models.run_kinds(model))})")
+    # the signals of the model that drives the run (a full vehicle's steering run: handling)
+    signal_model = models.run_model(model, kind)
     recording = open_recording(path, cmap.time if cmap is not None else None)
     try:
         ignored = []
         if cmap is None:
             if recording.format != "mdf":
                 # a table without a map: every column must be a model signal (typos refused)
-                check_names([TIME_COLUMN, *recording.names], where, model)
-            cmap, ignored = identity_map(recording, model)
+                check_names([TIME_COLUMN, *recording.names], where, signal_model)
+            cmap, ignored = identity_map(recording, signal_model)
         else:
             mapped = set(cmap.channels)
             ignored = [c for c in recording.names if c not in mapped]
         series, units = {}, {}
         for spec in cmap.signals:
-            time, values, unit = read_signal(recording, spec, model)
+            time, values, unit = read_signal(recording, spec, signal_model)
             series[spec.signal] = (time, values)
             units[spec.signal] = {"channel": spec.channel, "unit": unit}
         if not series:
-            raise MeasuredRunError(f"{where}: no channel is a model signal of the {model} model "
+            raise MeasuredRunError(f"{where}: no channel is a model signal of the {signal_model} model "
                                    f"(give a channel map; channels: "
                                    f"{', '.join(recording.names[:12])}"
                                    f"{' ...' if len(recording.names) > 12 else ''})")
@@ -140,17 +148,17 @@ def read_measured(path, name=None, *, channels=None, model="half", kind=None, sp
     columns = {TIME_COLUMN: time, **inputs, **outputs}
     points = {s.signal: s.point for s in cmap.signals if s.point is not None}
     return checked_run(columns, name or path.stem, str(path), line_offset, model=model,
-                       kind=kind if kind is not None else cmap.kind,
+                       kind=kind,
                        speed=speed if speed is not None else cmap.speed, points=points,
                        info=info)
 
 
-def _as_map(channels, model):
+def _as_map(channels, model, kind=None):
     if channels is None or isinstance(channels, ChannelMap):
         return channels
     if isinstance(channels, dict):
-        return channel_map(channels, model)
-    return read_channel_map(channels, model)
+        return channel_map(channels, model, kind=kind)
+    return read_channel_map(channels, model, kind)
 
 
 __all__ = [

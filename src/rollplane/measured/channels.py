@@ -32,8 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .run import (ACCELEROMETER_PREFIX, MeasuredRunError, input_names, model_module,
-                  output_names, signal_unit)
+from .. import models
+from .run import ACCELEROMETER_PREFIX, MeasuredRunError, input_names, output_names, signal_unit
 
 MAP_TABLES = ("run", "inputs", "outputs", "accelerometers")
 RUN_KEYS = ("kind", "speed", "time", "start")
@@ -143,7 +143,7 @@ class ChannelMap:
         return tuple(s.channel for s in self.signals)
 
 
-def read_channel_map(path, model="half"):
+def read_channel_map(path, model="half", kind=None):
     """Read and check a channel map TOML file for ``model`` (ChannelMapError naming the key)."""
     path = Path(path)
     try:
@@ -153,11 +153,16 @@ def read_channel_map(path, model="half"):
         raise ChannelMapError(f"channel map {path}: cannot read it ({exc.strerror})") from None
     except tomllib.TOMLDecodeError as exc:
         raise ChannelMapError(f"channel map {path}: not valid TOML ({exc})") from None
-    return channel_map(data, model, str(path))
+    return channel_map(data, model, str(path), kind)
 
 
-def channel_map(data, model="half", source="map"):
-    """A :class:`ChannelMap` from its TOML data (a dict) for ``model``."""
+def channel_map(data, model="half", source="map", kind=None):
+    """A :class:`ChannelMap` from its TOML data (a dict) for ``model``.
+
+    ``kind`` (the caller's, e.g. ``--kind``) wins over the map's ``[run] kind``: the run's kind
+    says which model's signals the map names (a full vehicle's ``steering`` run: the handling
+    model's, :func:`rollplane.models.run_model`).
+    """
     where = f"channel map {source}"
     for key in data:
         if key not in MAP_TABLES:
@@ -168,11 +173,13 @@ def channel_map(data, model="half", source="map"):
         if key not in RUN_KEYS:
             raise ChannelMapError(f"{where}: [run] has no key {key!r} (keys: "
                                   f"{', '.join(RUN_KEYS)})")
-    kind = run.get("kind")
-    kinds = model_module(model).RUN_KINDS
+    override, kind = kind, run.get("kind")
+    kinds = models.run_kinds(model)
     if kind is not None and kind not in kinds:
         raise ChannelMapError(f"{where}: [run] kind {kind!r} is not a run of the {model} model "
                               f"({', '.join(kinds)})")
+    # the signals are those of the model that drives the run
+    model = models.run_model(model, override if override is not None else kind)
     speed = run.get("speed")
     if speed is not None:
         speed = _speed(speed, f"{where}: [run] speed")

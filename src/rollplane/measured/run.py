@@ -28,28 +28,29 @@ class MeasuredRunError(ValueError):
     """An unusable measured run; the message names the file, channel, unit or row."""
 
 
-def model_module(model):
-    """The model module of a model name (``"half"``, ``"full"``)."""
-    return models.module(model)
+def model_module(model, kind=None):
+    """The model module that drives a run of kind ``kind`` of a ``model`` vehicle (``"half"``,
+    ``"full"``; a full vehicle's ``steering`` run: the handling model, :func:`models.run_model`)."""
+    return models.module(models.run_model(model, kind))
 
 
-def input_names(model="half"):
+def input_names(model="half", kind=None):
     """The input signals a measured run of ``model`` may give (the module's MEASURED_INPUTS)."""
-    return tuple(model_module(model).MEASURED_INPUTS)
+    return tuple(model_module(model, kind).MEASURED_INPUTS)
 
 
-def output_names(model="half"):
+def output_names(model="half", kind=None):
     """The model's output columns (its OUTPUT_COLUMNS), less time and the measured inputs."""
-    inputs = set(input_names(model))
-    return tuple(name for name, _, _ in model_module(model).OUTPUT_COLUMNS
+    inputs = set(input_names(model, kind))
+    return tuple(name for name, _, _ in model_module(model, kind).OUTPUT_COLUMNS
                  if name != TIME_COLUMN and name not in inputs)
 
 
-def signal_unit(name, model="half"):
+def signal_unit(name, model="half", kind=None):
     """The SI unit of a model signal or a body-point accelerometer channel."""
     if name.startswith(ACCELEROMETER_PREFIX):
         return "m/s^2"
-    units = {n: u for n, u, _ in model_module(model).OUTPUT_COLUMNS}
+    units = {n: u for n, u, _ in model_module(model, kind).OUTPUT_COLUMNS}
     return units[name]
 
 
@@ -124,11 +125,11 @@ class MeasuredRun:
 
     def unit(self, channel):
         """The SI unit of a channel or input of this run."""
-        return signal_unit(channel, self.model)
+        return signal_unit(channel, self.model, self.kind)
 
     def input(self, name):
         """An input [SI], zero when the run has none."""
-        names = input_names(self.model)
+        names = input_names(self.model, self.kind)
         if name not in names:
             raise KeyError(f"{name!r} is not an input ({', '.join(names)})")
         return self.inputs.get(name, np.zeros_like(self.time))
@@ -150,8 +151,8 @@ class MeasuredRun:
         grid = self.input_grid()
         signals = {k: np.interp(grid, self.model_time, v) for k, v in self.inputs.items()}
         try:
-            options = model_module(self.model).measured_inputs(self.kind, grid, signals,
-                                                               self.speed)
+            options = model_module(self.model, self.kind).measured_inputs(
+                self.kind, grid, signals, self.speed)
         except ValueError as exc:
             raise MeasuredRunError(f"measured run {self.source}: {exc}") from None
         return {**options, "duration": self.duration}
@@ -205,7 +206,7 @@ def measured_run(time, inputs, channels, name="run", source="arrays", *, model="
         ``{channel: (x, y, z)}`` body points of accelerometers [m].
     """
     where = f"measured run {source}"
-    known_inputs = input_names(model)
+    known_inputs = input_names(model, kind)
     for key in inputs:
         if key not in known_inputs:
             raise MeasuredRunError(f"{where}: {key!r} is not an input column "
@@ -219,10 +220,10 @@ def measured_run(time, inputs, channels, name="run", source="arrays", *, model="
                        points=points, info=info)
 
 
-def check_names(names, where, model="half"):
+def check_names(names, where, model="half", kind=None):
     """Refuse a set of column names that is not a measured run of ``model`` (module docstring)."""
-    inputs = input_names(model)
-    outputs = output_names(model)
+    inputs = input_names(model, kind)
+    outputs = output_names(model, kind)
     known = (TIME_COLUMN,) + inputs + outputs
     if TIME_COLUMN not in names:
         raise MeasuredRunError(f"{where}: no time column {TIME_COLUMN!r} (columns: "
@@ -232,7 +233,7 @@ def check_names(names, where, model="half"):
             close = difflib.get_close_matches(name, known, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise MeasuredRunError(f"{where}: column {name!r} is not an output of the model "
-                                   f"(see rollplane.{model_module(model).__name__.split('.')[-1]}"
+                                   f"(see rollplane.{model_module(model, kind).__name__.split('.')[-1]}"
                                    f".OUTPUT_COLUMNS{hint})")
     if not set(inputs) & set(names):
         raise MeasuredRunError(f"{where}: no input column: give the input the vehicle saw, "
@@ -250,12 +251,12 @@ def checked_run(columns, name, source, line_offset, *, model="half", kind=None, 
     arrays.
     """
     where = f"measured run {source}"
-    module = model_module(model)
     kind = default_kind(model) if kind is None else kind
-    if kind not in module.RUN_KINDS:
+    kinds = models.run_kinds(model)
+    if kind not in kinds:
         raise MeasuredRunError(f"{where}: run kind {kind!r} is not one of the {model} model's "
-                               f"({', '.join(module.RUN_KINDS)})")
-    check_names(list(columns), where, model)
+                               f"({', '.join(kinds)})")
+    check_names(list(columns), where, model, kind)
 
     def row_text(i):
         return f"row {i + 1}" + (f" (line {i + line_offset})" if line_offset else "")
@@ -286,7 +287,7 @@ def checked_run(columns, name, source, line_offset, *, model="half", kind=None, 
         i = int(bad[0]) + 1
         raise MeasuredRunError(f"{where}: column {TIME_COLUMN!r}, {row_text(i)}: time "
                                f"{t[i]:.9g} s does not increase (previous {t[i - 1]:.9g} s)")
-    known_inputs = input_names(model)
+    known_inputs = input_names(model, kind)
     inputs = {k: v for k, v in arrays.items() if k in known_inputs}
     channels = {k: v for k, v in arrays.items() if k not in known_inputs}
     points = dict(points or {})
@@ -309,7 +310,7 @@ def run_summary(run):
             **({"speed_m_s": run.speed} if run.speed is not None else {}),
             "samples": int(run.time.size), "duration_s": run.duration,
             "inputs": {name: ("measured" if name in run.inputs else "zero (not in the file)")
-                       for name in input_names(run.model)},
+                       for name in input_names(run.model, run.kind)},
             # the model starts at rest on a level road: inputs should start at zero
             "first_inputs": {name: float(values[0]) for name, values in run.inputs.items()},
             "channels": list(run.channel_names),

@@ -20,6 +20,9 @@ MODEL_MODULES = {
 # inputs that steer the vehicle (HANDLING.md 3): they run the handling model of a full vehicle
 STEERING_INPUTS = ("ramp-steer", "step-steer", "sine-steer", "sweep-steer", "sine-dwell",
                    "fishhook", "lane-change", "steer-table", "tilt-table")
+# measured runs of a vehicle that another model runs, by the run's kind (the other module's
+# RUN_KINDS): a full vehicle's steering run is a run of its handling model (HANDLING.md 3)
+RUN_MODELS = {"full": ("handling",)}
 
 
 def module(name):
@@ -53,3 +56,23 @@ def model_for(vehicle, input=None, steering=None):
         require_handling_data(vehicle, what)
         return module("handling")
     return model_of(vehicle)
+
+
+def run_kinds(model):
+    """``{kind: description}`` of the measured runs of a ``model`` vehicle: its module's
+    ``RUN_KINDS``, then those of the models that run it (:data:`RUN_MODELS`)."""
+    kinds = dict(module(model).RUN_KINDS)
+    for other in RUN_MODELS.get(model, ()):
+        kinds.update(module(other).RUN_KINDS)
+    return kinds
+
+
+def run_model(model, kind=None):
+    """The model name whose module drives a measured run of kind ``kind`` of a ``model``
+    vehicle: a model of :data:`RUN_MODELS` that declares the kind, else ``model`` itself
+    (also for None or an unknown kind, which the run's checks refuse by name)."""
+    if kind is not None and kind not in module(model).RUN_KINDS:
+        for other in RUN_MODELS.get(model, ()):
+            if kind in module(other).RUN_KINDS:
+                return other
+    return model

@@ -382,3 +382,54 @@ def system_matrices(spec, x, t=0.0):
         mass[3 + k, 3 + k] = work[w + K_D]
         rhs[3 + k] = work[w + K_RHS]
     return mass, rhs
+
+
+# --- measured runs (rollplane.measured) ----------------------------------------------------------
+
+# a steering run: the driver's steering-wheel angle and the forward speed (HANDLING.md 3)
+MEASURED_INPUTS = ("delta_sw_deg", "u")
+RUN_KINDS = {
+    "steering": "a steering run on a flat road: the steering-wheel angle delta_sw_deg drives the "
+                "steering, the measured speed u is the held speed's reference (or [run] speed "
+                "held without a u channel)",
+}
+
+
+def measured_inputs(kind, t, signals, speed=None):
+    """Keyword arguments of :func:`rollplane.simulate` that drive the handling model with a
+    measured steering run: a :class:`~rollplane.steering.SteerTable` of the steering-wheel
+    angle, the speed held to the measured ``u`` (its first sample the initial speed), or held
+    at ``speed`` without one (HANDLING.md 3, ``steer-table``).
+
+    Parameters
+    ----------
+    kind : str
+        A key of :data:`RUN_KINDS`.
+    t : ndarray
+        Uniform times from 0 [s].
+    signals : dict of str to ndarray
+        ``delta_sw_deg`` [deg] (positive right) and optionally ``u`` [m/s] on ``t``.
+    speed : float, optional
+        The held forward speed [m/s] of a run without a ``u`` channel.
+    """
+    from ..steering import SteerTable
+
+    if kind not in RUN_KINDS:
+        raise ValueError(f"run kind {kind!r}: a handling run is one of {', '.join(RUN_KINDS)}")
+    if "delta_sw_deg" not in signals:
+        raise ValueError("a steering run needs the steering-wheel angle delta_sw_deg as an input")
+    measured_speed = signals.get("u")
+    if measured_speed is not None:
+        if np.any(measured_speed <= 0):
+            i = int(np.flatnonzero(measured_speed <= 0)[0])
+            raise ValueError(f"input u: the speed must stay > 0 m/s in a steering run, got "
+                             f"{measured_speed[i]:.6g} m/s at t = {t[i]:.6g} s")
+        initial = float(measured_speed[0])
+    else:
+        if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
+            raise ValueError(f"a steering run without a measured speed u needs its held speed "
+                             f"> 0 [m/s] ([run] speed or --speed), got {speed!r}")
+        initial = float(speed)
+    table = SteerTable(time=t, steer=signals["delta_sw_deg"], speed=initial,
+                       speed_column=measured_speed, source="measured run")
+    return {"input": "steer-table", "steering": table}
