@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 from .synthesis.space import (AXLES, BILINEAR, MULTISTAGE, DesignSpaceError, _lookup,
                               _split_axle, apply_vehicle_values, parse_variables, resolved_data)
+from .tires._layout import MF_SCALING
 from .vehicle import (VehicleError, any_vehicle_from_dict, default_full_vehicle_text,
                       default_vehicle_text, file_model, quantity_si, read_toml)
 
@@ -76,11 +77,45 @@ def load_vehicle_data(vehicle=None, model="half"):
 
 def vehicle_path(name, full):
     """The vehicle-file path of a parameter name: on a full vehicle an axle's short name
-    (``front.tire_forces.C_alpha``) is ``axles.front.tire_forces.C_alpha``; else the name."""
+    (``front.tire_forces.C_alpha``) is ``axles.front.tire_forces.C_alpha``, and a .tir scaling
+    factor under ``tire_forces`` (``front.tire_forces.LMUY``) is in its ``scaling`` table
+    (``axles.front.tire_forces.scaling.LMUY``); else the name."""
     axle, sep, rest = name.partition(".")
     if full and sep and axle in AXLES and _split_axle(name)[0] is None:
-        return f"axles.{axle}.{rest}"
+        name = f"axles.{axle}.{rest}"
+    parts = name.split(".")
+    if full and len(parts) == 4 and parts[0] == "axles" and parts[2] == "tire_forces" \
+            and parts[3] in MF_SCALING:
+        name = ".".join(parts[:3] + ["scaling", parts[3]])
     return name
+
+
+def _scaling_start(path, vehicle):
+    """``(axle, factor)`` of a .tir scaling path ``axles.AXLE.tire_forces.scaling.KEY``: the
+    value the axle's Magic Formula tire uses (the vehicle file's, else the .tir file's); None
+    for any other path. CalibrationError on an axle without a Magic Formula tire."""
+    parts = path.split(".")
+    if not (len(parts) == 5 and parts[0] == "axles" and parts[2:4] == ["tire_forces",
+                                                                        "scaling"]):
+        return None
+    forces = vehicle.axle(parts[1]).tire_forces
+    if forces is None or forces.model != "magic-formula":
+        model = "no tire_forces" if forces is None else f"a {forces.model} tire"
+        raise CalibrationError(f"--params: parameter {parts[1]}.tire_forces.{parts[4]}: a "
+                               f"scaling factor of a Magic Formula tire; the {parts[1]} axle "
+                               f"has {model} (fit {parts[1]}.tire_forces.C_alpha)")
+    return forces.tire.coefficients[parts[4]]
+
+
+def _with_scaling_tables(data, paths):
+    """``data`` (resolved) with the ``scaling`` tables the scaling ``paths`` write into."""
+    for path in paths:
+        parts = path.split(".")
+        if len(parts) == 5 and parts[2:4] == ["tire_forces", "scaling"]:
+            forces = data.get("axles", {}).get(parts[1], {}).get("tire_forces")
+            if isinstance(forces, dict):
+                forces.setdefault("scaling", {})
+    return data
 
 
 def damper_names(name):
@@ -133,6 +168,9 @@ def parse_parameters(spec, vehicle_data, vehicle):
                                        f"(give {base})")
             key = f"{axle or 'front'}.{base}" if full else base
             current, unit = damper_start[key], "-"
+        elif "." in name and full and (_scaling_start(vehicle_path(name, full), vehicle)
+                                       is not None):
+            current, unit = _scaling_start(vehicle_path(name, full), vehicle), "-"
         elif "." in name:
             try:
                 current = quantity_si(_lookup(lookup_data, vehicle_path(name, full)), name)
@@ -265,6 +303,8 @@ def fitted_vehicle_data(vehicle_data, values):
     paths = {vehicle_path(k, full): v for k, v in values.items()
              if _split_axle(k)[1] not in BILINEAR}
     dampers = {k: v for k, v in values.items() if _split_axle(k)[1] in BILINEAR}
+    if full and paths:
+        vehicle_data = _with_scaling_tables(resolved_data(vehicle_data), paths)
     data = apply_vehicle_values(vehicle_data, paths)
     if not dampers:
         return data

@@ -14,6 +14,7 @@
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -85,6 +86,21 @@ class MagicFormulaTire:
         if not pressure > 0.0:
             raise ValueError(f"pressure: must be > 0 Pa, got {pressure!r}")
         coefficients = dict(self.coefficients, PRESSURE=pressure)
+        return MagicFormulaTire(self.name, self.path, self.format, self.kind, self.tyreside,
+                                coefficients, self.values)
+
+    def with_scaling(self, factors):
+        """The same tire with scaling factors replaced: ``{key: value}`` of the .tir file's
+        ``L*`` keys (:data:`MF_SCALING`, e.g. ``LMUY``), each a finite number >= 0 [-].
+        ValueError naming an unknown key or a bad value."""
+        for key, value in factors.items():
+            if key not in MF_SCALING:
+                raise ValueError(f"{key!r} is not a scaling factor of the .tir file "
+                                 f"({', '.join(MF_SCALING)})")
+            if isinstance(value, bool) or not isinstance(value, (int, float)) \
+                    or not math.isfinite(value) or value < 0:
+                raise ValueError(f"{key}: must be a number >= 0, got {value!r}")
+        coefficients = dict(self.coefficients, **{k: float(v) for k, v in factors.items()})
         return MagicFormulaTire(self.name, self.path, self.format, self.kind, self.tyreside,
                                 coefficients, self.values)
 

@@ -10,7 +10,9 @@ File layout (docs/vehicle_file.md, "Handling data"):
   ``model = "linear"`` with ``C_alpha`` [N/rad] per tire at its static load, ``C_gamma`` [N/rad],
   ``mu`` [-], ``sigma_y`` [m] or ``"C_alpha/K_tl"``, ``load_sensitive`` [bool]; or
   ``model = "magic-formula"`` with ``file`` (a .tir file relative to the vehicle file, or the name
-  of a tire shipped in the package) and ``sigma_y``.
+  of a tire shipped in the package) and ``sigma_y``; an optional
+  ``[axles.front.tire_forces.scaling]`` sets scaling factors of the .tir file (``LMUY = 0.9``,
+  any of its ``L*`` keys), replacing the file's values.
 - ``[steering]``: ``ratio`` [-], ``ackermann`` [-], optional ``bump_steer_front``,
   ``bump_steer_rear`` [rad/m; "deg/m" accepted], ``roll_steer_front``, ``roll_steer_rear``
   [rad/rad = deg/deg].
@@ -35,6 +37,7 @@ DRIVEN_AXLES = ("front", "rear")
 
 _LINEAR = ("model", "C_alpha", "C_gamma", "mu", "sigma_y", "load_sensitive")
 _MAGIC_FORMULA = ("model", "file", "sigma_y")
+_MAGIC_FORMULA_OPTIONAL = ("scaling",)   # [..tire_forces.scaling]: L* keys over the .tir's
 _STEERING = ("ratio", "ackermann")
 _STEERING_OPTIONAL = ("bump_steer_front", "bump_steer_rear", "roll_steer_front",
                       "roll_steer_rear")
@@ -77,6 +80,9 @@ class TireForces:
         Magic Formula: the .tir file (resolved, absolute).
     packaged : str or None
         Magic Formula: the name of the packaged tire file, when chosen by name.
+    scaling : tuple
+        Magic Formula: ``((key, value), ...)`` of the vehicle file's scaling factors that
+        replace the .tir file's (``LMUY`` ...), applied to :attr:`tire`.
     tire : LinearTire or MagicFormulaTire
         The :mod:`rollplane.tires` object (``tire.parameter_block(side)`` for the compiled
         model); a linear tire is built from the fields above on first use.
@@ -93,10 +99,11 @@ class TireForces:
     file: Path | None = None
     packaged: str | None = None
     magic_formula_tire: object = field(default=None, repr=False)
+    scaling: tuple = ()
 
     def _key(self):
         return (self.model, self.sigma_y, self.C_alpha, self.C_gamma, self.mu,
-                self.load_sensitive, self.file, self.packaged)
+                self.load_sensitive, self.file, self.packaged, self.scaling)
 
     def __eq__(self, other):
         # the file's data: a Magic Formula tire is the file it was read from; fz_nominal and
@@ -272,10 +279,19 @@ def read_tire_forces(table, where, *, static_load, lateral_stiffness, base_dir=N
         return TireForces(model=model, sigma_y=sigma_y, C_alpha=c_alpha, C_gamma=c_gamma, mu=mu,
                           load_sensitive=load_sensitive, fz_nominal=float(static_load),
                           lateral_stiffness=float(lateral_stiffness))
-    _keys(table, _MAGIC_FORMULA, (), where)
+    _keys(table, _MAGIC_FORMULA, _MAGIC_FORMULA_OPTIONAL, where)
     tire, path, packaged = _magic_formula_tire(table["file"], f"{where}.file", base_dir)
+    scaling = table.get("scaling", {})
+    if not isinstance(scaling, dict):
+        raise VehicleError(f"{where}.scaling: expected a table of .tir scaling factors "
+                           f"(LMUY = 0.9), got {scaling!r}")
+    try:
+        tire = tire.with_scaling(scaling)
+    except ValueError as exc:
+        raise VehicleError(f"{where}.scaling: {exc}") from None
     return TireForces(model=model, sigma_y=sigma_y, file=path, packaged=packaged,
-                      lateral_stiffness=float(lateral_stiffness), magic_formula_tire=tire)
+                      lateral_stiffness=float(lateral_stiffness), magic_formula_tire=tire,
+                      scaling=tuple(sorted((k, float(v)) for k, v in scaling.items())))
 
 
 def _sigma_y(value, where):

@@ -109,6 +109,9 @@ def _tire_forces_lines(data, table, relative_to):
             file = str(data.file)
         lines += [_kv(f"file = {json.dumps(file)}", "tire property file (.tir)"),
                   _kv(f"sigma_y = {sigma}", "relaxation length")]
+        if data.scaling:
+            lines += [f"\n[{table}.scaling]"] + [f"{key} = {_number(value)}"
+                                                 for key, value in data.scaling]
     return lines
 
 
