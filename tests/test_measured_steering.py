@@ -144,3 +144,78 @@ def test_steering_run_without_the_steering_wheel_angle_is_refused(files, tmp_pat
     path.write_text(MAP.replace('delta_sw_deg = "SWA"\n', ''))
     with pytest.raises(MeasuredRunError, match="needs the steering-wheel angle delta_sw_deg"):
         read_measured(files["csv"], channels=path, model="full")
+
+
+# --- a Magic Formula tire's .tir scaling factor ------------------------------------------
+
+def _magic_formula_data(**front):
+    """The default full vehicle on the packaged .tir tire (the rear ``same_as`` the front)."""
+    data, _ = load_vehicle_data(model="full")
+    data["axles"]["front"]["tire_forces"] = {"model": "magic-formula",
+                                             "file": "rollplane_205_55R16",
+                                             "sigma_y": "C_alpha/K_tl", **front}
+    return data
+
+
+def test_scaling_table_overrides_the_tir_factor_and_is_written_back(tmp_path):
+    from rollplane.vehicle.writing import full_vehicle_to_toml
+
+    vehicle = any_vehicle_from_dict(_magic_formula_data(scaling={"LMUY": 0.9}), "mf")
+    assert vehicle.front.tire_forces.tire.coefficients["LMUY"] == 0.9
+    plain = any_vehicle_from_dict(_magic_formula_data(), "mf")
+    # the .tir file's own factor otherwise (1 in the packaged file, checked against its text)
+    assert plain.front.tire_forces.tire.coefficients["LMUY"] == 1.0
+    # the compiled block carries it: the peak side force scales with LMUY (Pacejka 4.E17)
+    alpha = np.radians(12.0)
+    ratio = (vehicle.front.tire_forces.tire.forces(4000.0, alpha)["fy"]
+             / plain.front.tire_forces.tire.forces(4000.0, alpha)["fy"])
+    assert 0.85 < float(ratio) < 0.95
+    path = tmp_path / "mf.toml"
+    path.write_text(full_vehicle_to_toml(vehicle))
+    assert rollplane.load_vehicle(path).front.tire_forces == vehicle.front.tire_forces
+
+
+def test_unknown_scaling_factor_is_one_line_error(tmp_path, capsys):
+    from rollplane.calibration_params import vehicle_toml
+
+    path = tmp_path / "mf.toml"
+    path.write_text(vehicle_toml(_magic_formula_data(scaling={"LMUQ": 0.9})))
+    _fails(["compare", "--model", "full", "--vehicle", str(path), "--measured", "x.csv"],
+           capsys, "axles.front.tire_forces.scaling: 'LMUQ' is not a scaling factor",
+           tmp_path / "out")
+
+
+def test_calibration_recovers_a_tir_scaling_factor(tmp_path):
+    from rollplane.calibration_params import vehicle_toml
+    from rollplane.measured import measured_run
+
+    truth = 0.85
+    data = _magic_formula_data()
+    vehicle = any_vehicle_from_dict(fitted_vehicle_data(data, {"front.tire_forces.LMUY": truth}),
+                                    "truth")
+    t = np.arange(301) / RATE
+    steer = 50.0 * np.clip((t - 0.5) / 0.2, 0, 1)      # 0.63 g: the front near its limit
+    result = rollplane.simulate(vehicle, input="steer-table", duration=3.01,
+                                steering=SteerTable(time=t, steer=steer, speed=SPEED))
+    assert result.ok, result.message
+    rng = np.random.default_rng(1)
+    channels = {k: np.interp(t, result.time, result[k]) for k in ("r_deg_s", "a_y")}
+    channels = {k: v + NOISE_FRACTION * np.ptp(v) * rng.standard_normal(t.size)
+                for k, v in channels.items()}
+    run = measured_run(t, {"delta_sw_deg": steer}, channels, model="full", kind="steering",
+                       speed=SPEED)
+    path = tmp_path / "mf.toml"
+    path.write_text(vehicle_toml(data))
+    fit = calibrate(run, "front.tire_forces.LMUY=0.5:1.5", path, output_rate=RATE)
+    p = fit["front.tire_forces.LMUY"]
+    assert p.start == 1.0 and p.identifiable
+    assert p.ci_low <= truth <= p.ci_high, (p.value, p.ci_low, p.ci_high)
+    assert fit.vehicle_data["axles"]["front"]["tire_forces"]["scaling"]["LMUY"] == p.value
+
+
+def test_scaling_factor_of_a_linear_tire_is_refused(files):
+    from rollplane.calibration_params import CalibrationError
+
+    run = read_measured(files["csv"], channels=files["map"], model="full")
+    with pytest.raises(CalibrationError, match="the front axle has a linear tire"):
+        calibrate(run, "front.tire_forces.LMUY=0.5:1.5")
