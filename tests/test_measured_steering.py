@@ -219,3 +219,13 @@ def test_scaling_factor_of_a_linear_tire_is_refused(files):
     run = read_measured(files["csv"], channels=files["map"], model="full")
     with pytest.raises(CalibrationError, match="the front axle has a linear tire"):
         calibrate(run, "front.tire_forces.LMUY=0.5:1.5")
+
+
+def test_kind_option_makes_a_map_without_kind_a_steering_run(files, tmp_path):
+    path = tmp_path / "map.toml"
+    path.write_text(MAP.replace('[run]\nkind = "steering"\n', ''))
+    run = read_measured(files["csv"], channels=path, model="full", kind="steering")
+    assert run.kind == "steering" and "r_deg_s" in run.channels
+    # without the kind the map's handling signals are not the full vehicle's ride signals
+    with pytest.raises(MeasuredRunError, match="not a model input signal of the full model"):
+        read_measured(files["csv"], channels=path, model="full")

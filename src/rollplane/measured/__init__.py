@@ -114,8 +114,8 @@ def read_measured(path, name=None, *, channels=None, model="half", kind=None, sp
             series[spec.signal] = (time, values)
             units[spec.signal] = {"channel": spec.channel, "unit": unit}
         if not series:
-            raise MeasuredRunError(f"{where}: no channel is a model signal of the {signal_model} model "
-                                   f"(give a channel map; channels: "
+            raise MeasuredRunError(f"{where}: no channel is a model signal of the "
+                                   f"{signal_model} model (give a channel map; channels: "
                                    f"{', '.join(recording.names[:12])}"
                                    f"{' ...' if len(recording.names) > 12 else ''})")
         time, values, resampled = common_time(series, rate, where)

@@ -5,7 +5,9 @@ Which inputs and outputs a run may have comes from its model's module (:mod:`rol
 ``z_0RR``, ``a_y``, ``a_x``), ``RUN_KINDS`` (how the inputs drive it: the half-car's ``road``;
 the full vehicle's four-post ``rig`` and ``road`` run) and ``OUTPUT_COLUMNS``; the module's
 ``measured_inputs`` turns the measured inputs into the inputs of :func:`rollplane.simulate`. A
-new model (the handling model's steering runs) brings its own three, and nothing here changes.
+new model brings its own three, and nothing here changes. A run's kind may be another model's
+(:func:`rollplane.models.run_model`): a full vehicle's ``steering`` run is driven by the
+handling model, and its signals are that model's.
 """
 from __future__ import annotations
 
@@ -232,9 +234,9 @@ def check_names(names, where, model="half", kind=None):
         if name not in known and not name.startswith(ACCELEROMETER_PREFIX):
             close = difflib.get_close_matches(name, known, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
+            module = model_module(model, kind).__name__.split('.')[-1]
             raise MeasuredRunError(f"{where}: column {name!r} is not an output of the model "
-                                   f"(see rollplane.{model_module(model, kind).__name__.split('.')[-1]}"
-                                   f".OUTPUT_COLUMNS{hint})")
+                                   f"(see rollplane.{module}.OUTPUT_COLUMNS{hint})")
     if not set(inputs) & set(names):
         raise MeasuredRunError(f"{where}: no input column: give the input the vehicle saw, "
                                f"{', '.join(inputs)} (one or more)")
