@@ -229,3 +229,16 @@ def test_kind_option_makes_a_map_without_kind_a_steering_run(files, tmp_path):
     # without the kind the map's handling signals are not the full vehicle's ride signals
     with pytest.raises(MeasuredRunError, match="not a model input signal of the full model"):
         read_measured(files["csv"], channels=path, model="full")
+
+
+def test_start_trim_keeps_the_measured_speed(files, tmp_path):
+    frame = pd.read_csv(files["csv"])
+    frame["t [s]"] += 10.0          # a logger's clock
+    frame["SWA [deg]"] += 2.0       # the wheel's zero offset, removed by the trim
+    path = tmp_path / "steer.csv"
+    frame.to_csv(path, index=False, float_format="%.17g")
+    run = read_measured(path, channels=files["map"], model="full", start="auto")
+    # the steering leaves rest at 10.5 s (the step); the speed (20 m/s throughout) is no motion
+    assert run.info["start_s"] == pytest.approx(10.5 - 0.1, abs=0.011)
+    assert run.inputs["u"] == pytest.approx(SPEED, rel=1e-3)
+    assert run.inputs["delta_sw_deg"][0] == 0.0

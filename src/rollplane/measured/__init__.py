@@ -127,7 +127,8 @@ def read_measured(path, name=None, *, channels=None, model="half", kind=None, sp
     outputs = {k: v for k, v in values.items() if signals[k].role == "output"}
     start = cmap.start if start is None else start
     if start is not None:
-        time, inputs, outputs, start = trim_start(time, inputs, outputs, start, where)
+        levels = models.module(signal_model).LEVEL_INPUTS
+        time, inputs, outputs, start = trim_start(time, inputs, outputs, start, where, levels)
         line_offset = None
     cutoffs = {k: s.filter_hz for k, s in signals.items() if s.filter_hz is not None}
     for key, cutoff in (filters or {}).items():

@@ -74,10 +74,13 @@ def lowpass(values, cutoff, rate, what, order=FILTER_ORDER):
     return signal.sosfiltfilt(sos, values, padlen=pad)
 
 
-def rest_start(time, inputs):
-    """The start of ``start = "auto"`` [s of file time] (module docstring)."""
+def rest_start(time, inputs, levels=()):
+    """The start of ``start = "auto"`` [s of file time] (module docstring); the inputs named
+    in ``levels`` (a steering run's speed ``u``) do not count as movement."""
     first_move = time[-1]
-    for values in inputs.values():
+    for name, values in inputs.items():
+        if name in levels:
+            continue
         level = float(np.median(values[:REST_SAMPLES]))
         span = float(np.ptp(values))
         if span == 0.0:
@@ -88,20 +91,21 @@ def rest_start(time, inputs):
     return max(float(time[0]), first_move - PRE_ROLL)
 
 
-def trim_start(time, inputs, outputs, start, where):
-    """The run from ``start`` [s] on, inputs relative to their value there.
+def trim_start(time, inputs, outputs, start, where, levels=()):
+    """The run from ``start`` [s] on, inputs relative to their value there, except those named
+    in ``levels`` (the model module's ``LEVEL_INPUTS``: a speed), kept as measured.
 
     Returns ``(time, inputs, outputs, start)``.
     """
     if start == "auto":
-        start = rest_start(time, inputs)
+        start = rest_start(time, inputs, levels)
     start = float(start)
     if not time[0] <= start < time[-1]:
         raise MeasuredRunError(f"{where}: start {start:g} s lies outside the run "
                                f"({time[0]:.6g}-{time[-1]:.6g} s)")
     keep = time >= start - 1e-12
     time = time[keep]
-    inputs = {k: v[keep] - v[keep][0] for k, v in inputs.items()}
+    inputs = {k: v[keep] if k in levels else v[keep] - v[keep][0] for k, v in inputs.items()}
     outputs = {k: v[keep] for k, v in outputs.items()}
     return time, inputs, outputs, start
 

@@ -839,6 +839,7 @@ def roll_axis_at(vehicle, x):
 # --- measured runs (rollplane.measured) ------------------------------------------------------------
 
 MEASURED_INPUTS = ("z_0FL", "z_0FR", "z_0RL", "z_0RR", "a_y", "a_x")   # FULLCAR.md 5
+LEVEL_INPUTS = ()   # inputs kept as measured by a start trim (none: all from rest)
 RUN_KINDS = {
     "rig": "a four-post rig: each wheel on its own post's record z_0FL, z_0FR, z_0RL, z_0RR "
            "(no wheelbase delay; the vehicle stands still)",

@@ -652,6 +652,7 @@ def damper_names(vehicle):
 # --- measured runs (rollplane.measured) ------------------------------------------------------------
 
 MEASURED_INPUTS = ("z_0L", "z_0R", "a_y")   # the inputs a measured run gives (MODEL.md 7)
+LEVEL_INPUTS = ()   # inputs kept as measured by a start trim (none: all from rest)
 RUN_KINDS = {"road": "the road under each wheel (z_0L, z_0R) over time and/or the lateral "
                      "acceleration a_y"}
 MEASURED_TIME_SPEED = 1.0   # [m/s]: a road measured in time is a table over x = t at 1 m/s

@@ -388,6 +388,8 @@ def system_matrices(spec, x, t=0.0):
 
 # a steering run: the driver's steering-wheel angle and the forward speed (HANDLING.md 3)
 MEASURED_INPUTS = ("delta_sw_deg", "u")
+# a start trim keeps the speed as measured (a level, not a displacement from rest)
+LEVEL_INPUTS = ("u",)
 RUN_KINDS = {
     "steering": "a steering run on a flat road: the steering-wheel angle delta_sw_deg drives the "
                 "steering, the measured speed u is the held speed's reference (or [run] speed "
