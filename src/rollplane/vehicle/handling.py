@@ -286,7 +286,8 @@ def read_tire_forces(table, where, *, static_load, lateral_stiffness, base_dir=N
         raise VehicleError(f"{where}.scaling: expected a table of .tir scaling factors "
                            f"(LMUY = 0.9), got {scaling!r}")
     try:
-        tire = tire.with_scaling(scaling)
+        # the file's tire object as it is without overrides (a packaged tire is shared)
+        tire = tire.with_scaling(scaling) if scaling else tire
     except ValueError as exc:
         raise VehicleError(f"{where}.scaling: {exc}") from None
     return TireForces(model=model, sigma_y=sigma_y, file=path, packaged=packaged,
