@@ -149,25 +149,58 @@ def test_straight_at_speed_without_steer_stays_straight(full):
     np.testing.assert_allclose(result["u"], 25.0, atol=1e-9)
 
 
-def test_bump_under_both_front_wheels_gives_the_full_vehicles_heave_and_pitch(full):
-    speed = 10.0
-    ride = rollplane.simulate(full, input="bump", wheel="front", speed=speed, duration=1.5,
+def _front_bump_runs(vehicle, speed):
+    ride = rollplane.simulate(vehicle, input="bump", wheel="front", speed=speed, duration=1.5,
                               **TIGHT)
-    steered = rollplane.simulate(full, steering=_straight(speed), duration=1.5,
+    steered = rollplane.simulate(vehicle, steering=_straight(speed), duration=1.5,
                                  road=RoundedPulse(amplitude=0.05, length=0.4, wheel="front"),
                                  **TIGHT)
     assert ride.ok and steered.ok
-    # HANDLING.md 6.4 asks 1 %; the lateral tire is not the same element in the two models (the
-    # paper's spring K_tl on the scrub s against the slip tire relaxing over sigma_y = 0.43 m,
-    # comparable with the bump's x_d = 0.4 m), which moves the peaks by 1.0 % (heave) and
-    # 1.6 % (pitch): 2 % is what the two models can share (docs/handling.md)
+    return ride, steered
+
+
+def _signed_peak(result, name):
+    return result[name][np.argmax(np.abs(result[name]))]
+
+
+@pytest.mark.parametrize("speed", [20.0, 30.0])
+def test_bump_under_both_front_wheels_gives_the_full_vehicles_heave_and_pitch(full, speed):
+    """HANDLING.md 6.4 at road speeds (72 and 108 km/h): the peaks to 1 %."""
+    ride, steered = _front_bump_runs(full, speed)
+    for name in ("z_s", "pitch_deg"):
+        assert _signed_peak(steered, name) == pytest.approx(_signed_peak(ride, name),
+                                                            rel=0.01), name
+    assert np.max(np.abs(steered["roll_deg"])) < 1e-9
+
+
+def test_front_bump_at_low_speed_differs_only_by_the_lateral_tire(full):
+    """At 10 m/s the slip tire, relaxing over ``sigma_y = 0.43 m`` (comparable with the bump's
+    ``x_d = 0.4 m``), is not the paper's spring ``K_tl`` on the scrub ``s``, and the peaks move by
+    1.0 % (heave) and 1.6 % (pitch), hence 2 % here. That the lateral tire is the whole
+    difference: with both lateral elements made negligible (``K_tl`` and ``C_alpha`` 1 N/m,
+    1 N/rad) the two models' heave and pitch histories agree to 1e-6 of their peaks."""
+    ride, steered = _front_bump_runs(full, 10.0)
     for name in ("z_s", "pitch_deg"):
         scale = np.max(np.abs(ride[name]))
-        peak_ride = ride[name][np.argmax(np.abs(ride[name]))]
-        peak_steered = steered[name][np.argmax(np.abs(steered[name]))]
-        assert peak_steered == pytest.approx(peak_ride, rel=0.02), name
+        assert _signed_peak(steered, name) == pytest.approx(_signed_peak(ride, name),
+                                                            rel=0.02), name
         assert np.max(np.abs(steered[name] - ride[name])) < 0.03 * scale, name
-    assert np.max(np.abs(steered["roll_deg"])) < 1e-9
+
+    def without_lateral_tire(axle):
+        def corner(c):
+            return dataclasses.replace(c, tire=dataclasses.replace(c.tire, lateral_stiffness=1.0))
+        forces = TireForces(model="linear", sigma_y=None, C_alpha=1.0, C_gamma=0.0, mu=5.0,
+                            load_sensitive=False, fz_nominal=axle.tire_forces.fz_nominal,
+                            lateral_stiffness=1.0)
+        return dataclasses.replace(axle, left=corner(axle.left), right=corner(axle.right),
+                                   tire_forces=forces)
+
+    bare = full.replace(front=without_lateral_tire(full.front),
+                        rear=without_lateral_tire(full.rear))
+    ride, steered = _front_bump_runs(bare, 10.0)
+    for name in ("z_s", "pitch_deg", "z_uFL", "z_uRL"):
+        scale = np.max(np.abs(ride[name]))
+        assert np.max(np.abs(steered[name] - ride[name])) < 1e-6 * scale, name
 
 
 # --- 6.5: a left and a right step steer mirror each other ------------------------------------------
@@ -300,26 +333,58 @@ def light_car(full):
     return _with_tires(_light_unsprung(full))
 
 
-def test_steady_cornering_rolls_and_cambers_as_the_prescribed_full_vehicle(light_car):
-    """A right turn at centripetal ``a`` is MODEL.md's prescribed ``a_y = a`` (a left turn)
-    mirrored (HANDLING.md 1). The paper's model has no lateral body coordinate: its tires are
-    springs anchoring the patches to the road, which stiffen its roll a little; the steered car's
-    frame is free and its tires slip. That, not a sign or a load, is the 2.1 % the two differ by
-    at the paper's K_tl (docs/handling.md), hence 3 % here (HANDLING.md 6.3 asks 2 %)."""
-    steered = rollplane.simulate(light_car, input="step-steer", steer=25.0, speed=22.0,
+def _steady_and_prescribed(vehicle, steer):
+    """The steered car's steady right turn (the last 0.5 s of a 6-s step steer) and the
+    prescribed-``a_y`` full vehicle at the same centripetal acceleration (its last 0.5 s)."""
+    steered = rollplane.simulate(vehicle, input="step-steer", steer=steer, speed=22.0,
                                  duration=6.0, output_rate=100, **TIGHT)
     assert steered.ok
     last = steered.to_pandas().iloc[-50:].mean()
-    a = last["a_y"]
-    assert a > 3.0
-    prescribed = rollplane.simulate(light_car, input="lateral", a_max=a, speed=22.0,
+    prescribed = rollplane.simulate(vehicle, input="lateral", a_max=last["a_y"], speed=22.0,
                                     duration=6.0, **TIGHT)
-    ref = prescribed.to_pandas().iloc[-500:].mean()
+    return last, prescribed.to_pandas().iloc[-500:].mean()
+
+
+MIRRORED = (("FL", "FR"), ("FR", "FL"), ("RL", "RR"), ("RR", "RL"))
+
+
+def test_steady_cornering_rolls_and_cambers_as_the_prescribed_full_vehicle(light_car):
+    """A right turn at centripetal ``a`` is MODEL.md's prescribed ``a_y = a`` (a left turn)
+    mirrored (HANDLING.md 1). The paper's model has no lateral body coordinate: the body is held
+    sideways at its roll centre Rc, which takes the lateral load there, so the roll centre's share
+    of the load transfer, ``m_s a h_Rc / T``, never reaches its tires. The steered car's tires
+    carry all of it: 10.7 % more load transfer, so more tire deflection, which rolls the body
+    (about a fifth of its roll at the paper's ``K_t``): the 2.1 % roll and 2-3 % camber the two
+    differ by at any ``a`` (docs/handling.md), hence 3 % and 4 % here (HANDLING.md 6.3 asks 2 %;
+    the next test removes the cause and meets it)."""
+    last, ref = _steady_and_prescribed(light_car, 25.0)
+    assert last["a_y"] > 3.0
     assert last["roll_deg"] < 0 < ref["roll_deg"]
     assert -last["roll_deg"] == pytest.approx(ref["roll_deg"], rel=0.03)
-    for c, mirror in (("FL", "FR"), ("FR", "FL"), ("RL", "RR"), ("RR", "RL")):
+    for c, mirror in MIRRORED:
         assert last[f"camber_{c}_deg"] == pytest.approx(ref[f"camber_{mirror}_deg"], rel=0.04), c
+    # the steered tires carry the roll centre's share of the load transfer: more than the paper's
+    transfer = sum(last[f"F_z{c}"] - last[f"F_z{m}"] for c, m in (("FL", "FR"), ("RL", "RR")))
+    transfer_ref = sum(ref[f"F_t{m}"] - ref[f"F_t{c}"] for c, m in (("FL", "FR"), ("RL", "RR")))
+    assert transfer > 1.05 * transfer_ref > 0
 
+
+def test_steady_cornering_on_stiff_tires_rolls_as_the_prescribed_full_vehicle(light_car):
+    """HANDLING.md 6.3 at its 2 %: the tires' vertical deflection (their stiffness ``K_t`` x 100)
+    no longer rolls the body, so the load transfer the paper's tires miss no longer matters and
+    the two models agree (0.3 % roll, camber within 0.7 %, measured)."""
+    def stiff(axle):
+        def corner(c):
+            return dataclasses.replace(c, tire=dataclasses.replace(
+                c.tire, vertical_stiffness=100.0 * c.tire.vertical_stiffness))
+        return dataclasses.replace(axle, left=corner(axle.left), right=corner(axle.right))
+
+    vehicle = light_car.replace(front=stiff(light_car.front), rear=stiff(light_car.rear))
+    last, ref = _steady_and_prescribed(vehicle, 10.0)
+    assert last["a_y"] > 1.0
+    assert -last["roll_deg"] == pytest.approx(ref["roll_deg"], rel=0.02)
+    for c, mirror in MIRRORED:
+        assert last[f"camber_{c}_deg"] == pytest.approx(ref[f"camber_{mirror}_deg"], rel=0.02), c
 
 
 def _ground_moment(vehicle, last, g_z, g_y, a_y):
