@@ -547,3 +547,26 @@ def test_cli_simulate_step_steer_writes_its_folder_and_refuses_a_half_car(tmp_pa
     assert main(["simulate", "--model", "full", "--input", "bump", "--steer", "3", "--out",
                  str(half)]) == 1
     assert "--steer" in capsys.readouterr().err
+
+
+def _first_lift_row(result):
+    df = result.to_pandas()
+    lifted = (df[[f"contact_{c}" for c in handling.CORNERS]] < 0.5).any(axis=1)
+    assert lifted.any()
+    return df[lifted].iloc[0]
+
+
+def test_tilt_table_lifts_before_the_steady_turn_because_the_table_unloads_the_springs(
+        bicycle_car):
+    """HANDLING.md 6.3's tilt half, as far as it holds (docs/handling.md, (d)): the table holds the
+    car at ``g cos(beta)`` on springs preloaded for ``g``, so the body rises and the high side
+    lifts at a lower ratio than in a slow ramp steer at ``g``; both below SSF."""
+    tilt = _first_lift_row(rollplane.simulate(bicycle_car, input="tilt-table", tilt_rate=1.0,
+                                              duration=120.0, output_rate=20))
+    ramp = _first_lift_row(rollplane.simulate(bicycle_car, input="ramp-steer", steer_rate=1.0,
+                                              speed=22.2, duration=120.0, output_rate=20))
+    tilt_ratio = math.tan(math.radians(tilt["tilt_deg"]))
+    ramp_ratio = ramp["a_y"] / bicycle_car.gravity
+    ssf = bicycle_car.front.half_track / bicycle_car.sprung.cg[1]
+    assert tilt_ratio < ramp_ratio < ssf
+    assert tilt["z_s"] > ramp["z_s"] + 0.03
