@@ -56,6 +56,15 @@ def test_signs_of_a_right_turn(result):
         assert flat["ramp_steer.steer_at_0_3g_deg"] > 0
 
 
+def test_step_steer_reaches_iso_7401s_steady_level(result):
+    """ISO 7401 clause 10: the step's angle is that of 4 m/s^2 steady, read off the quasi-steady
+    ramp; the step then settles there (the first pair's angle for both; a transient step at
+    80 km/h settles within a few per cent of the quasi-static level)."""
+    first, _ = result.dampers
+    steady = result.metrics_of(first)["step_steer.lateral_acceleration_steady_m_s2"]
+    assert steady == pytest.approx(study.STEP_TARGET_M_S2, rel=0.05)
+
+
 def test_more_roll_damping_less_roll_overshoot(result):
     soft, firm = result.dampers
     step = result.metrics["step_steer"]

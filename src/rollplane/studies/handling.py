@@ -16,8 +16,9 @@ The runs (speeds in m/s; 80 km/h = 22.2 m/s):
   steering); a quasi-steady ramp at 2 deg/s gives ISO 4138's gradients (constant speed, slowly
   increasing steer), the maximum a_y and the quasi-static first wheel lift (at 13.5 deg/s the
   response of a soft-rolling car lags the steer by a transient that biases the slopes);
-- ``step_steer`` (ISO 7401 clause 10): 80 km/h, to the angle of 4 m/s^2 steady (``A`` scaled
-  linearly) at 400 deg/s;
+- ``step_steer`` (ISO 7401 clause 10): 80 km/h, to the angle of 4 m/s^2 steady (read off the
+  quasi-steady ramp of the first damper pair: ``A`` lags, and scaled linearly it overshoots the
+  level) at 400 deg/s;
 - ``frequency_response`` (ISO 7401 clause 12): a swept sine 0.1-3 Hz at 80 km/h, amplitude half the
   step's (the linear range);
 - ``sine_with_dwell`` (FMVSS 126 S5.2): coasting from 80 km/h, 0.7 Hz, 500 ms dwell, amplitudes
@@ -231,7 +232,7 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
         raise ValueError("ramp steer: the run did not reach 0.3 g, so A (the steering-wheel angle "
                          "at 0.3 g) is not defined")
     a_deg = abs(a_deg)
-    step_deg = a_deg * STEP_TARGET_M_S2 / (0.3 * hm.G)
+    step_deg = _steer_at_level(ramps[names[0]], STEP_TARGET_M_S2)
     settings = {"A_deg": a_deg, "A_from": names[0], "test_speed_m_s": TEST_SPEED,
                 "ramp": {"steer_rate_deg_s": SLOW_RAMP_RATE_DEG_S,
                          "duration_s": SLOW_RAMP_DURATION_S},
@@ -424,6 +425,21 @@ def _try(compute):
         return compute()
     except ValueError:
         return None
+
+
+def _steer_at_level(result, level):
+    """The steering-wheel angle [deg, the ramp's sign] at which a quasi-steady ramp steer first
+    reaches ``|a_y| = level`` [m/s^2] (linear between the samples around the crossing): ISO 7401
+    clause 10's step amplitude, the angle of the wanted steady lateral acceleration."""
+    a_y = np.abs(_column(result, "a_y"))
+    steer = _column(result, "delta_sw_deg")
+    above = np.flatnonzero(a_y >= level)
+    if above.size == 0 or above[0] == 0:
+        raise ValueError(f"ramp steer: the run did not reach {level:g} m/s^2, so the step steer's "
+                         "angle (ISO 7401: that of the steady level) is not defined")
+    i = above[0]
+    w = (level - a_y[i - 1]) / (a_y[i] - a_y[i - 1])
+    return float(steer[i - 1] + w * (steer[i] - steer[i - 1]))
 
 
 def step_steer_metrics(result):
