@@ -16,8 +16,8 @@ from .. import integrator
 from ..tires.compiled import N_TIRE_BLOCK
 from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
-from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
-                            H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
+from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_AERO_DRAG,
+                            H_AERO_LIFT, H_ASSEMBLE_ONLY, H_BRAKE_FRONT, H_DRAG_HEIGHT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
                             H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO,
                             H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
@@ -192,6 +192,16 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
         p[H_MU + a] = _friction(data, tire, statics[a].tire_load[0])
     p[H_UNDERSTEER] = understeer_gradient(vehicle, statics)
     p[H_YAW_A], p[H_YAW_B] = yaw_frequency_terms(vehicle, statics)
+    aero = vehicle.aero
+    # no [aero] table: no aerodynamic force (HANDLING.md 1); the drag point's height is then unused
+    p[H_DRAG_HEIGHT] = sprung.cg[1]
+    if aero is not None:
+        half_rho = 0.5 * aero.air_density
+        p[H_AERO_DRAG] = half_rho * aero.drag_area
+        p[H_AERO_LIFT] = half_rho * aero.lift_area_front
+        p[H_AERO_LIFT + 1] = half_rho * aero.lift_area_rear
+        if aero.drag_height is not None:
+            p[H_DRAG_HEIGHT] = aero.drag_height
     return set_inputs(p, road=road, run=run, speed=speed)
 
 

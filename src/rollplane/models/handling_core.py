@@ -89,7 +89,10 @@ H_SPIN_YAW = H + 34       # spun out when |r| u > this factor times mu g [-]
 H_LEAD = H + 35           # the driver's feedforward takes the path's curvature this far ahead [s]
 H_YAW_A = H + 36          # the car's yaw natural frequency^2 = A / u^2 + B: A [m^2/s^4]
 H_YAW_B = H + 37          # B [1/s^2]
-N_HANDLING = 38
+H_AERO_DRAG = H + 38      # 1/2 rho C_d A [kg/m] (0: no drag)
+H_AERO_LIFT = H + 39      # 1/2 rho C_l A front, rear [kg/m], positive up
+H_DRAG_HEIGHT = H + 41    # where the drag acts on the body at rest, above the ground [m]
+N_HANDLING = 42
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
@@ -246,6 +249,42 @@ def _inputs_at(t, x, p, table):
     demand = series_value(t, t0, dt, table[2])
     tilt = min(p[H_TILT_RATE] * t, p[H_TILT_MAX]) if p[H_TILT_RATE] > 0.0 else 0.0
     return delta_sw, demand, tilt
+
+
+@njit(cache=True, inline='always')
+def _aero_loads(p, u, v, z_s, phi_s, cos_theta, cos_phi_s, sin_phi_s, exact):
+    """The aerodynamic forces (docs/handling.md, "Aerodynamics"; HANDLING.md 1) as generalized
+    forces, in still air: drag ``1/2 rho C_d A V^2`` against the frame origin's velocity
+    ``(u, v)`` [m/s], ``V^2 = u^2 + v^2``, at the body point of the CG station at the drag height;
+    lift ``1/2 rho C_l A V^2`` up on the body above each axle (on the CG's line).
+
+    Returns ``(F_x [N], F_y [N], M_z [N m], Q_z [N], Q_theta [N m], Q_phi [N m])``: the planar
+    force and yaw moment about the frame origin, and the virtual work of the forces on the heave,
+    pitch (nose down) and roll coordinates. As the full vehicle's ``a_x`` (FULLCAR.md 5), the
+    drag's pitch moment is taken about the ground (the point's height its arm): body points keep
+    their longitudinal position.
+    """
+    speed = math.sqrt(u * u + v * v)
+    drag = p[H_AERO_DRAG] * speed
+    F_x = -drag * u
+    F_y = -drag * v
+    # the drag point: the CG's lateral position in the body, at the drag height
+    Py, Pz, Py_p, _ = corner.kin._chassis_point(
+        p[fullcar.P_G0Y], p[H_DRAG_HEIGHT], p[fullcar.P_RA0Y], p[fullcar.P_RA0Z], z_s, phi_s,
+        cos_phi_s, sin_phi_s, exact)
+    # the lift points: the CG's body point moved to each axle station (its height moves with
+    # z_a = z_s - x_a sin(theta) and the roll)
+    _, _, _, Gz_p = corner.kin._chassis_point(
+        p[fullcar.P_G0Y], p[fullcar.P_G0Z], p[fullcar.P_RA0Y], p[fullcar.P_RA0Z], z_s, phi_s,
+        cos_phi_s, sin_phi_s, exact)
+    lift_f = p[H_AERO_LIFT] * speed * speed
+    lift_r = p[H_AERO_LIFT + 1] * speed * speed
+    x_f = p[fullcar.N_GLOBAL + fullcar.A_X]
+    x_r = p[fullcar.N_GLOBAL + fullcar.N_AXLE + fullcar.A_X]
+    Q_z = lift_f + lift_r
+    Q_t = -(x_f * lift_f + x_r * lift_r) * cos_theta + F_x * Pz
+    Q_p = (lift_f + lift_r) * Gz_p + F_y * Py_p
+    return F_x, F_y, -Py * F_x, Q_z, Q_t, Q_p
 
 
 @njit(cache=True, inline='always')
@@ -563,6 +602,17 @@ def evaluate(t, x, p, road, table, xdot, work, row):
             row[COL_LIFT + k] = -d_t if d_t < 0.0 else 0.0
             row[COL_VTIRE + k] = deflection
             row[COL_CLIP + k] = flags
+    # aerodynamic forces (optional: skipped without them, the run bit for bit as before)
+    aero = p[H_AERO_DRAG] != 0.0 or p[H_AERO_LIFT] != 0.0 or p[H_AERO_LIFT + 1] != 0.0
+    aero_x = aero_y = aero_mz = 0.0
+    if aero:
+        aero_x, aero_y, aero_mz, aero_z, aero_t, aero_p = _aero_loads(
+            p, u, v, z_s, phi_s, cos_theta, cos_phi_s, sin_phi_s, exact)
+        f_z += aero_z
+        f_t += aero_t
+        f_p += aero_p
+        # the speed controller's drive also overcomes the drag
+        resist += aero_x
     mass = p[H_MASS]
     mode = p[H_SPEED_MODE]
     if mode == SPEED_HOLD:
@@ -610,6 +660,10 @@ def evaluate(t, x, p, road, table, xdot, work, row):
             row[COL_FX + k] = fx_w
             row[COL_FY + k] = fy_w
             row[COL_MZ + k] = mz_w
+    if aero:
+        F_x += aero_x
+        F_y += aero_y
+        M_z += aero_mz
 
     # --- the coupled system: eliminate the wheels, solve (z_s, theta, phi, u, v, r) -----------
     i_xz = p[H_I_XZ]

@@ -20,7 +20,8 @@ File layout (docs/vehicle_file.md, "Handling data"):
 - ``[longitudinal]``: ``brake_balance_front`` [-], ``driven_axle`` ("front" | "rear").
 - ``[aero]`` (optional; none: no aerodynamic force): ``drag_area`` (``C_d A``) [m^2],
   ``lift_area_front``, ``lift_area_rear`` (``C_l A`` per axle, positive up) [m^2],
-  ``air_density`` [kg/m^3].
+  ``air_density`` [kg/m^3], optional ``drag_height`` [m] (where the drag acts, above the ground;
+  default: the sprung mass's CG height).
 """
 from __future__ import annotations
 
@@ -43,6 +44,7 @@ _STEERING_OPTIONAL = ("bump_steer_front", "bump_steer_rear", "roll_steer_front",
                       "roll_steer_rear")
 _LONGITUDINAL = ("brake_balance_front", "driven_axle")
 _AERO = ("drag_area", "lift_area_front", "lift_area_rear", "air_density")
+_AERO_OPTIONAL = ("drag_height",)
 
 
 @dataclass(frozen=True, eq=False)
@@ -199,20 +201,26 @@ class Longitudinal:
 
 @dataclass(frozen=True)
 class Aero:
-    """Aerodynamic drag and lift (optional; HANDLING.md 1): ``F = 1/2 rho V^2 (C A)``.
+    """Aerodynamic drag and lift (optional; HANDLING.md 1): ``F = 1/2 rho V^2 (C A)``, ``V`` the
+    speed of the car through still air (docs/handling.md, "Aerodynamics").
 
     Attributes
     ----------
-    drag_area : float         ``C_d A`` [m^2] (>= 0), drag against the forward speed at the CG
-    lift_area_front : float   ``C_l A`` on the front axle [m^2], positive up (a lift)
-    lift_area_rear : float    the same on the rear axle [m^2]
-    air_density : float       ``rho`` [kg/m^3] (> 0)
+    drag_area : float            ``C_d A`` [m^2] (>= 0), drag against the car's velocity
+    lift_area_front : float      ``C_l A`` on the front axle [m^2], positive up (a lift; negative:
+                                 downforce)
+    lift_area_rear : float       the same on the rear axle [m^2]
+    air_density : float          ``rho`` [kg/m^3] (> 0)
+    drag_height : float or None  height above the ground at which the drag acts [m] (> 0), a
+                                 point of the body at the CG station; None: the sprung mass's CG
+                                 (``sprung.cg`` z)
     """
 
     drag_area: float
     lift_area_front: float
     lift_area_rear: float
     air_density: float
+    drag_height: float | None = None
 
 
 def _axle_name(axle):
@@ -358,7 +366,7 @@ def read_longitudinal(table, where="longitudinal"):
 
 def read_aero(table, where="aero"):
     """An :class:`Aero` from the optional ``[aero]`` table."""
-    _keys(table, _AERO, (), where)
+    _keys(table, _AERO, _AERO_OPTIONAL, where)
     drag = _quantity(table["drag_area"], "area", f"{where}.drag_area")
     if drag < 0:
         raise VehicleError(f"{where}.drag_area: must be >= 0, got {table['drag_area']!r}")
@@ -370,7 +378,16 @@ def read_aero(table, where="aero"):
                                           f"{where}.lift_area_front"),
                 lift_area_rear=_quantity(table["lift_area_rear"], "area",
                                          f"{where}.lift_area_rear"),
-                air_density=density)
+                air_density=density,
+                drag_height=(_aero_drag_height(table["drag_height"], where)
+                             if "drag_height" in table else None))
+
+
+def _aero_drag_height(value, where):
+    height = _quantity(value, "length", f"{where}.drag_height")
+    if not height > 0:
+        raise VehicleError(f"{where}.drag_height: must be > 0 (above the ground), got {value!r}")
+    return height
 
 
 # --- checks --------------------------------------------------------------------------------
@@ -424,6 +441,21 @@ def validate_handling(vehicle):
         if longitudinal.driven_axle not in DRIVEN_AXLES:
             raise VehicleError("longitudinal.driven_axle: expected \"front\" or \"rear\", got "
                                f"{longitudinal.driven_axle!r}")
+    aero = vehicle.aero
+    if aero is not None:
+        if not isinstance(aero, Aero):
+            raise VehicleError(f"aero: expected an Aero, got {type(aero).__name__}")
+        for name, low in (("drag_area", 0.0), ("lift_area_front", None), ("lift_area_rear", None),
+                          ("air_density", 0.0), ("drag_height", 0.0)):
+            value = getattr(aero, name)
+            if name == "drag_height" and value is None:
+                continue
+            strict = name != "drag_area"
+            if not (isinstance(value, (int, float)) and not isinstance(value, bool)
+                    and math.isfinite(value)
+                    and (low is None or (value > low if strict else value >= low))):
+                bound = "finite" if low is None else f"{'>' if strict else '>='} 0"
+                raise VehicleError(f"aero.{name}: must be {bound}, got {value!r}")
     if vehicle.width is not None:
         track = max(2.0 * axle.half_track for axle in vehicle.axles)
         if not (math.isfinite(vehicle.width) and vehicle.width > track):

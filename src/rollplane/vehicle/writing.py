@@ -142,6 +142,9 @@ def _handling_lines(vehicle):
                   _kv(f"lift_area_front = {_q(aero.lift_area_front, 'm^2')}", "C_l A, front"),
                   _kv(f"lift_area_rear = {_q(aero.lift_area_rear, 'm^2')}", "C_l A, rear"),
                   _kv(f"air_density = {_q(aero.air_density, 'kg/m^3')}", "rho")]
+        if aero.drag_height is not None:
+            lines.append(_kv(f"drag_height = {_q(aero.drag_height, 'm')}",
+                             "where the drag acts, above the ground"))
     return lines
 
 
