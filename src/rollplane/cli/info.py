@@ -211,7 +211,9 @@ def _print_handling(data):
     aero = data["aero"]
     print("    aero: " + ("none" if aero is None else
                           f"C_d A {aero['drag_area']:g} m^2, C_l A {aero['lift_area_front']:g} / "
-                          f"{aero['lift_area_rear']:g} m^2, rho {aero['air_density']:g} kg/m^3"))
+                          f"{aero['lift_area_rear']:g} m^2, rho {aero['air_density']:g} kg/m^3, "
+                          + ("drag at the sprung CG's height" if aero["drag_height"] is None
+                             else f"drag at {aero['drag_height']:g} m")))
 
 
 def _print_rows(rows, indent="  "):

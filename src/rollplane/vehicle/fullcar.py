@@ -466,12 +466,22 @@ def axle_half_car(vehicle, name):
         source=f"{vehicle.source} ({name} axle)")
 
 
-def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None):
+HANDLING_TEMPLATE = "default"   # full_from_half's handling data: the default full vehicle's
+
+
+def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None, yaw_inertia=None,
+                   handling=HANDLING_TEMPLATE):
     """A full vehicle from two copies of a half-car's axle (FULLCAR.md 7.1).
 
     Both axles get the half-car's corners, anti-roll bar, dampers, critical damping, damper choice
     and roll-centre override; the sprung mass and roll inertia are doubled, the CG is the
     half-car's (``(y, z)``), at ``a`` behind the front axle.
+
+    A half-car has no handling data (HANDLING.md 2-3). By default the full vehicle takes the
+    default full vehicle's tables (FULLCAR.md 4: the tire forces of both axles, ``[steering]``,
+    ``[longitudinal]``; no ``[aero]``) as a template to replace with the car's own, so that it
+    runs the steering inputs; ``rollplane init --model full --from-half`` writes them into the
+    file with their comments. The ride model does not read them.
 
     Parameters
     ----------
@@ -485,6 +495,15 @@ def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None):
         ``I_y`` about the CG [kg m^2], > 0.
     name : str, optional
         Default: the half-car's name with "(full vehicle: two copies of its axle)".
+    yaw_inertia : float, optional
+        ``I_z`` about the CG [kg m^2], > 0. Default, with handling data: ``I_x + I_y`` of the
+        full vehicle's sprung mass, the perpendicular-axis value of a flat body (an upper bound:
+        a body with height has less; the default full vehicle's 3000 kg m^2 is 6 % below its
+        3194); without handling data: none.
+    handling : "default", FullVehicle or None
+        Where the handling tables come from: ``"default"`` the default full vehicle, a
+        :class:`FullVehicle` its own (tire forces, steering, longitudinal, aero), None none (a
+        ride-only full vehicle).
 
     Returns
     -------
@@ -506,10 +525,28 @@ def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None):
                  dampers=half.dampers, roll_centre_override=half.sprung.roll_centre)
     sprung = FullSprung(mass=2.0 * half.sprung.mass, roll_inertia=2.0 * half.sprung.roll_inertia,
                         pitch_inertia=pitch_inertia, cg=half.sprung.cg, a=a, b=b)
-    vehicle = FullVehicle(
+    rear = dataclasses.replace(front, name="rear", x=-b)
+    tables = {}
+    if isinstance(handling, str) and handling == HANDLING_TEMPLATE:
+        handling = _default_full_vehicle()
+    if handling is not None:
+        if not isinstance(handling, FullVehicle):
+            raise VehicleError(f"handling: expected {HANDLING_TEMPLATE!r}, a FullVehicle or None, "
+                               f"got {handling!r}")
+        front = dataclasses.replace(front, tire_forces=handling.front.tire_forces)
+        rear = dataclasses.replace(rear, tire_forces=handling.rear.tire_forces)
+        tables = dict(steering=handling.steering, longitudinal=handling.longitudinal,
+                      aero=handling.aero)
+        if yaw_inertia is None:
+            yaw_inertia = sprung.roll_inertia + sprung.pitch_inertia
+    if yaw_inertia is not None:
+        if isinstance(yaw_inertia, bool) or not isinstance(yaw_inertia, (int, float)) or \
+                not math.isfinite(yaw_inertia) or not yaw_inertia > 0:
+            raise VehicleError(f"yaw_inertia: must be a finite number > 0, got {yaw_inertia!r}")
+        sprung = dataclasses.replace(sprung, yaw_inertia=float(yaw_inertia))
+    vehicle = _with_tire_loads(FullVehicle(
         name=name or f"{half.name} (full vehicle: two copies of its axle)",
-        gravity=half.gravity, sprung=sprung, front=front,
-        rear=dataclasses.replace(front, name="rear", x=-b),
-        source=f"full_from_half({half.source})")
+        gravity=half.gravity, sprung=sprung, front=front, rear=rear,
+        source=f"full_from_half({half.source})", **tables))
     validate_full(vehicle)
     return vehicle
