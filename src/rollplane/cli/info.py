@@ -25,7 +25,9 @@ def add_parser(subparsers):
                     "comments) for a user to edit and load with --vehicle FILE. With --model full, "
                     "the default full vehicle (FULLCAR.md 4), or with --from-half a full vehicle "
                     "built from two copies of a half-car file's axle (sprung mass and roll "
-                    "inertia doubled).")
+                    "inertia doubled), with the default full vehicle's handling tables (tire "
+                    "forces, steering, longitudinal; aero commented) to replace with the car's "
+                    "own.")
     parser.add_argument("file", metavar="FILE", help="file to write (refuses to overwrite)")
     parser.add_argument("--force", action="store_true", help="overwrite an existing file")
     parser.add_argument("--model", default=None, metavar="{half,full}",
@@ -39,6 +41,9 @@ def add_parser(subparsers):
                       help="CG to front axle [m], 0 < A < wheelbase")
     full.add_argument("--pitch-inertia", metavar="I_Y", default=None,
                       help="pitch inertia about the CG [kg m^2]")
+    full.add_argument("--yaw-inertia", metavar="I_Z", default=None,
+                      help="yaw inertia about the CG [kg m^2] (handling data; default I_x + I_y, "
+                           "the perpendicular-axis value of a flat body, written to edit)")
     parser.set_defaults(handler=run_init)
 
 
@@ -237,6 +242,7 @@ def _print_axle(data, indent="  ", extra_rows=()):
 
 _FROM_HALF_OPTIONS = (("--wheelbase", "wheelbase", "length"), ("--a", "a", "length"),
                       ("--pitch-inertia", "pitch_inertia", "inertia"))
+_FROM_HALF_OPTIONAL = (("--yaw-inertia", "yaw_inertia", "inertia"),)
 
 
 def run_init(args):
@@ -246,7 +252,8 @@ def run_init(args):
     if model not in ("half", "full"):
         raise CommandError(f"--model: unknown model {args.model!r} (half or full)")
     given = [option for option, dest in (("--from-half", "from_half"), ("--wheelbase", "wheelbase"),
-                                         ("--a", "a"), ("--pitch-inertia", "pitch_inertia"))
+                                         ("--a", "a"), ("--pitch-inertia", "pitch_inertia"),
+                                         ("--yaw-inertia", "yaw_inertia"))
              if getattr(args, dest) is not None]
     if given and model != "full":
         raise CommandError(f"{given[0]}: needs --model full")
@@ -276,8 +283,10 @@ def _full_from_half_text(args):
                            full_vehicle_to_toml, load_vehicle)
 
     values = {}
-    for option, dest, dimension in _FROM_HALF_OPTIONS:
+    for option, dest, dimension in _FROM_HALF_OPTIONS + _FROM_HALF_OPTIONAL:
         if getattr(args, dest) is None:
+            if (option, dest, dimension) in _FROM_HALF_OPTIONAL:
+                continue
             raise CommandError(f"{option}: required with --from-half")
         text = getattr(args, dest)
         try:
@@ -299,11 +308,19 @@ def _full_from_half_text(args):
     except VehicleError as exc:
         raise CommandError(f"--from-half: {exc}") from None
     vehicle = full_from_half(half, **values)
-    text = full_vehicle_to_toml(vehicle, header=(
+    yaw = ("given by --yaw-inertia" if "yaw_inertia" in values else
+           "I_x + I_y, the perpendicular-axis value\nof a flat body (an upper bound: a body with "
+           "height has less); --yaw-inertia gives it")
+    text = full_vehicle_to_toml(vehicle, explain=True, header=(
         f"rollplane full vehicle file, built by `rollplane init --model full --from-half`\n"
         f"from two copies of the axle of {args.from_half} (sprung mass and roll inertia doubled;\n"
         f"wheelbase {values['wheelbase']:g} m, a = {values['a']:g} m, pitch inertia "
-        f"{values['pitch_inertia']:g} kg m^2). Values in SI units; see docs/vehicle_file.md."))
+        f"{values['pitch_inertia']:g} kg m^2).\n"
+        f"Values in SI units; see docs/vehicle_file.md.\n"
+        f"\n"
+        f"Handling data (HANDLING.md; the ride model does not read it): the tire forces, the\n"
+        f"[steering] and [longitudinal] tables are the default full vehicle's (FULLCAR.md 4), a\n"
+        f"template to replace with this car's; sprung.yaw_inertia is {yaw}."))
     if full_vehicle_from_dict(tomllib.loads(text), vehicle.source) != vehicle:
         raise CommandError("internal error: the full vehicle file does not read back to the "
                            "vehicle built (nothing written)")

@@ -87,12 +87,46 @@ def _corner_lines(corner, table):
     return lines
 
 
-def _tire_forces_lines(data, table, relative_to):
-    """The ``[...tire_forces]`` table (HANDLING.md 2)."""
+def _template_lines():
+    from .fullcar import default_full_vehicle_text
+
+    return default_full_vehicle_text().splitlines()
+
+
+def _template_comments(table):
+    """The comment lines right above the ``[table]`` header in the packaged default full vehicle
+    file (the template ``rollplane init --model full`` writes): the one source of the handling
+    tables' explanations, written also above the tables of ``init --from-half``."""
+    lines = _template_lines()
+    end = next(i for i, line in enumerate(lines) if line.split("#")[0].strip() == f"[{table}]")
+    start = end
+    while start > 0 and lines[start - 1].lstrip().startswith("#"):
+        start -= 1
+    return lines[start:end]
+
+
+def _template_commented_table(table):
+    """The packaged template's commented-out ``# [table]`` block (an optional table it shows as
+    comments to fill in), with the comments around it."""
+    lines = _template_lines()
+    middle = next(i for i, line in enumerate(lines) if line.strip() == f"# [{table}]")
+    start, end = middle, middle + 1
+    while start > 0 and lines[start - 1].lstrip().startswith("#"):
+        start -= 1
+    while end < len(lines) and lines[end].lstrip().startswith("#"):
+        end += 1
+    return lines[start:end]
+
+
+def _tire_forces_lines(data, table, relative_to, explain=False):
+    """The ``[...tire_forces]`` table (HANDLING.md 2), with the template's explanation above it
+    when ``explain``."""
     from .handling import SIGMA_Y_RULE
 
     sigma = json.dumps(SIGMA_Y_RULE) if data.sigma_y is None else _q(data.sigma_y, "m")
-    lines = [f"\n[{table}]", f"model = {json.dumps(data.model)}"]
+    lines = (["", *_template_comments("axles.front.tire_forces"), f"[{table}]"] if explain
+             else [f"\n[{table}]"])
+    lines.append(f"model = {json.dumps(data.model)}")
     if data.model == "linear":
         lines += [_kv(f"C_alpha = {_q(data.C_alpha, 'N/rad')}", "cornering stiffness per tire"),
                   _kv(f"C_gamma = {_q(data.C_gamma, 'N/rad')}", "camber stiffness per tire"),
@@ -115,12 +149,17 @@ def _tire_forces_lines(data, table, relative_to):
     return lines
 
 
-def _handling_lines(vehicle):
-    """``[steering]``, ``[longitudinal]`` and ``[aero]`` where the vehicle has them."""
+def _handling_lines(vehicle, explain=False):
+    """``[steering]``, ``[longitudinal]`` and ``[aero]`` where the vehicle has them; ``explain``:
+    each with the template's comments above it, and a vehicle without ``[aero]`` the
+    template's commented-out table to fill in."""
+    def head(table):
+        return ["", *_template_comments(table), f"[{table}]"] if explain else [f"\n[{table}]"]
+
     lines = []
     steering = vehicle.steering
     if steering is not None:
-        lines += ["\n[steering]",
+        lines += [*head("steering"),
                   _kv(f"ratio = {_number(steering.ratio)}", "i_s"),
                   _kv(f"ackermann = {_number(steering.ackermann)}", "Ackermann fraction"),
                   _kv(f"bump_steer_front = {_q(steering.bump_steer_front, 'rad/m')}",
@@ -131,11 +170,13 @@ def _handling_lines(vehicle):
                   _kv(f"roll_steer_rear = {_number(steering.roll_steer_rear)}", "rad/rad")]
     longitudinal = vehicle.longitudinal
     if longitudinal is not None:
-        lines += ["\n[longitudinal]",
+        lines += [*head("longitudinal"),
                   _kv(f"brake_balance_front = {_number(longitudinal.brake_balance_front)}",
                       "front share of braking"),
                   f"driven_axle = {json.dumps(longitudinal.driven_axle)}"]
     aero = vehicle.aero
+    if aero is None and explain and steering is not None:
+        lines += ["", *_template_commented_table("aero")]
     if aero is not None:
         lines += ["\n[aero]",
                   _kv(f"drag_area = {_q(aero.drag_area, 'm^2')}", "C_d A"),
@@ -148,7 +189,7 @@ def _handling_lines(vehicle):
     return lines
 
 
-def _axle_lines(axle, relative_to=None):
+def _axle_lines(axle, relative_to=None, explain=False):
     prefix = f"axles.{axle.name}"
     lines = [f"\n[{prefix}]   # station x = {axle.x:g} m from the CG",
              _kv(f"critical_damping = {_q(axle.critical_damping, 'N s/m')}", "C_crit of this axle"),
@@ -166,11 +207,12 @@ def _axle_lines(axle, relative_to=None):
         lines.append(f"\n[{prefix}.dampers.{_key(name)}]")
         lines += _damper_lines(damper, axle.critical_damping)
     if axle.tire_forces is not None:
-        lines += _tire_forces_lines(axle.tire_forces, f"{prefix}.tire_forces", relative_to)
+        lines += _tire_forces_lines(axle.tire_forces, f"{prefix}.tire_forces", relative_to,
+                                    explain)
     return lines
 
 
-def full_vehicle_to_toml(vehicle, header=None, relative_to=None):
+def full_vehicle_to_toml(vehicle, header=None, relative_to=None, explain=False):
     """A :class:`~rollplane.vehicle.FullVehicle` as vehicle-file text (SI values with units).
 
     Parameters
@@ -181,6 +223,10 @@ def full_vehicle_to_toml(vehicle, header=None, relative_to=None):
     relative_to : str or Path, optional
         The folder the file will be written to: a Magic Formula tire file is then written
         relative to it (default: its absolute path; a packaged tire by its name).
+    explain : bool
+        Write above the handling tables the packaged default full vehicle file's explanations
+        (the template of ``rollplane init --model full``: the keys, their units, the sources of
+        its values), and, without ``[aero]``, its commented-out ``[aero]`` table to fill in.
 
     Returns
     -------
@@ -206,6 +252,6 @@ def full_vehicle_to_toml(vehicle, header=None, relative_to=None):
     if sprung.roll_yaw_product != 0.0 or sprung.yaw_inertia is not None:
         lines.append(_kv(f"roll_yaw_product = {_q(sprung.roll_yaw_product, 'kg m^2')}", "I_xz"))
     for axle in vehicle.axles:
-        lines += _axle_lines(axle, relative_to)
-    lines += _handling_lines(vehicle)
+        lines += _axle_lines(axle, relative_to, explain and axle.name == "front")
+    lines += _handling_lines(vehicle, explain)
     return "\n".join(lines) + "\n"
