@@ -17,7 +17,8 @@ from ..tires.compiled import N_TIRE_BLOCK
 from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
 from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_AERO_DRAG,
-                            H_AERO_LIFT, H_ASSEMBLE_ONLY, H_BRAKE_FRONT, H_DRAG_HEIGHT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
+                            H_AERO_LIFT, H_ASSEMBLE_ONLY, H_BRAKE_FRONT, H_BUMP_STEER,
+                            H_DRAG_HEIGHT, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
                             H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO,
                             H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
