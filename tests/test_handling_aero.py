@@ -16,6 +16,7 @@ import pytest
 
 import rollplane
 from rollplane.cli import main
+from rollplane.models import handling
 from rollplane.steering import SteerTable
 from rollplane.vehicle import (Aero, VehicleError, default_full_vehicle_text, load_vehicle,
                                validate_handling)
@@ -110,6 +111,28 @@ def test_lift_takes_its_share_off_each_axle(full):
     assert rear == pytest.approx(static_rear - q * lift_rear, abs=1e-6 * weight)
     # the lift is worth checking: tens of newtons at 30 m/s
     assert abs(q * lift_rear) > 100.0
+
+
+def test_a_run_at_speed_starts_in_the_aerodynamic_equilibrium(full):
+    """The start is trimmed under the lift at the initial speed: from the first sample the tires
+    carry the weight less the lift (1e-6) and the body does not move; the same run from the
+    static equilibrium at rest (an explicit initial state) bounces."""
+    lift_front, lift_rear, speed = 0.3, -1.3, 30.0
+    car = full.replace(aero=_aero(drag=0.7, front=lift_front, rear=lift_rear))
+    result = rollplane.simulate(car, steering=_straight(speed), duration=2.0, output_rate=50)
+    assert result.ok, result.message
+    df = result.to_pandas()
+    q = 0.5 * RHO * df["u"].to_numpy() ** 2
+    loads = sum(df[f"F_z{c}"].to_numpy() for c in CORNERS)
+    weight = full.total_mass * G
+    assert loads == pytest.approx(weight - q * (lift_front + lift_rear), rel=1e-6)
+    assert np.ptp(df["z_s"]) < 1e-9 and np.ptp(df["pitch_deg"]) < 1e-7
+    assert df["z_s"].iloc[0] < -1e-3      # the net downforce lowers the body by millimetres
+    at_rest = np.zeros(handling.N_STATE)   # the static equilibrium at rest, rolling at speed
+    at_rest[handling.X_U] = speed
+    bounced = rollplane.simulate(car, steering=_straight(speed), duration=2.0, output_rate=50,
+                                 initial_state=at_rest).to_pandas()
+    assert np.ptp(bounced["z_s"]) > 1e-3
 
 
 def test_drag_moment_about_the_ground_moves_load_to_the_rear(full):

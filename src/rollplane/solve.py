@@ -228,6 +228,9 @@ def _prepare_steered(mod, vehicle, *, preset, input, speed, ride_options, damper
     road_table, table = mod.input_tables(road=road, run=run_input, speed=speed,
                                          duration=duration)
     x0 = mod.initial_state(initial_state, speed=speed, initial_x=run_input.initial_x)
+    if initial_state is None:
+        # at speed the aerodynamic forces move the body: start in that equilibrium
+        x0 = mod.aero_trim(x0, params, road_table, table)
     metadata = {
         "vehicle": vehicle.name, "model": mod.NAME, "preset": preset,
         "input": input if input is not None else type(steering).__name__,

@@ -307,6 +307,59 @@ def initial_state(state=None, speed=0.0, initial_x=0.0):
     return x0
 
 
+def has_aero(p):
+    """Whether the parameter vector ``p`` carries aerodynamic forces (an ``[aero]`` table with a
+    non-zero area)."""
+    return bool(p[H_AERO_DRAG] != 0.0 or p[H_AERO_LIFT] != 0.0 or p[H_AERO_LIFT + 1] != 0.0)
+
+
+def aero_trim(x0, p, road_table, table):
+    """The initial state ``x0`` with the body and wheels in their equilibrium under the
+    aerodynamic forces at the initial speed (docs/handling.md, "Aerodynamics"): the seven
+    coordinates ``q`` for which their accelerations vanish at rest in ``q`` (``q_dot = 0``) and
+    the planar state of ``x0``. The static equilibrium the run starts from otherwise holds at
+    rest only: at speed the lift (and the drag's pitch moment) would set the body moving at the
+    start. A coasting run is trimmed at its initial deceleration.
+
+    Returns ``x0`` unchanged without aerodynamic forces, or at rest.
+
+    Parameters
+    ----------
+    x0 : ndarray (N_STATE,)
+    p : ndarray
+        The run's parameter vector (:func:`parameter_vector`, its inputs set).
+    road_table, table : ndarray
+        The run's tables (:func:`input_tables`).
+    """
+    from scipy.optimize import root
+
+    x0 = np.asarray(x0, dtype=float)
+    if not has_aero(p) or x0[X_U] == 0.0 and x0[X_V] == 0.0:
+        return x0
+    work = np.zeros(WORK_SIZE)
+    xdot = np.zeros(N_STATE)
+    start = table[0, 0]
+
+    def accelerations(q):
+        x = x0.copy()
+        x[X_Q:X_Q + 7] = q
+        x[X_QDOT:X_QDOT + 7] = 0.0
+        status = evaluate(start, x, p, road_table, table, xdot, work, np.empty(0))
+        if status != STATUS_OK:
+            return np.full(7, 1e6)
+        return xdot[X_QDOT:X_QDOT + 7].copy()
+
+    # judged by the residual: near the answer the step test can stall at rounding level
+    solution = root(accelerations, x0[X_Q:X_Q + 7], method="hybr", tol=1e-12)
+    if not np.all(np.abs(accelerations(solution.x)) < 1e-9):
+        raise ValueError(f"no equilibrium of the body under the aerodynamic forces at "
+                         f"{x0[X_U]:g} m/s ({solution.message})")
+    trimmed = x0.copy()
+    trimmed[X_Q:X_Q + 7] = solution.x
+    trimmed[X_QDOT:X_QDOT + 7] = 0.0
+    return trimmed
+
+
 def derived_data(vehicle):
     """The full vehicle's derived data (:func:`rollplane.models.fullcar.derived_data`) and the
     handling model's: total mass, yaw inertia of the whole vehicle about the CG station, the
