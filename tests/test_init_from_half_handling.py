@@ -37,7 +37,8 @@ def test_from_half_writes_the_tables_and_runs_a_step_steer(tmp_path, capsys, hal
                  str(out)]) == 0
     text = out.read_text()
     for table in ("[axles.front.tire_forces]", "[axles.rear.tire_forces]", "[steering]",
-                  "[longitudinal]", "# [aero]", "# drag_height", "yaw_inertia = "):
+                  "[longitudinal]", "# [aero]", "# drag_height", "yaw_inertia = ",
+                  '# width = "1.80 m"'):
         assert table in text, table
     # the tables' explanations are the packaged template's, word for word (one source)
     template = default_full_vehicle_text()
@@ -70,6 +71,9 @@ def test_from_half_writes_the_tables_and_runs_a_step_steer(tmp_path, capsys, hal
         lines[i] = lines[i][2:]
     aero = full_vehicle_from_dict(tomllib.loads("\n".join(lines)))
     assert aero.aero.drag_area == pytest.approx(0.70) and aero.aero.drag_height is None
+    # and the width (the ISO 3888-2 lane change needs it) likewise
+    width = full_vehicle_from_dict(tomllib.loads(text.replace("# width = ", "width = ", 1)))
+    assert width.width == pytest.approx(1.80) and vehicle.width is None
 
 
 def test_from_half_yaw_inertia_option(tmp_path, capsys, half_file):

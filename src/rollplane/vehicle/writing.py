@@ -118,6 +118,17 @@ def _template_commented_table(table):
     return lines[start:end]
 
 
+def _template_key_commented(key):
+    """The packaged template's ``key = ...`` line with its continued comment, commented out (an
+    optional key to fill in)."""
+    lines = _template_lines()
+    start = next(i for i, line in enumerate(lines) if line.startswith(f"{key} = "))
+    end = start + 1
+    while end < len(lines) and lines[end].startswith(" ") and lines[end].lstrip().startswith("#"):
+        end += 1
+    return ["# " + lines[start].replace("  #", "#", 1), *lines[start + 1:end]]
+
+
 def _tire_forces_lines(data, table, relative_to, explain=False):
     """The ``[...tire_forces]`` table (HANDLING.md 2), with the template's explanation above it
     when ``explain``."""
@@ -239,7 +250,9 @@ def full_vehicle_to_toml(vehicle, header=None, relative_to=None, explain=False):
               f"name = {json.dumps(vehicle.name)}",
               _kv(f"gravity = {_q(vehicle.gravity, 'm/s^2')}", "g"),
               *([_kv(f"width = {_q(vehicle.width, 'm')}", "overall width")]
-                if vehicle.width is not None else []),
+                if vehicle.width is not None else
+                _template_key_commented("width") if explain and vehicle.steering is not None
+                else []),
               "\n[sprung]",
               _kv(f"mass = {_q(sprung.mass, 'kg')}", "m_s"),
               _kv(f"roll_inertia = {_q(sprung.roll_inertia, 'kg m^2')}", "I_x about the CG"),
