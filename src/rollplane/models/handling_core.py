@@ -23,6 +23,9 @@ no longitudinal motion of the body); the pitch sees the inertial load ``-m_s a_x
 computed ``a_x = u_dot - v r`` exactly as FULLCAR.md 5 applies a prescribed one, which puts one
 entry ``m_s z_G`` (pitch row, ``u_dot`` column) outside the symmetric mass matrix.
 
+Aerodynamic drag and lift (optional, the vehicle file's ``[aero]``) are applied forces like the
+tires': :func:`_aero_loads` gives their generalized forces (docs/handling.md, "Aerodynamics").
+
 State ``x = [q (7), X, Y, psi, q_dot (7), u, v, r, v_FL, v_FR, v_RL, v_RR]`` (24): the
 full vehicle's coordinates and rates, the frame origin's ground position [m] and yaw [rad], its
 velocity in the vehicle frame [m/s] and yaw rate [rad/s], and the tires' lateral deflections
