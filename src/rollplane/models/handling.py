@@ -16,8 +16,9 @@ from .. import integrator
 from ..tires.compiled import N_TIRE_BLOCK
 from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
-from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
-                            H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
+from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_AERO_DRAG,
+                            H_AERO_LIFT, H_ASSEMBLE_ONLY, H_BRAKE_FRONT, H_BUMP_STEER,
+                            H_DRAG_HEIGHT, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
                             H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO,
                             H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
@@ -192,6 +193,16 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
         p[H_MU + a] = _friction(data, tire, statics[a].tire_load[0])
     p[H_UNDERSTEER] = understeer_gradient(vehicle, statics)
     p[H_YAW_A], p[H_YAW_B] = yaw_frequency_terms(vehicle, statics)
+    aero = vehicle.aero
+    # no [aero] table: no aerodynamic force (HANDLING.md 1); the drag point's height is then unused
+    p[H_DRAG_HEIGHT] = sprung.cg[1]
+    if aero is not None:
+        half_rho = 0.5 * aero.air_density
+        p[H_AERO_DRAG] = half_rho * aero.drag_area
+        p[H_AERO_LIFT] = half_rho * aero.lift_area_front
+        p[H_AERO_LIFT + 1] = half_rho * aero.lift_area_rear
+        if aero.drag_height is not None:
+            p[H_DRAG_HEIGHT] = aero.drag_height
     return set_inputs(p, road=road, run=run, speed=speed)
 
 
@@ -294,6 +305,59 @@ def initial_state(state=None, speed=0.0, initial_x=0.0):
         names = STATE_NAMES + RATE_NAMES + TIRE_STATE_NAMES
         raise ValueError(f"initial_state must be {N_STATE} finite values [{', '.join(names)}]")
     return x0
+
+
+def has_aero(p):
+    """Whether the parameter vector ``p`` carries aerodynamic forces (an ``[aero]`` table with a
+    non-zero area)."""
+    return bool(p[H_AERO_DRAG] != 0.0 or p[H_AERO_LIFT] != 0.0 or p[H_AERO_LIFT + 1] != 0.0)
+
+
+def aero_trim(x0, p, road_table, table):
+    """The initial state ``x0`` with the body and wheels in their equilibrium under the
+    aerodynamic forces at the initial speed (docs/handling.md, "Aerodynamics"): the seven
+    coordinates ``q`` for which their accelerations vanish at rest in ``q`` (``q_dot = 0``) and
+    the planar state of ``x0``. The static equilibrium the run starts from otherwise holds at
+    rest only: at speed the lift (and the drag's pitch moment) would set the body moving at the
+    start. A coasting run is trimmed at its initial deceleration.
+
+    Returns ``x0`` unchanged without aerodynamic forces, or at rest.
+
+    Parameters
+    ----------
+    x0 : ndarray (N_STATE,)
+    p : ndarray
+        The run's parameter vector (:func:`parameter_vector`, its inputs set).
+    road_table, table : ndarray
+        The run's tables (:func:`input_tables`).
+    """
+    from scipy.optimize import root
+
+    x0 = np.asarray(x0, dtype=float)
+    if not has_aero(p) or x0[X_U] == 0.0 and x0[X_V] == 0.0:
+        return x0
+    work = np.zeros(WORK_SIZE)
+    xdot = np.zeros(N_STATE)
+    start = table[0, 0]
+
+    def accelerations(q):
+        x = x0.copy()
+        x[X_Q:X_Q + 7] = q
+        x[X_QDOT:X_QDOT + 7] = 0.0
+        status = evaluate(start, x, p, road_table, table, xdot, work, np.empty(0))
+        if status != STATUS_OK:
+            return np.full(7, 1e6)
+        return xdot[X_QDOT:X_QDOT + 7].copy()
+
+    # judged by the residual: near the answer the step test can stall at rounding level
+    solution = root(accelerations, x0[X_Q:X_Q + 7], method="hybr", tol=1e-12)
+    if not np.all(np.abs(accelerations(solution.x)) < 1e-9):
+        raise ValueError(f"no equilibrium of the body under the aerodynamic forces at "
+                         f"{x0[X_U]:g} m/s ({solution.message})")
+    trimmed = x0.copy()
+    trimmed[X_Q:X_Q + 7] = solution.x
+    trimmed[X_QDOT:X_QDOT + 7] = 0.0
+    return trimmed
 
 
 def derived_data(vehicle):
