@@ -39,7 +39,9 @@ DEFAULT_RTOL = 1e-7
 DEFAULT_ATOL = 1e-10           # [m, rad, m/s, rad/s]
 DEFAULT_MAX_STEP = 1e-2        # [s]; peaks converged (docs/performance.md): the step is
                                # error-controlled, the bound only keeps the stages (at most
-                               # 5 ms apart) from stepping over a short input feature
+                               # 5 ms apart) from stepping over a short input feature. A model
+                               # module may state its own (``default_max_step(params)``: the
+                               # handling model's on a flat road); ``max_step=`` always wins
 JACKING_WINDOW = 0.5           # [s], STUDIES.md
 INPUT_NAMES = ("bump", "pothole", "lateral", "braking", "road", "none")
 STEERING_INPUT_NAMES = models.STEERING_INPUTS   # the handling model's (HANDLING.md 3)
@@ -254,6 +256,8 @@ def _describe(obj):
 def _check_solver_options(output_rate, rtol, atol, max_step):
     for name, value in (("output_rate", output_rate), ("rtol", rtol), ("atol", atol),
                         ("max_step", max_step)):
+        if name == "max_step" and value is None:
+            continue    # the model's own (:func:`max_step_of`)
         if not (isinstance(value, (int, float)) and not isinstance(value, bool)
                 and math.isfinite(value) and value > 0):
             raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
@@ -261,12 +265,22 @@ def _check_solver_options(output_rate, rtol, atol, max_step):
         raise ValueError(f"rtol must be < 1 (a relative error tolerance), got {rtol!r}")
 
 
+def max_step_of(spec, max_step=None):
+    """The largest step [s] of a prepared run: ``max_step`` if given, else its model module's
+    ``default_max_step(params)`` (the handling model: 20 ms on a flat road, 10 ms with a road
+    input), else :data:`DEFAULT_MAX_STEP`."""
+    if max_step is not None:
+        return max_step
+    default = getattr(models.module(spec.model), "default_max_step", None)
+    return DEFAULT_MAX_STEP if default is None else default(spec.params)
+
+
 def simulate(vehicle=None, *, preset="exact", input=None, speed=None, amplitude=None,
              wheel=None, x_d=None, a_max=None, sigma=None, a_x=None, wheelbase_delay=None,
              damper=None, zeta_c=None, rho=None, duration=3.0, road=None, lateral=None,
              longitudinal=None, tire_damping=True, initial_state=None,
              output_rate=DEFAULT_OUTPUT_RATE, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL,
-             max_step=DEFAULT_MAX_STEP, method="compiled", steer=None, steer_rate=None,
+             max_step=None, method="compiled", steer=None, steer_rate=None,
              frequency=None, steering=None, tilt_rate=None):
     """Simulate one run of a vehicle from static equilibrium.
 
@@ -315,8 +329,12 @@ def simulate(vehicle=None, *, preset="exact", input=None, speed=None, amplitude=
         half-car, 14 for the full vehicle.
     output_rate : float
         Output samples per second [Hz].
-    rtol, atol, max_step : float
-        Integrator tolerances (``0 < rtol < 1``) and largest step [s].
+    rtol, atol : float
+        Integrator tolerances (``0 < rtol < 1``).
+    max_step : float, optional
+        Largest step [s]; default the model's for the run (:func:`max_step_of`: 10 ms, the
+        handling model's steering runs on a flat road 20 ms); the result's metadata
+        ``max_step_s`` says which.
     method : {"compiled", "scipy"}
         ``scipy`` runs SciPy's ``solve_ivp`` on the same model functions (the reference path).
     steer, steer_rate, frequency : float, optional
@@ -394,9 +412,11 @@ def _fishhook(vehicle, *, steering, steer, speed, steer_rate, frequency, tilt_ra
 
 
 def run(spec, *, output_rate=DEFAULT_OUTPUT_RATE, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL,
-        max_step=DEFAULT_MAX_STEP, method="compiled"):
-    """Integrate a prepared :class:`RunSpec` and return its :class:`SimulationResult`."""
+        max_step=None, method="compiled"):
+    """Integrate a prepared :class:`RunSpec` and return its :class:`SimulationResult`
+    (``max_step`` None: the model's, :func:`max_step_of`)."""
     _check_solver_options(output_rate, rtol, atol, max_step)
+    max_step = max_step_of(spec, max_step)
     mod = models.module(spec.model)
     kernel = mod.KERNEL
     output_step = 1.0 / output_rate
@@ -445,7 +465,7 @@ def _result(series, status, stats, metadata, output_columns, mod=None):
 
 
 def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPUT_RATE,
-                  rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL, max_step=DEFAULT_MAX_STEP,
+                  rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL, max_step=None,
                   progress=False, chunk_size=256):
     """Run many cases in parallel over all cores.
 
@@ -464,6 +484,9 @@ def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPU
         Show a progress bar.
     chunk_size : int
         Runs per parallel call (the progress bar advances per chunk).
+    output_rate, rtol, atol, max_step
+        As :func:`simulate` (``max_step`` None: each case's model default, :func:`max_step_of`;
+        cases with different defaults run in separate parallel calls).
 
     Returns
     -------
@@ -491,43 +514,55 @@ def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPU
                 and np.array_equal(spec.lateral_table, lateral_table)):
             raise ValueError("all cases of one batch must share the same road and acceleration "
                              "tables")
-    output_step = 1.0 / output_rate
-    results, peak_rows, tail_rows, stat_rows, status_rows = [], [], [], [], []
+    steps = [max_step_of(spec, max_step) for spec in specs]
+    # one parallel call runs one largest step: the cases grouped by theirs, in order
+    groups = {}
+    for i, step in enumerate(steps):
+        groups.setdefault(step, []).append(i)
+    results, rows = [None] * len(specs), [None] * len(specs)
     bar = _progress(len(specs), progress)
     try:
-        for start in range(0, len(specs), chunk_size):
-            chunk = specs[start:start + chunk_size]
-            n = len(chunk)
-            params = np.ascontiguousarray(np.stack([s.params for s in chunk]))
-            x0 = np.ascontiguousarray(np.stack([s.initial_state for s in chunk]))
-            durations = np.array([s.duration for s in chunk])
-            n_samples = (int(math.floor(durations.max() / output_step + 1e-9)) + 1) if series else 0
-            out = np.zeros((n, n_samples, mod.N_OUTPUTS))
-            peaks = np.zeros((n, mod.N_OUTPUTS))
-            tails = np.zeros((n, mod.N_OUTPUTS))
-            stats = np.zeros((n, N_STATS))
-            status = np.zeros(n, dtype=np.int64)
-            mod.KERNEL.integrate_batch(params, road_table, lateral_table, x0, durations,
-                                       output_step, rtol, atol, max_step, JACKING_WINDOW, out,
-                                       peaks, tails, stats, status)
-            for i, spec in enumerate(chunk):
-                metadata = dict(spec.metadata, rtol=rtol, atol=atol, max_step_s=max_step,
-                                output_rate_Hz=output_rate, method="compiled")
-                if series:
-                    results.append(_result(out[i, :int(stats[i, 4])], status[i], stats[i],
-                                           metadata, mod.OUTPUT_COLUMNS, mod))
-                else:
-                    peak_rows.append(peaks[i])
-                    tail_rows.append(tails[i])
-                    stat_rows.append(stats[i])
-                    status_rows.append((int(status[i]), metadata))
-            bar.update(n)
+        for step, members in groups.items():
+            for start in range(0, len(members), chunk_size):
+                indices = members[start:start + chunk_size]
+                _run_chunk(mod, [specs[i] for i in indices], indices, series, output_rate, rtol,
+                           atol, step, road_table, lateral_table, results, rows)
+                bar.update(len(indices))
     finally:
         bar.close()
     if series:
         return results
+    peak_rows, tail_rows, stat_rows, status_rows = zip(*rows)
     return _peaks_frame(peak_rows, tail_rows, stat_rows, status_rows, mod.OUTPUT_COLUMNS,
                         getattr(mod, "STOP_MESSAGES", {}))
+
+
+def _run_chunk(mod, chunk, indices, series, output_rate, rtol, atol, max_step, road_table,
+               lateral_table, results, rows):
+    """One parallel call of :func:`simulate_many`: the runs ``chunk`` (the batch's cases
+    ``indices``), their results or peak rows written to ``results[i]`` or ``rows[i]``."""
+    n = len(chunk)
+    output_step = 1.0 / output_rate
+    params = np.ascontiguousarray(np.stack([s.params for s in chunk]))
+    x0 = np.ascontiguousarray(np.stack([s.initial_state for s in chunk]))
+    durations = np.array([s.duration for s in chunk])
+    n_samples = (int(math.floor(durations.max() / output_step + 1e-9)) + 1) if series else 0
+    out = np.zeros((n, n_samples, mod.N_OUTPUTS))
+    peaks = np.zeros((n, mod.N_OUTPUTS))
+    tails = np.zeros((n, mod.N_OUTPUTS))
+    stats = np.zeros((n, N_STATS))
+    status = np.zeros(n, dtype=np.int64)
+    mod.KERNEL.integrate_batch(params, road_table, lateral_table, x0, durations, output_step,
+                               rtol, atol, max_step, JACKING_WINDOW, out, peaks, tails, stats,
+                               status)
+    for k, (i, spec) in enumerate(zip(indices, chunk)):
+        metadata = dict(spec.metadata, rtol=rtol, atol=atol, max_step_s=max_step,
+                        output_rate_Hz=output_rate, method="compiled")
+        if series:
+            results[i] = _result(out[k, :int(stats[k, 4])], status[k], stats[k], metadata,
+                                 mod.OUTPUT_COLUMNS, mod)
+        else:
+            rows[i] = (peaks[k], tails[k], stats[k], (int(status[k]), metadata))
 
 
 def _peaks_frame(peak_rows, tail_rows, stat_rows, status_rows, output_columns, stops=None):

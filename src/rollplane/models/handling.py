@@ -16,6 +16,7 @@ from .. import integrator
 from ..tires.compiled import N_TIRE_BLOCK
 from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
+from .corner import ROAD_NONE, S_ROAD_KIND
 from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
                             H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
                             H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO,
@@ -62,6 +63,13 @@ DEFAULT_PREVIEW_RATIO = 4.0     # [-]
 # a_y 0.2-0.25 s late; less at the lane change's lower speeds)
 DEFAULT_PREVIEW_LEAD = 0.15     # [s]
 SPEED_MODES = {"coast": SPEED_COAST, "hold": SPEED_HOLD, "a_x": SPEED_AX}
+# The largest step of a steering run on a flat road [s]. The project's 10 ms
+# (rollplane.solve.DEFAULT_MAX_STEP) keeps the stages from stepping over a short road event; a run
+# with no road input has none (its steering, speed and path tables change over tenths of a second
+# and the error control follows them), and 20 ms takes 15 % fewer evaluations of a 5-s step steer
+# for a deviation from a tight reference of a few 1e-6 of each measure's peak (docs/handling.md,
+# "Solver"). A run with a road input keeps the project's bound.
+DEFAULT_MAX_STEP = 2e-2
 
 
 @dataclass(frozen=True)
@@ -318,6 +326,16 @@ def whole_vehicle_yaw_inertia(vehicle):
             c = axle.corner(side)
             total += c.unsprung_mass * (axle.x ** 2 + c.hard_points.wheel_centre[0] ** 2)
     return total
+
+
+def default_max_step(p):
+    """The largest step [s] of a run with parameter vector ``p`` when the caller gives none:
+    :data:`DEFAULT_MAX_STEP` on a flat road (no road input under any wheel), the project's
+    :data:`rollplane.solve.DEFAULT_MAX_STEP` with a road input."""
+    from ..solve import DEFAULT_MAX_STEP as ROAD_MAX_STEP
+
+    flat = all(p[fullcar.CORNER_OFFSET[k] + S_ROAD_KIND] == ROAD_NONE for k in range(4))
+    return DEFAULT_MAX_STEP if flat else ROAD_MAX_STEP
 
 
 def stop_message(status):
