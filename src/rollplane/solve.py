@@ -156,7 +156,9 @@ def prepare(vehicle=None, *, preset="exact", input=None, speed=None, amplitude=N
 
     ``cache`` (a dict kept by the caller across calls with the same vehicle, as in
     :func:`simulate_many`) holds the parameter vector of each (damper, preset) combination, so
-    that a sweep over speeds and inputs only rewrites the inputs of a copy.
+    that a sweep over speeds and inputs only rewrites the inputs of a copy; for the handling
+    model also the vector without its dampers (a sweep over dampers rewrites only those,
+    ``set_dampers``) and the steering inputs built from the same options.
     """
     from .vehicle import load_vehicle
 
@@ -215,20 +217,36 @@ def _prepare_steered(mod, vehicle, *, preset, input, speed, ride_options, damper
     from .models import steer_inputs
 
     _reject_unused(ride_options, f"input={input!r} (a steering input)")
-    run_input, speed = steer_inputs.resolve(vehicle, input, steering=steering, steer=steer,
-                                            steer_rate=steer_rate, frequency=frequency,
-                                            speed=speed, duration=duration, tilt_rate=tilt_rate)
+    # a batch's cases share their steering (one table per batch): built once, from its options
+    inputs_key = (("handling inputs", input, steer, steer_rate, frequency, speed, duration,
+                   tilt_rate) if steering is None and road is None else None)
+    if cache is not None and inputs_key in cache:
+        run_input, speed, road_table, table = cache[inputs_key]
+    else:
+        run_input, speed = steer_inputs.resolve(vehicle, input, steering=steering, steer=steer,
+                                                steer_rate=steer_rate, frequency=frequency,
+                                                speed=speed, duration=duration,
+                                                tilt_rate=tilt_rate)
+        road_table, table = mod.input_tables(road=road, run=run_input, speed=speed,
+                                             duration=duration)
+        if cache is not None and inputs_key is not None:
+            cache[inputs_key] = (run_input, speed, road_table, table)
     key = ("handling", damper, zeta_c, rho, preset, bool(tire_damping))
     if cache is not None and key in cache:
         vehicle, base = cache[key]
-    else:
+    elif cache is None:
         vehicle = resolve_damper(vehicle, damper, zeta_c, rho)
         base = mod.parameter_vector(vehicle, preset, tire_damping=tire_damping, statics=statics)
-        if cache is not None:
-            cache[key] = (vehicle, base)
+    else:
+        # a damper changes only its slots of the vector: the rest once per batch
+        shared_key = ("handling", preset, bool(tire_damping))
+        if shared_key not in cache:
+            cache[shared_key] = mod.parameter_vector(vehicle, preset, tire_damping=tire_damping,
+                                                     statics=statics)
+        vehicle = resolve_damper(vehicle, damper, zeta_c, rho)
+        base = mod.set_dampers(cache[shared_key].copy(), vehicle)
+        cache[key] = (vehicle, base)
     params = mod.set_inputs(base.copy(), road=road, run=run_input, speed=speed)
-    road_table, table = mod.input_tables(road=road, run=run_input, speed=speed,
-                                         duration=duration)
     x0 = mod.initial_state(initial_state, speed=speed, initial_x=run_input.initial_x)
     metadata = {
         "vehicle": vehicle.name, "model": mod.NAME, "preset": preset,

@@ -754,6 +754,16 @@ def apply_damper(vehicle, make):
     return vehicle
 
 
+def set_dampers(p, vehicle):
+    """Write the strut dampers of ``vehicle`` (each corner's) into ``p`` (in place; returns it):
+    all that a damper changes in :func:`parameter_vector`, so that a sweep over the dampers of
+    one vehicle builds the rest once (:func:`rollplane.solve.prepare`)."""
+    for a, axle in enumerate((vehicle.front, vehicle.rear)):
+        for side, name in enumerate(("left", "right")):
+            corner.write_damper(p, CORNER_OFFSET[2 * a + side], axle.corner_damper(name))
+    return p
+
+
 def damper_names(vehicle):
     """The run metadata's description of the dampers: one name, or the front and rear ones."""
     front, rear = vehicle.front.damper, vehicle.rear.damper

@@ -42,6 +42,7 @@ KERNEL = integrator.build("handling", evaluate, N_STATE, N_OUTPUTS, fullcar.next
 
 static_equilibrium = fullcar.static_equilibrium
 apply_damper = fullcar.apply_damper
+set_dampers = fullcar.set_dampers      # the damper slots are the full vehicle's
 damper_names = fullcar.damper_names
 without_damping = fullcar.without_damping
 DEFAULT_SPEED_GAIN = 2.0        # [1/s]: the speed controller's bandwidth (hold mode)

@@ -79,7 +79,8 @@ class Problem:
     keep_pulse_samples : bool
         Keep the samples of bump/pothole runs (for travel measures); otherwise only peaks.
     solver : dict
-        ``output_rate`` [Hz], ``rtol``, ``atol``, ``max_step`` [s] of every run.
+        ``output_rate`` [Hz], ``rtol``, ``atol``, ``max_step`` [s] of every run (``max_step``
+        None: each run's model default, :func:`rollplane.solve.max_step_of`).
     """
 
     vehicle_data: dict = field(hash=False)
@@ -89,7 +90,7 @@ class Problem:
     keep_pulse_samples: bool
     solver: dict = field(hash=False, default_factory=lambda: {
         "output_rate": solve.DEFAULT_OUTPUT_RATE, "rtol": solve.DEFAULT_RTOL,
-        "atol": solve.DEFAULT_ATOL, "max_step": solve.DEFAULT_MAX_STEP})
+        "atol": solve.DEFAULT_ATOL, "max_step": None})
 
     @cached_property
     def cases_hash(self):
