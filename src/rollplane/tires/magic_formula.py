@@ -276,30 +276,30 @@ def magic_formula_at(p, o, point, fz, kappa, alpha, vx):
     ey = _fy_curvature(p, o, dfz, gy, alpha_s + shy)                                  # 4.E20
     fy0 = dy * math.sin(_shape(by, cy, ey, alpha_s + shy)) + svy                      # 4.E19
 
-    # combined slip, longitudinal (4.E50-4.E57)
-    shxa = p[o + TB_RHX1]                                                             # 4.E57
-    bxa = ((p[o + TB_RBX1] + p[o + TB_RBX3] * gy * gy)      # gamma* (MF 6.1 only has RBX3)
-           * _cos_atan(p[o + TB_RBX2] * kappa) * p[o + TB_LXAL])                      # 4.E54
-    cxa = p[o + TB_RCX1]                                                              # 4.E55
-    exa = min(p[o + TB_REX1] + p[o + TB_REX2] * dfz, 1.0)                             # 4.E56
+    # combined slip, longitudinal (4.E50-4.E57): no force to weight without a pure-slip one
     fx = 0.0
     if fx0 != 0.0:
+        shxa = p[o + TB_RHX1]                                                         # 4.E57
+        bxa = ((p[o + TB_RBX1] + p[o + TB_RBX3] * gy * gy)  # gamma* (MF 6.1 only has RBX3)
+               * _cos_atan(p[o + TB_RBX2] * kappa) * p[o + TB_LXAL])                  # 4.E54
+        cxa = p[o + TB_RCX1]                                                          # 4.E55
+        exa = min(p[o + TB_REX1] + p[o + TB_REX2] * dfz, 1.0)                         # 4.E56
         gxa = (math.cos(_shape(bxa, cxa, exa, alpha_s + shxa))                        # 4.E51, 4.E53
                / _weight_at_shift(bxa, cxa, exa, shxa))                               # 4.E52
         fx = gxa * fx0                                                                # 4.E50
 
     # combined slip, lateral (4.E58-4.E67)
-    shyk = p[o + TB_RHY1] + p[o + TB_RHY2] * dfz                                      # 4.E65
-    byk = ((p[o + TB_RBY1] + p[o + TB_RBY4] * gy * gy)
-           * _cos_atan(p[o + TB_RBY2] * (alpha_s - p[o + TB_RBY3]))
-           * p[o + TB_LYKA])                                                          # 4.E62
-    cyk = p[o + TB_RCY1]                                                              # 4.E63
-    eyk = min(p[o + TB_REY1] + p[o + TB_REY2] * dfz, 1.0)                             # 4.E64
-    dvyk = (muy * fz * (p[o + TB_RVY1] + p[o + TB_RVY2] * dfz + p[o + TB_RVY3] * gy)
-            * _cos_atan(p[o + TB_RVY4] * alpha_s))                                    # 4.E67
     svyk = 0.0
     gyk = 1.0            # at kappa = 0 exactly: G_yk = 1 and S_Vyk = 0 (sin 0)
     if kappa != 0.0:
+        shyk = p[o + TB_RHY1] + p[o + TB_RHY2] * dfz                                  # 4.E65
+        byk = ((p[o + TB_RBY1] + p[o + TB_RBY4] * gy * gy)
+               * _cos_atan(p[o + TB_RBY2] * (alpha_s - p[o + TB_RBY3]))
+               * p[o + TB_LYKA])                                                      # 4.E62
+        cyk = p[o + TB_RCY1]                                                          # 4.E63
+        eyk = min(p[o + TB_REY1] + p[o + TB_REY2] * dfz, 1.0)                         # 4.E64
+        dvyk = (muy * fz * (p[o + TB_RVY1] + p[o + TB_RVY2] * dfz + p[o + TB_RVY3] * gy)
+                * _cos_atan(p[o + TB_RVY4] * alpha_s))                                # 4.E67
         if dvyk != 0.0:
             svyk = (dvyk * math.sin(p[o + TB_RVY5] * math.atan(p[o + TB_RVY6] * kappa))
                     * p[o + TB_LVYKA])                                                # 4.E66
@@ -344,8 +344,12 @@ def magic_formula_at(p, o, point, fz, kappa, alpha, vx):
     # combined slip aligning moment (4.E71-4.E78)
     ratio = kxk / kya_p
     slip_share = ratio * ratio * kappa * kappa
-    at_eq = math.sqrt(at * at + slip_share) * _sign(at)                               # 4.E77
-    ar_eq = math.sqrt(ar * ar + slip_share) * _sign(ar)                               # 4.E78
+    if slip_share == 0.0:   # sqrt(a^2) sgn(a) = a: two square roots saved at free rolling
+        at_eq = at                                                                    # 4.E77
+        ar_eq = ar                                                                    # 4.E78
+    else:
+        at_eq = math.sqrt(at * at + slip_share) * _sign(at)                           # 4.E77
+        ar_eq = math.sqrt(ar * ar + slip_share) * _sign(ar)                           # 4.E78
     t = dt * math.cos(_shape(bt, ct, et, at_eq)) * cos_alpha                          # 4.E73
     mzr = dr * _cos_atan(br * ar_eq)                                                  # 4.E75 (C_r = 1, 4.E46)
     s = r0 * (p[o + TB_SSZ1] + p[o + TB_SSZ2] * (fy / fz0p)
