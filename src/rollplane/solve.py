@@ -528,8 +528,9 @@ def simulate_many(cases, vehicle=None, *, series=True, output_rate=DEFAULT_OUTPU
     road_table = specs[0].road_table
     lateral_table = specs[0].lateral_table
     for spec in specs:
-        if not (np.array_equal(spec.road_table, road_table)
-                and np.array_equal(spec.lateral_table, lateral_table)):
+        if not ((spec.road_table is road_table or np.array_equal(spec.road_table, road_table))
+                and (spec.lateral_table is lateral_table
+                     or np.array_equal(spec.lateral_table, lateral_table))):
             raise ValueError("all cases of one batch must share the same road and acceleration "
                              "tables")
     steps = [max_step_of(spec, max_step) for spec in specs]
