@@ -7,7 +7,9 @@ with a largest step of 10 ms and of 20 ms is compared with a tight reference (``
 run, over that measure's peak ``max |x_ref|``, and the worst of those over the measures
 (``a_y``, yaw rate, sideslip, roll, and each tire's ``F_z``, ``F_y``, slip angle).
 
-    python benchmarks/handling_step_bound.py
+    python benchmarks/handling_step_bound.py [--more]
+
+``--more`` adds a 12-s ramp steer and an ISO 3888-2 lane change (the path-following driver).
 """
 from __future__ import annotations
 
@@ -63,8 +65,14 @@ def main():
                 f"sine with dwell 6.5 A ({6.5 * a_deg:.0f} deg)":
                     dict(input="sine-dwell", steer=min(6.5 * a_deg, 300.0), speed=80 / 3.6,
                          duration=5.0),
-                f"fishhook 6.5 A, 50 mph": dict(input="fishhook", steer=a_deg,
-                                                speed=50 * 0.44704, duration=6.0)}
+                "fishhook 6.5 A, 50 mph": dict(input="fishhook", steer=a_deg,
+                                               speed=50 * 0.44704, duration=6.0)}
+        if "--more" in sys.argv:
+            runs.update({"ramp steer 13.5 deg/s, 12 s": dict(input="ramp-steer",
+                                                              steer_rate=13.5, speed=80 / 3.6,
+                                                              duration=12.0),
+                         "lane change 60 km/h": dict(input="lane-change", speed=60 / 3.6,
+                                                     duration=8.0)})
         print(f"{tire} tire (A = {a_deg:.2f} deg)")
         for label, case in runs.items():
             reference = rollplane.simulate(vehicle, **case, **REFERENCE)

@@ -90,3 +90,28 @@ def test_a_batch_runs_each_case_at_its_own_bound(full):
         assert frame["rhs_evaluations"][i] == batch[i].stats["rhs_evaluations"]
     explicit = rollplane.simulate_many(cases, full, series=False, max_step=5e-3)
     assert list(explicit["max_step_s"]) == [5e-3] * 3
+
+
+def test_the_cli_takes_the_models_bound_unless_given(tmp_path, capsys):
+    from rollplane.cli import main
+
+    seen = []
+    real = solve.simulate
+
+    def recording(*args, **kwargs):
+        result = real(*args, **kwargs)
+        seen.append(result.metadata["max_step_s"])
+        return result
+
+    run = ["simulate", "--model", "full", "--input", "step-steer", "--steer", "10",
+           "--duration", "0.3"]
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(solve, "simulate", recording)
+        assert main(run + ["--out", str(tmp_path / "a")]) == 0
+        assert main(run + ["--max-step", "0.005", "--out", str(tmp_path / "b")]) == 0
+    assert seen == [handling.DEFAULT_MAX_STEP, 5e-3]
+    capsys.readouterr()
+    assert main(run + ["--max-step", "0", "--out", str(tmp_path / "c")]) == 1
+    err = capsys.readouterr().err.strip()
+    assert "max_step" in err and len(err.splitlines()) == 1
+    assert not (tmp_path / "c").exists()

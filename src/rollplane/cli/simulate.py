@@ -61,6 +61,9 @@ def add_parser(subparsers):
     parser.add_argument("--output-rate", type=float, default=1000.0, metavar="HZ",
                         help="output samples per second (default 1000)")
     parser.add_argument("--rtol", type=float, default=None, help="integrator relative tolerance")
+    parser.add_argument("--max-step", type=float, default=None, metavar="S",
+                        help="largest integrator step [s] (default the model's: 0.01, a steering "
+                             "run on a flat road 0.02)")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
     parser.set_defaults(handler=run)
 
@@ -107,7 +110,7 @@ def run(args):
                       damper=args.damper, zeta_c=args.zeta_c, rho=args.rho,
                       duration=duration, output_rate=args.output_rate,
                       rtol=args.rtol if args.rtol is not None else DEFAULT_RTOL,
-                      **steering_options)
+                      max_step=args.max_step, **steering_options)
     if result.status == "failed":
         raise CommandError(result.message)
     out = Path(args.out)
