@@ -5,8 +5,11 @@ Each entry is a module that plugs into the solver (:mod:`rollplane.solve`): it d
 ``evaluate`` and ``KERNEL`` (:func:`rollplane.integrator.build`), and the Python layer
 ``static_equilibrium``, ``parameter_vector``, ``set_inputs``, ``input_tables``,
 ``set_steady_inputs``, ``without_damping``, ``initial_state``, ``apply_damper``, ``damper_names``,
-``derived_data``. A new model (a pitch-plane car, a quarter car) is a new module and a new line
-here; the solver does not change.
+``derived_data``; optionally ``default_max_step(params)``, the largest step [s] of a run with
+that parameter vector when the caller gives none (the handling model's on a flat road; without
+it the project's :data:`rollplane.solve.DEFAULT_MAX_STEP`, :func:`rollplane.solve.max_step_of`).
+A new model (a pitch-plane car, a quarter car) is a new module and a new line here; the solver
+does not change.
 """
 from __future__ import annotations
 
