@@ -18,7 +18,7 @@ from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
 from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
                             H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
-                            H_I_Z, H_LEAD, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO,
+                            H_I_Z, H_LAG_D, H_LAG_E, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO,
                             H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
                             H_SPIN_BETA, H_SPIN_YAW, H_STEER_KIND, H_TILT_MAX, H_TILT_RATE,
@@ -57,10 +57,6 @@ DEFAULT_SPIN_YAW_FACTOR = 3.0   # [-]
 # mode oscillates on the default car at 25 m/s), the path's curvature feedforward doing the
 # tracking (docs/handling.md, "the driver")
 DEFAULT_PREVIEW_RATIO = 4.0     # [-]
-# the feedforward takes the curvature this far ahead: about the car's lag of a_y behind its
-# steer (the default full vehicle's 10 deg/s ramp steer at 60 km/h reaches the steady gain's
-# a_y 0.2-0.25 s late; less at the lane change's lower speeds)
-DEFAULT_PREVIEW_LEAD = 0.15     # [s]
 SPEED_MODES = {"coast": SPEED_COAST, "hold": SPEED_HOLD, "a_x": SPEED_AX}
 
 
@@ -90,8 +86,6 @@ class HandlingInput:
     preview_ratio : float
         The car's yaw natural frequency over the driver's error loop's [-] (> 1): sets the
         preview distance.
-    preview_lead : float
-        How far ahead in time [s] the driver takes the path's curvature it steers for.
     initial_x : float
         The frame origin's ground position ``X`` at the start [m] (the lane change starts its
         run-in before the course's origin).
@@ -104,7 +98,6 @@ class HandlingInput:
     tilt_rate: float = 0.0
     tilt_max: float = 0.0
     preview_ratio: float = DEFAULT_PREVIEW_RATIO
-    preview_lead: float = DEFAULT_PREVIEW_LEAD
     initial_x: float = 0.0
 
 
@@ -192,6 +185,7 @@ def parameter_vector(vehicle, preset="exact", *, road=None, run=None, speed=0.0,
         p[H_MU + a] = _friction(data, tire, statics[a].tire_load[0])
     p[H_UNDERSTEER] = understeer_gradient(vehicle, statics)
     p[H_YAW_A], p[H_YAW_B] = yaw_frequency_terms(vehicle, statics)
+    p[H_LAG_D], p[H_LAG_E] = steer_lag_terms(vehicle, statics)
     return set_inputs(p, road=road, run=run, speed=speed)
 
 
@@ -228,6 +222,36 @@ def yaw_frequency_terms(vehicle, statics):
     return A, (rear * stiff[1] - front * stiff[0]) / inertia
 
 
+def steer_lag_terms(vehicle, statics):
+    """``(D [m/s^2], E [m])`` of the driver's feedforward lag ``T(u) = D u / (A + B u^2) - E / u``
+    [s] (``A, B`` of :func:`yaw_frequency_terms`): the low-frequency lag of the two-DOF bicycle
+    model's lateral acceleration behind its steer (HANDLING.md 6.2), ``a_1 - b_1`` of
+    ``a_y / delta = G (1 + b_1 s + b_2 s^2) / (1 + a_1 s + a_2 s^2)`` with ``a_1 = 2 zeta / omega``
+    = ``D u / (A + B u^2)``, ``D = (C_f + C_r) / M + (a^2 C_f + b^2 C_r) / I_z``, and ``b_1 = b / u``
+    (the single-track model's equations solved for ``a_y / delta``; checked against them in
+    ``tests/test_handling_driver.py``), plus the front tires' first-order relaxation
+    ``sigma_f / u`` (HANDLING.md 2):
+    ``E = b - sigma_f``. Stiffnesses, mass and inertia as :func:`yaw_frequency_terms`; ``sigma_f``
+    the front tires' relaxation length at their static load [m]."""
+    stiff = []
+    for a, axle in enumerate(vehicle.axles):
+        tire = axle.tire_forces.tire
+        stiff.append(sum(abs(float(np.asarray(tire.cornering_stiffness(load))))
+                         for load in statics[a].tire_load))
+    front, rear = vehicle.front.x, -vehicle.rear.x
+    inertia = vehicle.sprung.yaw_inertia + sum(
+        (axle.left.unsprung_mass + axle.right.unsprung_mass) * axle.x ** 2
+        for axle in vehicle.axles)
+    damping = ((stiff[0] + stiff[1]) / vehicle.total_mass
+               + (front ** 2 * stiff[0] + rear ** 2 * stiff[1]) / inertia)
+    axle = vehicle.front
+    load = statics[0].tire_load[1]
+    sigma = axle.tire_forces.relaxation_length(
+        abs(float(np.asarray(axle.tire_forces.tire.cornering_stiffness(load)))),
+        axle.corner("right").tire.lateral_stiffness)
+    return damping, rear - sigma
+
+
 def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
     """Write a run's road, steering and speed inputs into ``p`` (in place; returns it)."""
     run = HandlingInput() if run is None else run
@@ -242,7 +266,6 @@ def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
     p[H_TILT_RATE] = run.tilt_rate
     p[H_TILT_MAX] = run.tilt_max
     p[H_PREVIEW] = run.preview_ratio
-    p[H_LEAD] = run.preview_lead
     return p
 
 

@@ -86,10 +86,11 @@ H_FZ_STATIC = H + 28      # static tire loads FL, FR, RL, RR [N]
 H_ASSEMBLE_ONLY = H + 32  # 1.0: evaluate stops after assembling the system (system_matrices)
 H_UNDERSTEER = H + 33     # the driver's understeer gradient K = F_zf/C_f - F_zr/C_r [rad per g]
 H_SPIN_YAW = H + 34       # spun out when |r| u > this factor times mu g [-]
-H_LEAD = H + 35           # the driver's feedforward takes the path's curvature this far ahead [s]
+H_LAG_D = H + 35          # the car's steer lag T(u) = D u / (A + B u^2) - E / u [s]: D [m/s^2]
 H_YAW_A = H + 36          # the car's yaw natural frequency^2 = A / u^2 + B: A [m^2/s^4]
 H_YAW_B = H + 37          # B [1/s^2]
-N_HANDLING = 38
+H_LAG_E = H + 38          # E [m]: the rear axle's lead less the front tires' relaxation length
+N_HANDLING = 39
 TIRE_OFFSET = tuple(H + N_HANDLING + k * N_TIRE_BLOCK for k in range(4))
 N_PARAMS = H + N_HANDLING + 4 * N_TIRE_BLOCK
 
@@ -99,6 +100,9 @@ STEER_TABLE, STEER_DRIVER = 0.0, 1.0
 # many times the resampled table's spacing (1 ms of travel) and well below the path's bends
 DRIVER_MIN_PREVIEW = 2.0
 DRIVER_DIFF_STEP = 0.25
+# the step [m] of the path curvature's rate (the feedforward's lead term): the driving line's
+# knot spacing (rollplane.lane_change.LINE_KNOT_STEP), over which its cubic's curvature is linear
+DRIVER_RATE_STEP = 1.0
 # the tilt table's surface (docs/handling.md): friction well above any tilt a car survives
 # (tan 60 deg = 1.73), and the time over which a sliding tire's deflection returns to its limit
 TILT_FRICTION = 3.0      # [-]
@@ -206,9 +210,10 @@ def _path_at(X, x0, dx, path):
 def _driver_steer(x, p, table):
     """The path-following driver's steering-wheel angle [rad] (docs/handling.md, "the driver").
 
-    The path's curvature ``T_lead`` ahead (feedforward: the line the car should turn on) plus a
-    single-point preview on the path's tangent (Sharp, Casanova & Symonds 2000, section 2):
-    ``kappa = kappa_path(X + u T_lead) + 2 e / D^2``, ``e = e_0 + D sin(chi_path - chi)`` the miss
+    The path's curvature with its rate times the car's lag (feedforward: the first-order inverse
+    of the car's curvature response, ``kappa_path + T u dkappa_path/dX``) plus a single-point
+    preview on the path's tangent (Sharp, Casanova & Symonds 2000, section 2):
+    ``kappa = kappa_ff + 2 e / D^2``, ``e = e_0 + D sin(chi_path - chi)`` the miss
     at the preview distance ``D`` of the direction the car moves (its course angle
     ``chi = psi + beta``: a sliding body's heading is not where it goes) from the path's tangent,
     ``e_0`` its offset from the path. Linearised, the error obeys ``e'' + (2/D) e' + (2/D^2) e =
@@ -216,7 +221,10 @@ def _driver_steer(x, p, table):
     ``1 / H_PREVIEW`` times the car's own yaw natural frequency ``omega_z^2 = A / u^2 + B`` (the
     bicycle model's), so the preview distance grows with speed as the car's yaw response slows.
     The curvature becomes a road-wheel angle by the vehicle's own steady yaw gain,
-    ``delta = kappa (L + K u^2 / g)`` (the inverse of ``(u/L) / (1 + K u^2/(g L))``).
+    ``delta = kappa (L + K u^2 / g)`` (the inverse of ``(u/L) / (1 + K u^2/(g L))``). The lag
+    ``T(u) = D u / (A + B u^2) - E / u`` (at least 0) is the bicycle model's low-frequency lag of
+    lateral acceleration behind steer plus the front tires' relaxation, ``sigma_f / u``
+    (:func:`rollplane.models.handling.steer_lag_terms`).
     """
     u = x[X_U]
     speed = max(u, 0.1)
@@ -225,7 +233,12 @@ def _driver_steer(x, p, table):
     x0 = table[3, 0]
     dx = table[3, 1] - x0
     y_here, slope, _ = _path_at(x[X_X], x0, dx, table[4])
-    _, _, kappa_path = _path_at(x[X_X] + p[H_LEAD] * u, x0, dx, table[4])
+    _, _, kappa_path = _path_at(x[X_X], x0, dx, table[4])
+    _, _, kappa_ahead = _path_at(x[X_X] + DRIVER_RATE_STEP, x0, dx, table[4])
+    _, _, kappa_back = _path_at(x[X_X] - DRIVER_RATE_STEP, x0, dx, table[4])
+    lag = max(p[H_LAG_D] * speed / (p[H_YAW_A] + p[H_YAW_B] * speed * speed)
+              - p[H_LAG_E] / speed, 0.0)
+    kappa_path += lag * u * (kappa_ahead - kappa_back) / (2.0 * DRIVER_RATE_STEP)
     course = x[X_PSI] + (math.atan2(x[X_V], u) if u > 0.0 else 0.0)
     error = ((y_here - x[X_Y]) / math.sqrt(1.0 + slope * slope)
              + distance * math.sin(math.atan(slope) - course))
