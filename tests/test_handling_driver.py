@@ -8,10 +8,13 @@ in a steady turn), and mirror symmetry.
 """
 from __future__ import annotations
 
+import tomllib
 from dataclasses import dataclass
+from importlib import resources
 
 import numpy as np
 import pytest
+import tomli_w
 
 import rollplane
 from rollplane.steering import KMH, LaneChange
@@ -105,6 +108,25 @@ def test_lane_change_clean_at_a_modest_speed(full):
     assert exit_lane[2] < Y[-1] < exit_lane[3] and abs(frame["r_deg_s"].iloc[-1]) < 3.0
 
 
+def test_lane_change_clean_at_a_road_car_speed(full):
+    # ISO 3888-2 at 60 km/h: the line asks 7.5 m/s^2 steady, the reversals more; the default
+    # car (an understeering limit at 0.95 g) and the driver get through without a cone
+    course, result = _lane_run(full, 60.0)
+    assert result.status == "ok"
+    frame = result.to_pandas()
+    X, Y = frame["X"].to_numpy(), frame["Y"].to_numpy()
+    psi = np.radians(frame["psi_deg"].to_numpy())
+    assert X[-1] > course.length
+    xs, ys = _outline_corners(X, Y, psi, full.front.x, -full.rear.x, 0.5 * full.width)
+    assert _clearance(xs, ys, course.lanes()) > 0.0       # the outline inside every lane
+    outline = {"length_front": full.front.x, "length_rear": -full.rear.x,
+               "half_width": 0.5 * full.width}
+    row = study.lane_change_series([(course.speed, result)], course.lanes(), outline)["runs"][0]
+    assert row["cone_hits"] == 0 and row["clean"]
+    # a real manoeuvre: past 0.8 g, the tires well into their nonlinear range
+    assert np.max(np.abs(frame["a_y"].to_numpy())) > 0.8 * G
+
+
 def test_lane_change_mirror_symmetry(full):
     _, left = _lane_run(full, 40.0)
     _, right = _lane_run(full, 40.0, "right")
@@ -165,7 +187,31 @@ def test_study_lane_change_metric_is_a_number(full):
     assert not runs[-1]["clean"]
 
 
-def test_spin_out_by_a_yaw_rate_friction_cannot_give(full):
+def test_study_lane_change_clean_at_road_car_speeds(full):
+    # the study's series on the default car: clean through 60 km/h, a cone at 80 km/h
+    result = study.handling_study(full, dampers=("linear",), tests=("lane_change",))
+    block = result.metrics["lane_change"]
+    assert block["highest_clean_speed_m_s"]["linear"] >= 60.0 * KMH - 1e-9
+
+
+@pytest.fixture(scope="module")
+def oversteering(tmp_path_factory):
+    """The default full vehicle with the handling data it had before issue 18's balance: the
+    same linear tires front and rear (43 kN/rad, mu = 1, constant stiffness), the rear axle
+    driving; neutral to oversteer at the limit, so that a hard step steer spins it."""
+    data = tomllib.loads(resources.files("rollplane.data").joinpath(
+        "default_full_vehicle.toml").read_text())
+    data["axles"]["front"]["tire_forces"].update(
+        C_alpha="43000 N/rad", C_gamma="4300 N/rad", mu=1.0, load_sensitive=False)
+    data["axles"]["rear"].pop("tire_forces")
+    data["longitudinal"]["driven_axle"] = "rear"
+    path = tmp_path_factory.mktemp("oversteering") / "oversteering.toml"
+    path.write_text(tomli_w.dumps(data))
+    return rollplane.load_vehicle(path, model="full")
+
+
+def test_spin_out_by_a_yaw_rate_friction_cannot_give(oversteering):
+    full = oversteering
     # a 40 deg step at 90 km/h: the yaw rate goes beyond 3 mu g / u (a_y = u r would be three
     # times what mu = 1 allows) before the sideslip reaches 30 deg: a spin
     result = rollplane.simulate(full, input="step-steer", steer=40.0, speed=90.0 * KMH,
