@@ -732,7 +732,8 @@ def test_a_full_vehicle_without_handling_data_opens_without_the_steering_tests(t
     kept, skip = [], False
     for line in text.splitlines():
         if line.startswith("["):
-            skip = line.startswith(("[axles.front.tire_forces]", "[steering]"))
+            skip = line.startswith(("[axles.front.tire_forces]", "[axles.rear.tire_forces]",
+                                    "[steering]"))
         if not skip:
             kept.append(line)
     path = tmp_path / "no_handling.toml"

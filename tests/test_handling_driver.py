@@ -8,13 +8,11 @@ in a steady turn), and mirror symmetry.
 """
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
-from importlib import resources
 
 import numpy as np
 import pytest
-import tomli_w
+from oversteering_vehicle import oversteering_full_vehicle
 
 import rollplane
 from rollplane.steering import KMH, LaneChange
@@ -196,18 +194,7 @@ def test_study_lane_change_clean_at_road_car_speeds(full):
 
 @pytest.fixture(scope="module")
 def oversteering(tmp_path_factory):
-    """The default full vehicle with the handling data it had before issue 18's balance: the
-    same linear tires front and rear (43 kN/rad, mu = 1, constant stiffness), the rear axle
-    driving; neutral to oversteer at the limit, so that a hard step steer spins it."""
-    data = tomllib.loads(resources.files("rollplane.data").joinpath(
-        "default_full_vehicle.toml").read_text())
-    data["axles"]["front"]["tire_forces"].update(
-        C_alpha="43000 N/rad", C_gamma="4300 N/rad", mu=1.0, load_sensitive=False)
-    data["axles"]["rear"].pop("tire_forces")
-    data["longitudinal"]["driven_axle"] = "rear"
-    path = tmp_path_factory.mktemp("oversteering") / "oversteering.toml"
-    path.write_text(tomli_w.dumps(data))
-    return rollplane.load_vehicle(path, model="full")
+    return oversteering_full_vehicle(tmp_path_factory.mktemp("oversteering"))
 
 
 def test_spin_out_by_a_yaw_rate_friction_cannot_give(oversteering):

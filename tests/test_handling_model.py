@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 import pytest
+from oversteering_vehicle import oversteering_full_vehicle
 from scipy.integrate import solve_ivp
 
 import rollplane
@@ -250,7 +251,9 @@ def test_a_tire_sliding_right_gets_a_force_to_the_left(full, mf_car, tire):
 
 # --- runs that end early; bad input ---------------------------------------------------------------
 
-def test_a_run_that_spins_out_ends_cleanly_with_its_samples(full):
+def test_a_run_that_spins_out_ends_cleanly_with_its_samples(tmp_path):
+    # the default car's data before issue 18 (it spun; the default car now ploughs)
+    full = oversteering_full_vehicle(tmp_path)
     result = rollplane.simulate(full, input="step-steer", steer=90.0, speed=25.0, duration=6.0,
                                 output_rate=100)
     assert result.status == "spun out"

@@ -28,6 +28,7 @@ def _bicycle_vehicle():
     front = data["axles"]["front"]              # the rear axle is "same_as" the front
     front["tire_forces"].update(C_alpha=f"{C_ALPHA} N/rad", C_gamma="0 N/rad",
                                 sigma_y=f"{SIGMA} m", load_sensitive=False)
+    data["axles"]["rear"].pop("tire_forces", None)   # the rear's own C_alpha: the front's here
     front["anti_roll_bar"]["stiffness"] = "2e6 N m/rad"
     front["corners"]["right"]["tire"]["vertical_stiffness"] = "5000 kN/m"
     return full_vehicle_from_dict(data)
