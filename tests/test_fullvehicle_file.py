@@ -39,10 +39,12 @@ def half():
 
 
 def _text_without_rear_same_as():
-    """The default full file with the rear axle written out as a copy of the front tables."""
+    """The default full file with the rear axle written out as a copy of the front tables (its
+    spring and tire stiffnesses its own)."""
     data = tomllib.loads(default_full_vehicle_text())
     rear = copy.deepcopy(data["axles"]["front"])
     rear["corners"]["right"]["spring_rate"] = "47 kN/m"
+    rear["tire_forces"].update(C_alpha="46000 N/rad", C_gamma="4600 N/rad")
     data["axles"]["rear"] = rear
     return data
 
@@ -98,6 +100,8 @@ def test_default_full_file_shows_same_as():
     data = tomllib.loads(default_full_vehicle_text())
     assert data["model"] == "full"
     assert data["axles"]["rear"] == {"same_as": "front",
+                                     "tire_forces": {"C_alpha": "46000 N/rad",
+                                                     "C_gamma": "4600 N/rad"},
                                      "corners": {"right": {"spring_rate": "47000 N/m"}}}
 
 
@@ -106,8 +110,10 @@ def test_same_as_override_and_explicit_rear_table_agree(full):
     as_front = dataclasses.replace(
         rear, name="front", x=front.x,
         left=dataclasses.replace(rear.left, spring_rate=41000.0),
-        right=dataclasses.replace(rear.right, spring_rate=41000.0))
-    assert as_front == front          # everything but the spring rate (and station) as the front
+        right=dataclasses.replace(rear.right, spring_rate=41000.0),
+        tire_forces=front.tire_forces)
+    # everything but the spring rate, the tires' stiffnesses (and station) as the front
+    assert as_front == front
     explicit = full_vehicle_from_dict(_text_without_rear_same_as(), "explicit")
     assert explicit == full
     assert explicit.rear.dampers == full.rear.dampers

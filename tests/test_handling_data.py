@@ -38,6 +38,13 @@ def _write(tmp_path, text, name="car.toml"):
     return path
 
 
+# the default file's rear tire table: its own stiffnesses over the front's (same_as)
+REAR_TIRES = ('[axles.rear.tire_forces]\n'
+              'C_alpha = "46000 N/rad"                # cornering stiffness per tire at its static '
+              'load\n'
+              'C_gamma = "4600 N/rad"                 # camber stiffness per tire\n')
+
+
 def _edit(old, new, text=None):
     text = default_full_vehicle_text() if text is None else text
     assert old in text, old
@@ -49,18 +56,20 @@ def _edit(old, new, text=None):
 def test_default_handling_data(full):
     tf = full.front.tire_forces
     assert isinstance(tf, TireForces) and tf.model == "linear"
-    assert (tf.C_alpha, tf.C_gamma, tf.mu, tf.load_sensitive) == (43000.0, 4300.0, 1.0, False)
+    assert (tf.C_alpha, tf.C_gamma, tf.mu, tf.load_sensitive) == (34700.0, 3470.0, 1.05, True)
     assert tf.sigma_y is None and tf.file is None
     # C_alpha at the static load: the lever rule, FULLCAR.md 3
     assert tf.fz_nominal == pytest.approx((0.5 * M_S * B / (A + B) + M_U) * G, rel=1e-12)
     assert full.rear.tire_forces.fz_nominal == pytest.approx((0.5 * M_S * A / (A + B) + M_U) * G)
-    assert full.rear.tire_forces == tf            # same_as: the same table
-    # the paper's lateral spring at standstill: sigma_y = C_alpha / K_tl = 43000 / 100e3
-    assert tf.relaxation_length(43000.0, 100e3) == pytest.approx(0.43)
-    assert tf.tire.sigma_y == pytest.approx(0.43) and tf.tire.C_alpha == 43000.0
+    rear = full.rear.tire_forces                  # same_as: the front's table, its own stiffness
+    assert (rear.model, rear.C_alpha, rear.C_gamma, rear.mu, rear.load_sensitive) == \
+        ("linear", 46000.0, 4600.0, 1.05, True)
+    # the paper's lateral spring at standstill: sigma_y = C_alpha / K_tl = 34700 / 100e3
+    assert tf.relaxation_length(34700.0, 100e3) == pytest.approx(0.347)
+    assert tf.tire.sigma_y == pytest.approx(0.347) and tf.tire.C_alpha == 34700.0
     assert tf.tire.fz_nominal == pytest.approx(tf.fz_nominal)
     assert full.steering == Steering(ratio=16.0, ackermann=0.0)
-    assert full.longitudinal == Longitudinal(brake_balance_front=0.65, driven_axle="rear")
+    assert full.longitudinal == Longitudinal(brake_balance_front=0.65, driven_axle="front")
     assert full.aero is None
     assert full.sprung.yaw_inertia == 3000.0 and full.sprung.roll_yaw_product == 0.0
     assert full.width == 1.80
@@ -107,8 +116,8 @@ def test_round_trip_load_write_load(tmp_path, full):
     text = _edit("# roll_steer_rear = 0.0                # optional [deg/deg]",
                  'roll_steer_rear = "-0.05 deg/deg"', text)
     text = _edit('roll_yaw_product = "0 kg m^2"', 'roll_yaw_product = "-40 kg m^2"', text)
-    text += ('\n[axles.rear.tire_forces]\nmodel = "magic-formula"\nfile = "front.tir"\n'
-             'sigma_y = "0.5 m"\n')
+    text = _edit(REAR_TIRES, '[axles.rear.tire_forces]\nmodel = "magic-formula"\n'
+                 'file = "front.tir"\nsigma_y = "0.5 m"\n', text)
     path = _write(tmp_path, text)
     vehicle = load_vehicle(path)
     rear = vehicle.rear.tire_forces
@@ -139,14 +148,15 @@ def test_packaged_tire_by_name(tmp_path):
 
     name = packaged_tires()[0]
     text = _edit('model = "linear"                       # "linear" or "magic-formula"\n'
-                 'C_alpha = "43000 N/rad"                # cornering stiffness per tire at its '
+                 'C_alpha = "34700 N/rad"                # cornering stiffness per tire at its '
                  'static load\n'
-                 'C_gamma = "4300 N/rad"                 # camber stiffness per tire\n'
-                 'mu = 1.0                               # friction coefficient (friction circle '
+                 'C_gamma = "3470 N/rad"                 # camber stiffness per tire\n'
+                 'mu = 1.05                              # friction coefficient (friction circle '
                  'mu F_z)\n',
                  f'model = "magic-formula"\nfile = "{name}"\n')
-    text = _edit('load_sensitive = false                 # true: stiffnesses proportional to F_z '
+    text = _edit('load_sensitive = true                  # true: stiffnesses proportional to F_z '
                  '/ static F_z\n', "", text)
+    text = _edit(REAR_TIRES, "", text)          # the rear inherits the front's table
     vehicle = load_vehicle(_write(tmp_path, text))
     for axle in vehicle.axles:
         assert axle.tire_forces.packaged == name and axle.tire_forces.file is None
@@ -157,15 +167,16 @@ def test_packaged_tire_by_name(tmp_path):
 
 def test_same_as_on_tire_forces(tmp_path, full):
     # one key overridden: the rest inherited
-    path = _write(tmp_path, default_full_vehicle_text() + "\n[axles.rear.tire_forces]\nmu = 0.8\n")
+    path = _write(tmp_path, _edit(REAR_TIRES, "[axles.rear.tire_forces]\nmu = 0.8\n"))
     rear = load_vehicle(path).rear.tire_forces
     assert rear.mu == 0.8
-    assert (rear.C_alpha, rear.C_gamma, rear.sigma_y, rear.load_sensitive) == (43000.0, 4300.0,
-                                                                               None, False)
+    assert (rear.C_alpha, rear.C_gamma, rear.sigma_y, rear.load_sensitive) == (34700.0, 3470.0,
+                                                                               None, True)
     # another model: the rear's table replaces the front's (no linear key left over)
     shutil.copy(PAC2002, tmp_path / "rear.tir")
-    path = _write(tmp_path, default_full_vehicle_text() + '\n[axles.rear.tire_forces]\n'
-                  'model = "magic-formula"\nfile = "rear.tir"\nsigma_y = "C_alpha/K_tl"\n')
+    path = _write(tmp_path, _edit(REAR_TIRES, '[axles.rear.tire_forces]\n'
+                                  'model = "magic-formula"\nfile = "rear.tir"\n'
+                                  'sigma_y = "C_alpha/K_tl"\n'))
     vehicle = load_vehicle(path)
     assert vehicle.rear.tire_forces.model == "magic-formula"
     assert vehicle.front.tire_forces == full.front.tire_forces
@@ -176,6 +187,7 @@ def test_ride_only_file_loads_and_is_refused_for_steering(tmp_path, full):
     for key in ("steering", "longitudinal"):
         del data[key]
     del data["axles"]["front"]["tire_forces"]
+    del data["axles"]["rear"]["tire_forces"]
     del data["sprung"]["yaw_inertia"]
     vehicle = full_vehicle_from_dict(data)
     assert vehicle.front.tire_forces is None and vehicle.steering is None
@@ -214,35 +226,35 @@ BAD = [
     ("steering_unknown_key", ("ratio = 16.0", "ratio = 16.0\ngain = 2"), "steering"),
     ("bump_steer_wrong_unit", ("# bump_steer_front = \"0 deg/m\"", 'bump_steer_front = "1 deg"'),
      "steering.bump_steer_front"),
-    ("c_alpha_zero", ('C_alpha = "43000 N/rad"', 'C_alpha = "0 N/rad"'),
+    ("c_alpha_zero", ('C_alpha = "34700 N/rad"', 'C_alpha = "0 N/rad"'),
      "axles.front.tire_forces.C_alpha"),
-    ("c_alpha_negative", ('C_alpha = "43000 N/rad"', "C_alpha = -43000"),
+    ("c_alpha_negative", ('C_alpha = "34700 N/rad"', "C_alpha = -34700"),
      "axles.front.tire_forces.C_alpha"),
-    ("c_alpha_wrong_unit", ('C_alpha = "43000 N/rad"', 'C_alpha = "43000 N/m"'),
+    ("c_alpha_wrong_unit", ('C_alpha = "34700 N/rad"', 'C_alpha = "34700 N/m"'),
      "axles.front.tire_forces.C_alpha"),
-    ("c_gamma_negative", ('C_gamma = "4300 N/rad"', "C_gamma = -1"),
+    ("c_gamma_negative", ('C_gamma = "3470 N/rad"', "C_gamma = -1"),
      "axles.front.tire_forces.C_gamma"),
-    ("mu_zero", ("mu = 1.0 ", "mu = 0.0 "), "axles.front.tire_forces.mu"),
+    ("mu_zero", ("mu = 1.05 ", "mu = 0.0 "), "axles.front.tire_forces.mu"),
     ("sigma_negative", ('sigma_y = "C_alpha/K_tl"', 'sigma_y = "-0.4 m"'),
      "axles.front.tire_forces.sigma_y"),
     ("sigma_other_rule", ('sigma_y = "C_alpha/K_tl"', 'sigma_y = "C_alpha/K_t"'),
      "axles.front.tire_forces.sigma_y"),
-    ("load_sensitive_text", ("load_sensitive = false", 'load_sensitive = "no"'),
+    ("load_sensitive_text", ("load_sensitive = true", 'load_sensitive = "no"'),
      "axles.front.tire_forces.load_sensitive"),
-    ("tire_unknown_key", ("load_sensitive = false", "load_sensitive = false\nC_kappa = 1e5"),
+    ("tire_unknown_key", ("load_sensitive = true", "load_sensitive = true\nC_kappa = 1e5"),
      "axles.front.tire_forces"),
-    ("tire_missing_key", ('C_gamma = "4300 N/rad"', ""), "axles.front.tire_forces"),
+    ("tire_missing_key", ('C_gamma = "3470 N/rad"', ""), "axles.front.tire_forces"),
     ("tire_unknown_model", ('model = "linear"   ', 'model = "brush"    '),
      "axles.front.tire_forces.model"),
     # a Magic Formula tire with the linear tire's keys: the unknown keys named with the table
     ("linear_keys_on_magic_formula",
      ('model = "linear"                       # "linear" or "magic-formula"\n'
-      'C_alpha = "43000 N/rad"',
-      'model = "magic-formula"\nfile = "nowhere.tir"\nC_alpha = "43000 N/rad"'),
+      'C_alpha = "34700 N/rad"',
+      'model = "magic-formula"\nfile = "nowhere.tir"\nC_alpha = "34700 N/rad"'),
      "axles.front.tire_forces: unknown key(s) C_alpha,"),
     ("brake_balance", ("brake_balance_front = 0.65", "brake_balance_front = 1.65"),
      "longitudinal.brake_balance_front"),
-    ("driven_axle", ('driven_axle = "rear"', 'driven_axle = "middle"'),
+    ("driven_axle", ('driven_axle = "front"', 'driven_axle = "middle"'),
      "longitudinal.driven_axle"),
     ("yaw_inertia", ('yaw_inertia = "3000 kg m^2"', 'yaw_inertia = "-3000 kg m^2"'),
      "sprung.yaw_inertia"),
@@ -275,13 +287,14 @@ def test_bad_handling_tables(tmp_path, capsys, name, change, field):
 
 def test_magic_formula_file_errors(tmp_path):
     base = _edit('model = "linear"                       # "linear" or "magic-formula"\n'
-                 'C_alpha = "43000 N/rad"                # cornering stiffness per tire at its '
+                 'C_alpha = "34700 N/rad"                # cornering stiffness per tire at its '
                  'static load\n'
-                 'C_gamma = "4300 N/rad"                 # camber stiffness per tire\n'
-                 'mu = 1.0                               # friction coefficient (friction circle '
+                 'C_gamma = "3470 N/rad"                 # camber stiffness per tire\n'
+                 'mu = 1.05                              # friction coefficient (friction circle '
                  'mu F_z)\n', 'model = "magic-formula"\nfile = "FILE"\n')
-    base = _edit('load_sensitive = false                 # true: stiffnesses proportional to F_z '
+    base = _edit('load_sensitive = true                  # true: stiffnesses proportional to F_z '
                  '/ static F_z\n', "", base)
+    base = _edit(REAR_TIRES, "", base)          # the rear inherits the front's table
     # a path that does not exist
     path = _write(tmp_path, base.replace("FILE", "tires/missing.tir"))
     with pytest.raises(VehicleError, match=r"axles\.front\.tire_forces\.file: no such file"):
@@ -312,7 +325,7 @@ def test_init_full_writes_the_tables(tmp_path, capsys):
         assert words in text
     vehicle = load_vehicle(out)
     require_handling_data(vehicle)
-    assert vehicle.front.tire_forces.C_alpha == 43000.0 and vehicle.steering.ratio == 16.0
+    assert vehicle.front.tire_forces.C_alpha == 34700.0 and vehicle.steering.ratio == 16.0
 
 
 def test_info_prints_the_handling_data(tmp_path, capsys):
@@ -324,8 +337,8 @@ def test_info_prints_the_handling_data(tmp_path, capsys):
     static_front = (0.5 * M_S * B / (A + B) + M_U) * G
     assert front["static_tire_load_N"] == pytest.approx(static_front)
     assert front["cornering_coefficient_per_deg"] == pytest.approx(
-        43000.0 * math.pi / 180.0 / static_front)
-    assert data["steering"]["ratio"] == 16.0 and data["longitudinal"]["driven_axle"] == "rear"
+        34700.0 * math.pi / 180.0 / static_front)
+    assert data["steering"]["ratio"] == 16.0 and data["longitudinal"]["driven_axle"] == "front"
     assert data["yaw_inertia_kg_m2"] == 3000.0 and data["aero"] is None
     assert data["width_m"] == 1.80
     # a ride-only file: the tables shown as missing
@@ -335,6 +348,7 @@ def test_info_prints_the_handling_data(tmp_path, capsys):
     text = _edit('width = "1.80 m"', "", text)
     start = text.index("[axles.front.tire_forces]")
     text = text[:start] + text[text.index("[axles.front.anti_roll_bar]"):]
+    text = _edit(REAR_TIRES, "", text)
     path = _write(tmp_path, text)
     assert main(["info", "--vehicle", str(path)]) == 0
     out = capsys.readouterr().out
@@ -350,6 +364,7 @@ def test_ride_data_unchanged_by_the_new_tables(full):
     for key in ("steering", "longitudinal"):
         del data[key]
     del data["axles"]["front"]["tire_forces"]
+    del data["axles"]["rear"]["tire_forces"]
     for key in ("yaw_inertia", "roll_yaw_product"):
         del data["sprung"][key]
     ride = full_vehicle_from_dict(data)

@@ -64,8 +64,8 @@ FISHHOOK_SCALE = 6.5               # x A
 FISHHOOK_RATE_DEG_S = 720.0
 FISHHOOK_SPEEDS_MPH = (35.0, 40.0, 45.0, 50.0)
 FISHHOOK_DURATION_S = 6.0
-# from a speed every car drives cleanly up past the limit of the default one (clean to 45 km/h:
-# docs/handling.md), in 5 km/h steps
+# from a speed every car drives cleanly up past the limit of the default one (clean to 55 km/h,
+# at its limit at 60: docs/handling.md, "Where the default car fails"), in 5 km/h steps
 LANE_SPEEDS_KMH = (40.0, 45.0, 50.0, 55.0, 60.0, 70.0, 80.0)
 TILT_RATE_DEG_S = 2.5              # [deg/s]: slow against the 1-2 Hz body modes
 TILT_DURATION_S = 24.0             # [s]: up to 60 deg
