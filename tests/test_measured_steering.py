@@ -24,7 +24,7 @@ DURATION = 4.0                # [s]
 RATE = 100.0                  # [Hz] of the logger
 SPEED = 20.0                  # [m/s] held
 NOISE_FRACTION = 0.02         # noise standard deviation / channel range
-# the file's linear tires: 43000 N/rad on both axles (the rear same_as the front)
+# the file's linear tires: 34700 N/rad front, 46000 N/rad rear
 TRUTH = {"front.tire_forces.C_alpha": 52000.0, "rear.tire_forces.C_alpha": 61000.0}
 PARAMS = "front.tire_forces.C_alpha=25000:90000,rear.tire_forces.C_alpha=25000:90000"
 MAP = """
@@ -94,8 +94,8 @@ def test_calibration_recovers_both_cornering_stiffnesses(files):
         assert p.identifiable, (name, p.note)
         assert p.ci_low <= truth <= p.ci_high, (name, p.value, p.ci_low, p.ci_high)
         assert abs(p.value - truth) < 0.05 * truth, (name, p.value)
-    # the file's value moved off (the start is 43000 N/rad on both axles)
-    assert fit["front.tire_forces.C_alpha"].start == pytest.approx(43000.0)
+    # the file's value moved off (the start is the default's 34700 N/rad front)
+    assert fit["front.tire_forces.C_alpha"].start == pytest.approx(34700.0)
     # the fitted file: each axle its own tire table with the fitted stiffness
     axles = fit.vehicle_data["axles"]
     assert axles["rear"]["tire_forces"]["C_alpha"] == pytest.approx(
