@@ -762,7 +762,9 @@ def test_the_animation_runs_to_the_end_of_the_longer_run(full_page):
     page = full_page
     page.input.value = "sine-dwell"
     page.fields["test_speed"].text.value = "80"
-    page.fields["steer"].text.value = "100"
+    # 130 deg: past where the default car spins (120 deg since issue 18's handling data; 100
+    # before)
+    page.fields["steer"].text.value = "130"
     a, b = page.results["A"], page.results["B"]
     assert a.status in cs.ENDED_STATUSES and b.status in cs.ENDED_STATUSES
     longer, shorter = (a, b) if len(a.time) > len(b.time) else (b, a)

@@ -154,6 +154,7 @@ def _magic_formula_data(**front):
     data["axles"]["front"]["tire_forces"] = {"model": "magic-formula",
                                              "file": "rollplane_205_55R16",
                                              "sigma_y": "C_alpha/K_tl", **front}
+    data["axles"]["rear"].pop("tire_forces", None)    # the default's own rear stiffnesses
     return data
 
 
