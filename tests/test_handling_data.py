@@ -40,8 +40,8 @@ def _write(tmp_path, text, name="car.toml"):
 
 # the default file's rear tire table: its own stiffnesses over the front's (same_as)
 REAR_TIRES = ('[axles.rear.tire_forces]\n'
-              'C_alpha = "46000 N/rad"                # cornering stiffness per tire at its static '
-              'load\n'
+              'C_alpha = "46000 N/rad"                # cornering stiffness per tire at its '
+              'static load\n'
               'C_gamma = "4600 N/rad"                 # camber stiffness per tire\n')
 
 

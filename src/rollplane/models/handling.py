@@ -18,8 +18,8 @@ from . import fullcar
 from .corner import PRESETS  # noqa: F401 (the model's interface)
 from .handling_core import (COLUMN_INDEX, COL_CLIP, CORNERS, H_ACKERMANN, H_ASSEMBLE_ONLY,
                             H_BRAKE_FRONT, H_BUMP_STEER, H_DRIVEN_REAR, H_FZ_STATIC, H_I_XZ,
-                            H_I_Z, H_LAG_D, H_LAG_E, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW, H_RATIO,
-                            H_ROLL_LIMIT,
+                            H_I_Z, H_LAG_D, H_LAG_E, H_LIFT_LIMIT, H_MASS, H_MU, H_PREVIEW,
+                            H_RATIO, H_ROLL_LIMIT,
                             H_ROLL_STEER, H_SIGMA, H_SIGMA_RULE, H_SPEED_GAIN, H_SPEED_MODE,
                             H_SPIN_BETA, H_SPIN_YAW, H_STEER_KIND, H_TILT_MAX, H_TILT_RATE,
                             H_TRACK, H_UNDERSTEER, H_YAW_A, H_YAW_B, K_B0,
@@ -208,16 +208,10 @@ def yaw_frequency_terms(vehicle, statics):
     ``B = (b C_r - a C_f) / I_z``, axle cornering stiffnesses ``C`` [N/rad] at the static loads,
     ``a, b`` the frame origin to the axles [m], ``M`` the total mass, ``I_z`` the whole vehicle's
     yaw inertia about the frame origin (the unsprung masses as points at their axles)."""
-    stiff = []
-    for a, axle in enumerate(vehicle.axles):
-        tire = axle.tire_forces.tire
-        stiff.append(sum(abs(float(np.asarray(tire.cornering_stiffness(load))))
-                         for load in statics[a].tire_load))
+    stiff = _axle_cornering_stiffnesses(vehicle, statics)
     front, rear = vehicle.front.x, -vehicle.rear.x
     wheelbase = front + rear
-    inertia = vehicle.sprung.yaw_inertia + sum(
-        (axle.left.unsprung_mass + axle.right.unsprung_mass) * axle.x ** 2
-        for axle in vehicle.axles)
+    inertia = _yaw_inertia(vehicle)
     A = stiff[0] * stiff[1] * wheelbase ** 2 / (vehicle.total_mass * inertia)
     return A, (rear * stiff[1] - front * stiff[0]) / inertia
 
@@ -226,22 +220,15 @@ def steer_lag_terms(vehicle, statics):
     """``(D [m/s^2], E [m])`` of the driver's feedforward lag ``T(u) = D u / (A + B u^2) - E / u``
     [s] (``A, B`` of :func:`yaw_frequency_terms`): the low-frequency lag of the two-DOF bicycle
     model's lateral acceleration behind its steer (HANDLING.md 6.2), ``a_1 - b_1`` of
-    ``a_y / delta = G (1 + b_1 s + b_2 s^2) / (1 + a_1 s + a_2 s^2)`` with ``a_1 = 2 zeta / omega``
-    = ``D u / (A + B u^2)``, ``D = (C_f + C_r) / M + (a^2 C_f + b^2 C_r) / I_z``, and ``b_1 = b / u``
-    (the single-track model's equations solved for ``a_y / delta``; checked against them in
-    ``tests/test_handling_driver.py``), plus the front tires' first-order relaxation
-    ``sigma_f / u`` (HANDLING.md 2):
-    ``E = b - sigma_f``. Stiffnesses, mass and inertia as :func:`yaw_frequency_terms`; ``sigma_f``
+    ``a_y / delta = G (1 + b_1 s + b_2 s^2) / (1 + a_1 s + a_2 s^2)``: ``a_1 = 2 zeta / omega =
+    D u / (A + B u^2)``, ``D = (C_f + C_r) / M + (a^2 C_f + b^2 C_r) / I_z``, ``b_1 = b / u`` (the
+    single-track model's equations solved for ``a_y / delta``; checked against them in
+    ``tests/test_handling_balance.py``), plus the front tires' first-order relaxation
+    ``sigma_f / u`` (HANDLING.md 2): ``E = b - sigma_f``. Stiffnesses, mass and inertia as :func:`yaw_frequency_terms`; ``sigma_f``
     the front tires' relaxation length at their static load [m]."""
-    stiff = []
-    for a, axle in enumerate(vehicle.axles):
-        tire = axle.tire_forces.tire
-        stiff.append(sum(abs(float(np.asarray(tire.cornering_stiffness(load))))
-                         for load in statics[a].tire_load))
+    stiff = _axle_cornering_stiffnesses(vehicle, statics)
     front, rear = vehicle.front.x, -vehicle.rear.x
-    inertia = vehicle.sprung.yaw_inertia + sum(
-        (axle.left.unsprung_mass + axle.right.unsprung_mass) * axle.x ** 2
-        for axle in vehicle.axles)
+    inertia = _yaw_inertia(vehicle)
     damping = ((stiff[0] + stiff[1]) / vehicle.total_mass
                + (front ** 2 * stiff[0] + rear ** 2 * stiff[1]) / inertia)
     axle = vehicle.front
@@ -250,6 +237,20 @@ def steer_lag_terms(vehicle, statics):
         abs(float(np.asarray(axle.tire_forces.tire.cornering_stiffness(load)))),
         axle.corner("right").tire.lateral_stiffness)
     return damping, rear - sigma
+
+
+def _axle_cornering_stiffnesses(vehicle, statics):
+    """``[C_f, C_r]`` [N/rad]: each axle's two tires' ``|dF_y/dalpha|`` at their static loads."""
+    return [sum(abs(float(np.asarray(axle.tire_forces.tire.cornering_stiffness(load))))
+                for load in statics[a].tire_load) for a, axle in enumerate(vehicle.axles)]
+
+
+def _yaw_inertia(vehicle):
+    """The whole vehicle's yaw inertia about the frame origin [kg m^2] (the unsprung masses as
+    points at their axles)."""
+    return vehicle.sprung.yaw_inertia + sum(
+        (axle.left.unsprung_mass + axle.right.unsprung_mass) * axle.x ** 2
+        for axle in vehicle.axles)
 
 
 def set_inputs(p, *, road=None, run=None, speed=0.0, **unused):
