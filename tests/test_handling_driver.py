@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
+from oversteering_vehicle import oversteering_full_vehicle
 
 import rollplane
 from rollplane.steering import KMH, LaneChange
@@ -105,6 +106,29 @@ def test_lane_change_clean_at_a_modest_speed(full):
     assert exit_lane[2] < Y[-1] < exit_lane[3] and abs(frame["r_deg_s"].iloc[-1]) < 3.0
 
 
+def test_lane_change_clean_at_a_road_car_speed(full):
+    # ISO 3888-2 at 55 km/h: the line asks 6.7 m/s^2 steady, the reversals more; the default
+    # car (an understeering limit at 0.95 g) and the driver get through without a cone
+    course, result = _lane_run(full, 55.0)
+    assert result.status == "ok"
+    frame = result.to_pandas()
+    X, Y = frame["X"].to_numpy(), frame["Y"].to_numpy()
+    psi = np.radians(frame["psi_deg"].to_numpy())
+    assert X[-1] > course.length
+    xs, ys = _outline_corners(X, Y, psi, full.front.x, -full.rear.x, 0.5 * full.width)
+    assert _clearance(xs, ys, course.lanes()) > 0.0       # the outline inside every lane
+    outline = {"length_front": full.front.x, "length_rear": -full.rear.x,
+               "half_width": 0.5 * full.width}
+    row = study.lane_change_series([(course.speed, result)], course.lanes(), outline)["runs"][0]
+    assert row["cone_hits"] == 0 and row["clean"]
+    # a real manoeuvre: past 0.7 g
+    assert np.max(np.abs(frame["a_y"].to_numpy())) > 0.7 * G
+    # the driver follows its line within the line's margin (0.12 m from each lane edge)
+    line = course.driving_line(full.front.x, -full.rear.x)
+    inside = (X > 0.0) & (X < course.length)
+    assert np.max(np.abs(Y[inside] - np.interp(X[inside], *line))) < 0.1
+
+
 def test_lane_change_mirror_symmetry(full):
     _, left = _lane_run(full, 40.0)
     _, right = _lane_run(full, 40.0, "right")
@@ -165,7 +189,21 @@ def test_study_lane_change_metric_is_a_number(full):
     assert not runs[-1]["clean"]
 
 
-def test_spin_out_by_a_yaw_rate_friction_cannot_give(full):
+def test_study_lane_change_clean_at_road_car_speeds(full):
+    # the study's series on the default car: clean through 55 km/h (at 60 km/h it is at its
+    # limit, docs/handling.md "Where the default car fails")
+    result = study.handling_study(full, dampers=("linear",), tests=("lane_change",))
+    block = result.metrics["lane_change"]
+    assert block["highest_clean_speed_m_s"]["linear"] >= 55.0 * KMH - 1e-9
+
+
+@pytest.fixture(scope="module")
+def oversteering(tmp_path_factory):
+    return oversteering_full_vehicle(tmp_path_factory.mktemp("oversteering"))
+
+
+def test_spin_out_by_a_yaw_rate_friction_cannot_give(oversteering):
+    full = oversteering
     # a 40 deg step at 90 km/h: the yaw rate goes beyond 3 mu g / u (a_y = u r would be three
     # times what mu = 1 allows) before the sideslip reaches 30 deg: a spin
     result = rollplane.simulate(full, input="step-steer", steer=40.0, speed=90.0 * KMH,
