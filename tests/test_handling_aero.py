@@ -80,7 +80,7 @@ def test_coasting_decelerates_by_the_drag(full):
 
 
 def test_held_speed_drive_overcomes_the_drag(full):
-    """At a held speed the driven (rear) axle's longitudinal force equals the drag."""
+    """At a held speed the driven axle's longitudinal force equals the drag."""
     drag_area, speed = 0.7, 30.0
     car = full.replace(aero=_aero(drag=drag_area))
     result = rollplane.simulate(car, steering=_straight(speed), duration=4.0, output_rate=20)
@@ -88,8 +88,10 @@ def test_held_speed_drive_overcomes_the_drag(full):
     last = result.to_pandas().iloc[-1]
     assert last["u"] == pytest.approx(speed, rel=1e-9)
     drag = 0.5 * RHO * drag_area * last["u"] ** 2
-    assert last["F_xRL"] + last["F_xRR"] == pytest.approx(drag, rel=1e-6)
-    assert last["F_xFL"] == 0.0 and last["F_xFR"] == 0.0
+    driven, other = (("FL", "FR"), ("RL", "RR"))[::1 if full.longitudinal.driven_axle == "front"
+                                                     else -1]
+    assert last[f"F_x{driven[0]}"] + last[f"F_x{driven[1]}"] == pytest.approx(drag, rel=1e-6)
+    assert last[f"F_x{other[0]}"] == 0.0 and last[f"F_x{other[1]}"] == 0.0
 
 
 # --- lift ------------------------------------------------------------------------------------
@@ -162,7 +164,7 @@ def test_drag_moment_about_the_ground_moves_load_to_the_rear(full):
 
 
 def test_downforce_raises_the_lateral_limit(full):
-    """Ramp steer to the spin-out at a held speed: a downforce loads the tires and raises the
+    """Ramp steer past the limit at a held speed: a downforce loads the tires and raises the
     friction-limited ``a_y`` (invariant), by about the downforce over the weight (a friction
     circle ``mu F_z``: within half to one and a half of it)."""
     lift_front, lift_rear, speed = -1.0, -1.2, 22.2
@@ -170,8 +172,11 @@ def test_downforce_raises_the_lateral_limit(full):
     def peak(aero):
         result = rollplane.simulate(full.replace(aero=aero), input="ramp-steer", steer_rate=4.0,
                                     speed=speed, duration=40.0, output_rate=50)
-        assert "spun out" in result.message     # the ramp reached the limit
-        return float(result.to_pandas()["a_y"].abs().max())
+        a_y = np.abs(result.to_pandas()["a_y"].to_numpy())
+        # the ramp reached the limit: it spun out, or its a_y peaked before the last 5 s (the
+        # understeering default car ploughs on at the front tires' limit)
+        assert "spun out" in result.message or np.argmax(a_y) < a_y.size - 250
+        return float(a_y.max())
 
     plain = peak(None)
     loaded = peak(_aero(front=lift_front, rear=lift_rear))

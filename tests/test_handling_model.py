@@ -567,7 +567,7 @@ def test_tilt_table_lifts_before_the_steady_turn_because_the_table_unloads_the_s
     tilt = _first_lift_row(rollplane.simulate(bicycle_car, input="tilt-table", tilt_rate=1.0,
                                               duration=120.0, output_rate=20))
     ramp = _first_lift_row(rollplane.simulate(bicycle_car, input="ramp-steer", steer_rate=1.0,
-                                              speed=22.2, duration=120.0, output_rate=20))
+                                              speed=22.2, duration=240.0, output_rate=20))
     tilt_ratio = math.tan(math.radians(tilt["tilt_deg"]))
     ramp_ratio = ramp["a_y"] / bicycle_car.gravity
     ssf = bicycle_car.front.half_track / bicycle_car.sprung.cg[1]
