@@ -21,6 +21,8 @@ from rollplane.vehicle import (Axle, FullSprung, FullVehicle, Vehicle, VehicleEr
                                full_vehicle_from_dict, full_vehicle_to_toml, load_full_vehicle,
                                load_vehicle)
 
+from cli_errors import one_error_line
+
 # MODEL.md 3.2, right side [y, z] m
 HARD_POINTS = {"wheel_centre": (0.750, 0.350), "upper_ball_joint": (0.680, 0.560),
                "lower_ball_joint": (0.715, 0.180), "upper_arm_pivot": (0.420, 0.540),
@@ -314,12 +316,7 @@ BAD_FILES = [
 ]
 
 
-def _error_line(capsys):
-    captured = capsys.readouterr()
-    lines = captured.err.strip().splitlines()
-    assert len(lines) == 1, captured.err
-    assert "Traceback" not in captured.err
-    return lines[0]
+_error_line = one_error_line
 
 
 @pytest.mark.parametrize("name, change, field", BAD_FILES, ids=[case[0] for case in BAD_FILES])

@@ -21,6 +21,9 @@ from rollplane.steering import SteerTable
 from rollplane.vehicle import (Aero, VehicleError, default_full_vehicle_text, load_vehicle,
                                validate_handling)
 
+from cli_errors import one_error_line
+from by_hand import static_axle_loads
+
 G = 9.81
 RHO = 1.2
 CORNERS = ("FL", "FR", "RL", "RR")
@@ -44,12 +47,7 @@ def _straight(speed, coast=False):
 
 
 def _static_axle_loads(vehicle):
-    """Static axle loads [N] by the lever rule plus the unsprung weights (FULLCAR.md 3)."""
-    s = vehicle.sprung
-    L = s.a + s.b
-    m_uf = vehicle.front.left.unsprung_mass + vehicle.front.right.unsprung_mass
-    m_ur = vehicle.rear.left.unsprung_mass + vehicle.rear.right.unsprung_mass
-    return s.mass * G * s.b / L + m_uf * G, s.mass * G * s.a / L + m_ur * G
+    return static_axle_loads(vehicle, G)
 
 
 def _tire_loads(row):
@@ -225,12 +223,7 @@ BAD = [
 ]
 
 
-def _error_line(capsys):
-    captured = capsys.readouterr()
-    lines = captured.err.strip().splitlines()
-    assert len(lines) == 1, captured.err
-    assert "Traceback" not in captured.err
-    return lines[0]
+_error_line = one_error_line
 
 
 @pytest.mark.parametrize("name, change, field", BAD, ids=[case[0] for case in BAD])

@@ -22,6 +22,8 @@ from rollplane.vehicle import (Longitudinal, Steering, TireForces, VehicleError,
                                default_full_vehicle_text, full_vehicle_from_dict,
                                full_vehicle_to_toml, load_vehicle, require_handling_data)
 
+from cli_errors import one_error_line
+
 DATA = Path(__file__).parent / "data"
 PAC2002 = DATA / "pac2002_all_terms.tir"
 G, M_S, M_U, A, B = 9.81, 1757.5, 42.27, 1.25, 1.45   # FULLCAR.md 4
@@ -265,12 +267,7 @@ BAD = [
 ]
 
 
-def _error_line(capsys):
-    captured = capsys.readouterr()
-    lines = captured.err.strip().splitlines()
-    assert len(lines) == 1, captured.err
-    assert "Traceback" not in captured.err
-    return lines[0]
+_error_line = one_error_line
 
 
 @pytest.mark.parametrize("name, change, field", BAD, ids=[case[0] for case in BAD])

@@ -84,19 +84,26 @@ def _lane_run(vehicle, kmh, direction="left"):
     return course, result
 
 
-def test_lane_change_clean_at_a_modest_speed(full):
-    course, result = _lane_run(full, 40.0)
+def _assert_clean(vehicle, course, result):
+    """The run got through: no early end, past the course, the plan outline inside every lane
+    and no cone hit by the study's count. Returns the run's frame and its ``X``, ``Y``."""
     assert result.status == "ok"
     frame = result.to_pandas()
     X, Y = frame["X"].to_numpy(), frame["Y"].to_numpy()
     psi = np.radians(frame["psi_deg"].to_numpy())
     assert X[-1] > course.length
-    xs, ys = _outline_corners(X, Y, psi, full.front.x, -full.rear.x, 0.5 * full.width)
+    xs, ys = _outline_corners(X, Y, psi, vehicle.front.x, -vehicle.rear.x, 0.5 * vehicle.width)
     assert _clearance(xs, ys, course.lanes()) > 0.0       # the outline inside every lane
-    outline = {"length_front": full.front.x, "length_rear": -full.rear.x,
-               "half_width": 0.5 * full.width}
+    outline = {"length_front": vehicle.front.x, "length_rear": -vehicle.rear.x,
+               "half_width": 0.5 * vehicle.width}
     row = study.lane_change_series([(course.speed, result)], course.lanes(), outline)["runs"][0]
     assert row["cone_hits"] == 0 and row["clean"]
+    return frame, X, Y
+
+
+def test_lane_change_clean_at_a_modest_speed(full):
+    course, result = _lane_run(full, 40.0)
+    frame, X, Y = _assert_clean(full, course, result)
     # the driver follows its line closely (the lanes leave 0.2-0.65 m either side)
     line = course.driving_line(full.front.x, -full.rear.x)
     inside = (X > 0.0) & (X < course.length)
@@ -110,17 +117,7 @@ def test_lane_change_clean_at_a_road_car_speed(full):
     # ISO 3888-2 at 55 km/h: the line asks 6.7 m/s^2 steady, the reversals more; the default
     # car (an understeering limit at 0.95 g) and the driver get through without a cone
     course, result = _lane_run(full, 55.0)
-    assert result.status == "ok"
-    frame = result.to_pandas()
-    X, Y = frame["X"].to_numpy(), frame["Y"].to_numpy()
-    psi = np.radians(frame["psi_deg"].to_numpy())
-    assert X[-1] > course.length
-    xs, ys = _outline_corners(X, Y, psi, full.front.x, -full.rear.x, 0.5 * full.width)
-    assert _clearance(xs, ys, course.lanes()) > 0.0       # the outline inside every lane
-    outline = {"length_front": full.front.x, "length_rear": -full.rear.x,
-               "half_width": 0.5 * full.width}
-    row = study.lane_change_series([(course.speed, result)], course.lanes(), outline)["runs"][0]
-    assert row["cone_hits"] == 0 and row["clean"]
+    frame, X, Y = _assert_clean(full, course, result)
     # a real manoeuvre: past 0.7 g
     assert np.max(np.abs(frame["a_y"].to_numpy())) > 0.7 * G
     # the driver follows its line within the line's margin (0.12 m from each lane edge)

@@ -21,6 +21,7 @@ from rollplane.models import handling
 from rollplane.tires import DEFAULT_TIR, read_tir
 from rollplane.steering import SteerTable
 from rollplane.vehicle import Steering, TireForces, VehicleError, load_vehicle
+from by_hand import static_axle_loads
 
 G = 9.81
 TIGHT = dict(rtol=1e-9, atol=1e-11)
@@ -52,12 +53,7 @@ def bicycle_car(full):
 
 
 def _axle_loads(vehicle):
-    """Static axle loads [N] by the lever rule plus the unsprung weights (FULLCAR.md 3)."""
-    s = vehicle.sprung
-    L = s.a + s.b
-    m_uf = vehicle.front.left.unsprung_mass + vehicle.front.right.unsprung_mass
-    m_ur = vehicle.rear.left.unsprung_mass + vehicle.rear.right.unsprung_mass
-    return s.mass * G * s.b / L + m_uf * G, s.mass * G * s.a / L + m_ur * G
+    return static_axle_loads(vehicle, G)
 
 
 def _straight(speed):

@@ -13,6 +13,8 @@ from rollplane.vehicle import (VehicleError, default_full_vehicle_text, default_
                                full_from_half, full_vehicle_from_dict, load_vehicle,
                                require_handling_data)
 
+from cli_errors import one_error_line
+
 OPTIONS = ["--wheelbase", "2.7", "--a", "1.25", "--pitch-inertia", "2700"]
 
 
@@ -23,12 +25,7 @@ def half_file(tmp_path):
     return path
 
 
-def _error_line(capsys):
-    captured = capsys.readouterr()
-    lines = captured.err.strip().splitlines()
-    assert len(lines) == 1, captured.err
-    assert "Traceback" not in captured.err
-    return lines[0]
+_error_line = one_error_line
 
 
 def test_from_half_writes_the_tables_and_runs_a_step_steer(tmp_path, capsys, half_file):
