@@ -275,7 +275,10 @@ def test_init_from_half_round_trip(tmp_path, capsys, half):
         assert main(["init", "--model", "full", "--from-half", str(half_path), "--wheelbase", "2.7",
                      "--a", "1250 mm", "--pitch-inertia", "2700", str(out)]) == 0
         written = load_vehicle(out)
-        assert written == full_from_half(source, wheelbase=2.7, a=1.25, pitch_inertia=2700.0)
+        # init takes the default car's handling tables and I_x + I_y as the yaw inertia
+        assert written == full_from_half(source, wheelbase=2.7, a=1.25, pitch_inertia=2700.0,
+                                         handling="default",
+                                         yaw_inertia=2 * source.sprung.roll_inertia + 2700.0)
         assert written.rear.left == source.left and written.front.right == source.right
         assert dict(written.rear.dampers) == dict(source.dampers)
         assert written.sprung.mass == pytest.approx(2 * 878.76)

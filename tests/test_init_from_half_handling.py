@@ -89,18 +89,27 @@ def test_from_half_yaw_inertia_option(tmp_path, capsys, half_file):
 
 def test_full_from_half_handling_keyword(half_file):
     half = load_vehicle(half_file)
-    ride_only = full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0, handling=None)
+    # the default: a ride-only full vehicle, as a half-car has no handling data
+    ride_only = full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0)
+    assert ride_only == full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0,
+                                       handling=None)
     assert ride_only.steering is None and ride_only.front.tire_forces is None
     assert ride_only.sprung.yaw_inertia is None
     with pytest.raises(VehicleError, match="tire_forces: missing"):
         require_handling_data(ride_only)
-    built = full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0, yaw_inertia=2800.0)
+    built = full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0, handling="default",
+                           yaw_inertia=2800.0)
     require_handling_data(built)
     assert built.sprung.yaw_inertia == 2800.0
+    # handling data need a yaw inertia: no silent default
+    with pytest.raises(VehicleError, match="^yaw_inertia:"):
+        full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0, handling="default")
     # the linear tires' static load is this vehicle's (a different CG station: other loads)
-    other = full_from_half(half, wheelbase=2.7, a=1.0, pitch_inertia=2700.0)
+    other = full_from_half(half, wheelbase=2.7, a=1.0, pitch_inertia=2700.0, handling="default",
+                           yaw_inertia=2800.0)
     assert other.front.tire_forces.fz_nominal > built.front.tire_forces.fz_nominal
     with pytest.raises(VehicleError, match="^yaw_inertia:"):
-        full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0, yaw_inertia=-1.0)
+        full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0, handling="default",
+                       yaw_inertia=-1.0)
     with pytest.raises(VehicleError, match="^handling:"):
         full_from_half(half, wheelbase=2.7, a=1.25, pitch_inertia=2700.0, handling="mine")

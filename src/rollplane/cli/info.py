@@ -281,6 +281,7 @@ def _full_from_half_text(args):
 
     from ..vehicle import (VehicleError, _quantity, full_from_half, full_vehicle_from_dict,
                            full_vehicle_to_toml, load_vehicle)
+    from ..vehicle.fullcar import HANDLING_TEMPLATE
 
     values = {}
     for option, dest, dimension in _FROM_HALF_OPTIONS + _FROM_HALF_OPTIONAL:
@@ -307,8 +308,13 @@ def _full_from_half_text(args):
         half = load_vehicle(args.from_half, model="half")
     except VehicleError as exc:
         raise CommandError(f"--from-half: {exc}") from None
-    vehicle = full_from_half(half, **values)
-    yaw = ("given by --yaw-inertia" if "yaw_inertia" in values else
+    if "yaw_inertia" not in values:
+        # the CLI's stated choice, written into the file's header: the perpendicular-axis value
+        # I_x + I_y of a flat body (an upper bound; the default full vehicle's 3000 kg m^2 is 6 %
+        # below its 3194)
+        values["yaw_inertia"] = 2.0 * half.sprung.roll_inertia + values["pitch_inertia"]
+    vehicle = full_from_half(half, handling=HANDLING_TEMPLATE, **values)
+    yaw = ("given by --yaw-inertia" if args.yaw_inertia is not None else
            "I_x + I_y, the perpendicular-axis value\nof a flat body (an upper bound: a body with "
            "height has less); --yaw-inertia gives it")
     text = full_vehicle_to_toml(vehicle, explain=True, header=(

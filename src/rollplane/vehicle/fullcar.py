@@ -470,18 +470,19 @@ HANDLING_TEMPLATE = "default"   # full_from_half's handling data: the default fu
 
 
 def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None, yaw_inertia=None,
-                   handling=HANDLING_TEMPLATE):
+                   handling=None):
     """A full vehicle from two copies of a half-car's axle (FULLCAR.md 7.1).
 
     Both axles get the half-car's corners, anti-roll bar, dampers, critical damping, damper choice
     and roll-centre override; the sprung mass and roll inertia are doubled, the CG is the
     half-car's (``(y, z)``), at ``a`` behind the front axle.
 
-    A half-car has no handling data (HANDLING.md 2-3). By default the full vehicle takes the
-    default full vehicle's tables (FULLCAR.md 4: the tire forces of both axles, ``[steering]``,
-    ``[longitudinal]``; no ``[aero]``) as a template to replace with the car's own, so that it
-    runs the steering inputs; ``rollplane init --model full --from-half`` writes them into the
-    file with their comments. The ride model does not read them.
+    A half-car has no handling data (HANDLING.md 2-3): by default the full vehicle has none either
+    (a ride-only full vehicle). ``handling="default"`` takes the default full vehicle's tables
+    (FULLCAR.md 4: the tire forces of both axles, ``[steering]``, ``[longitudinal]``; no
+    ``[aero]``) as a template to replace with the car's own, so that it runs the steering inputs,
+    and then needs ``yaw_inertia``; ``rollplane init --model full --from-half`` does that and
+    writes the tables into the file with their comments. The ride model does not read them.
 
     Parameters
     ----------
@@ -496,14 +497,12 @@ def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None, yaw_inertia=
     name : str, optional
         Default: the half-car's name with "(full vehicle: two copies of its axle)".
     yaw_inertia : float, optional
-        ``I_z`` about the CG [kg m^2], > 0. Default, with handling data: ``I_x + I_y`` of the
-        full vehicle's sprung mass, the perpendicular-axis value of a flat body (an upper bound:
-        a body with height has less; the default full vehicle's 3000 kg m^2 is 6 % below its
-        3194); without handling data: none.
+        ``I_z`` about the CG [kg m^2], > 0: required with handling data (no silent default; the
+        CLI's ``--from-half`` states the one it takes), optional without.
     handling : "default", FullVehicle or None
         Where the handling tables come from: ``"default"`` the default full vehicle, a
-        :class:`FullVehicle` its own (tire forces, steering, longitudinal, aero), None none (a
-        ride-only full vehicle).
+        :class:`FullVehicle` its own (tire forces, steering, longitudinal, aero), None (the
+        default) none: a ride-only full vehicle.
 
     Returns
     -------
@@ -538,7 +537,8 @@ def full_from_half(half, *, wheelbase, a, pitch_inertia, name=None, yaw_inertia=
         tables = dict(steering=handling.steering, longitudinal=handling.longitudinal,
                       aero=handling.aero)
         if yaw_inertia is None:
-            yaw_inertia = sprung.roll_inertia + sprung.pitch_inertia
+            raise VehicleError("yaw_inertia: required with handling data (the sprung mass's yaw "
+                               "inertia about its CG, kg m^2)")
     if yaw_inertia is not None:
         if isinstance(yaw_inertia, bool) or not isinstance(yaw_inertia, (int, float)) or \
                 not math.isfinite(yaw_inertia) or not yaw_inertia > 0:
