@@ -306,6 +306,22 @@ def axle_dynamics_patch(t, p, road, row, fill, cols, axle, off_left, off_right, 
 
 # inline='always': merged into the compiled right-hand side (no call, no array passing there)
 @njit(cache=True, inline='always')
+def add_axle_to_body(c_zz, c_tz, c_tt, c_pz, c_pt, c_pp, f_z, f_t, f_p, h_z, h_t, h_p,
+                     T, m_aa, m_pa, m_pp, Q_a, Q_p, hw_a, hw_p):
+    """One axle's terms in the body's rows ``(z_s, theta_s, phi_s)``, by the chain rule
+    ``w = (z_a, phi_s, z_u) -> q`` with ``dz_a/dz_s = 1``, ``dz_a/dtheta_s = T`` (FULLCAR.md 2).
+
+    The body's mass block (``c_zz .. c_pp`` [kg, kg m, kg m^2]), generalized forces (``f``) and
+    velocity terms (``h``) [N, N m] so far, and the axle's ``(z_a, phi_s)`` block ``m_aa, m_pa,
+    m_pp``, forces ``Q_a, Q_p`` and terms ``hw_a, hw_p``; returns the twelve sums with the axle
+    added. The full vehicle and the handling model share it.
+    """
+    return (c_zz + m_aa, c_tz + T * m_aa, c_tt + T * T * m_aa, c_pz + m_pa, c_pt + T * m_pa,
+            c_pp + m_pp, f_z + Q_a, f_t + T * Q_a, f_p + Q_p, h_z + hw_a, h_t + T * hw_a,
+            h_p + hw_p)
+
+
+@njit(cache=True, inline='always')
 def sprung_body(m_s, i_x, g0y, g0z, rcy, rcz, z_s, phi_s, phi_s_dot, g, a_y, exact, cos_phi_s,
                 sin_phi_s):
     """The sprung mass's share of ``M``, ``Q`` and ``h`` in heave and roll about a roll centre

@@ -198,20 +198,12 @@ def _dynamics(t, x, p, road, accel, row):
         if s != STATUS_OK:
             status = s
             break
-        # chain rule w = (z_a, phi_s, z_u) -> q: dz_a/dz_s = 1, dz_a/dtheta = dza_dtheta
         T = dza_dtheta
-        c_zz += m_aa
-        c_tz += T * m_aa
-        c_tt += T * T * m_aa
-        c_pz += m_pa
-        c_pt += T * m_pa
-        c_pp += m_pp
-        f_z += Q_a
-        f_t += T * Q_a
-        f_p += Q_p
-        h_z += hw_a
-        h_t += T * hw_a
-        h_p += hw_p
+        # the axle in the body's rows: chain rule w = (z_a, phi_s, z_u) -> q (FULLCAR.md 2)
+        (c_zz, c_tz, c_tt, c_pz, c_pt, c_pp, f_z, f_t, f_p, h_z, h_t,
+         h_p) = corner.add_axle_to_body(
+            c_zz, c_tz, c_tt, c_pz, c_pt, c_pp, f_z, f_t, f_p, h_z, h_t, h_p,
+            T, m_aa, m_pa, m_pp, Q_a, Q_p, hw_a, hw_p)
         if a == FRONT:
             b0z, b0t, b0p, d0, q0, k0 = m_La, T * m_La, m_Lp, m_LL, Q_L, h_L
             b1z, b1t, b1p, d1, q1, k1 = m_Ra, T * m_Ra, m_Rp, m_RR, Q_R, h_R

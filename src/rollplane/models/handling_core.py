@@ -443,19 +443,11 @@ def evaluate(t, x, p, road, table, xdot, work, row):
         if s != STATUS_OK:
             status = s
             break
-        # chain rule w = (z_a, phi_s, z_u) -> q, as the full vehicle (FULLCAR.md 2)
-        c_zz += m_aa
-        c_tz += T * m_aa
-        c_tt += T * T * m_aa
-        c_pz += m_pa
-        c_pt += T * m_pa
-        c_pp += m_pp
-        f_z += Q_a
-        f_t += T * Q_a
-        f_p += Q_pa
-        h_z += hw_a
-        h_t += T * hw_a
-        h_p += hw_p
+        # the axle in the body's rows: chain rule w = (z_a, phi_s, z_u) -> q (FULLCAR.md 2)
+        (c_zz, c_tz, c_tt, c_pz, c_pt, c_pp, f_z, f_t, f_p, h_z, h_t,
+         h_p) = corner.add_axle_to_body(
+            c_zz, c_tz, c_tt, c_pz, c_pt, c_pp, f_z, f_t, f_p, h_z, h_t, h_p,
+            T, m_aa, m_pa, m_pp, Q_a, Q_pa, hw_a, hw_p)
         if a == fullcar.FRONT:
             z_front = z_a
             F_front = F_tL + F_tR

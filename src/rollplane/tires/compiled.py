@@ -68,6 +68,13 @@ def _clip(x, low, high):
     return x, False
 
 
+@njit(cache=True, inline="always")
+def _clip_flagged(x, low, high, flags, flag):
+    """``x`` clipped to ``[low, high]``, and ``flags`` with ``flag`` set where it was."""
+    x, clipped = _clip(x, low, high)
+    return x, (flags | flag) if clipped else flags
+
+
 @njit(cache=True)
 def _mf_inputs(block, off, fz, kappa, alpha, gamma):
     """The file-frame inputs after mirroring and clipping: ``(fz, kappa, alpha, gamma,
@@ -84,15 +91,12 @@ def _mf_inputs(block, off, fz, kappa, alpha, gamma):
         scale = fz / block[off + TB_FZMIN]
         fz = block[off + TB_FZMIN]
         flags |= CLIP_FZ
-    alpha, clipped = _clip(alpha, block[off + TB_ALPMIN], block[off + TB_ALPMAX])
-    if clipped:
-        flags |= CLIP_ALPHA
-    gamma, clipped = _clip(gamma, block[off + TB_CAMMIN], block[off + TB_CAMMAX])
-    if clipped:
-        flags |= CLIP_GAMMA
-    kappa, clipped = _clip(kappa, block[off + TB_KPUMIN], block[off + TB_KPUMAX])
-    if clipped:
-        flags |= CLIP_KAPPA
+    alpha, flags = _clip_flagged(alpha, block[off + TB_ALPMIN], block[off + TB_ALPMAX], flags,
+                                  CLIP_ALPHA)
+    gamma, flags = _clip_flagged(gamma, block[off + TB_CAMMIN], block[off + TB_CAMMAX], flags,
+                                  CLIP_GAMMA)
+    kappa, flags = _clip_flagged(kappa, block[off + TB_KPUMIN], block[off + TB_KPUMAX], flags,
+                                  CLIP_KAPPA)
     return fz, kappa, alpha, gamma, scale, flags
 
 
@@ -183,12 +187,10 @@ def relaxed_tire_forces(block, off, fz, kappa, gamma, vx, deflection, carcass_st
     sigma = abs(cornering_stiffness_at(block, off, point) * scale) / carcass_stiffness
     alpha = math.atan(deflection / sigma)
     alpha_file = -alpha if block[off + TB_MIRROR] != 0.0 else alpha
-    alpha_file, clipped = _clip(alpha_file, block[off + TB_ALPMIN], block[off + TB_ALPMAX])
-    if clipped:
-        flags |= CLIP_ALPHA
-    kappa, clipped = _clip(kappa, block[off + TB_KPUMIN], block[off + TB_KPUMAX])
-    if clipped:
-        flags |= CLIP_KAPPA
+    alpha_file, flags = _clip_flagged(alpha_file, block[off + TB_ALPMIN],
+                                      block[off + TB_ALPMAX], flags, CLIP_ALPHA)
+    kappa, flags = _clip_flagged(kappa, block[off + TB_KPUMIN], block[off + TB_KPUMAX], flags,
+                                  CLIP_KAPPA)
     fx, fy, mz = magic_formula_at(block, off, point, fz_file, kappa, alpha_file, vx)
     if block[off + TB_MIRROR] != 0.0:
         fy = -fy
