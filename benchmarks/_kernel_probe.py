@@ -63,6 +63,12 @@ def evaluate_cost_ns(spec, result, repeat=20, rounds=5, model_module=None):
         names = model_module.STATE_NAMES + tuple(f"{n}_dot" for n in model_module.STATE_NAMES)
     times = np.ascontiguousarray(result["t"])
     states = np.ascontiguousarray(np.column_stack([result[name] for name in names]))
+    return probe_cost_ns(probe, times, states, spec, repeat, rounds)
+
+
+def probe_cost_ns(probe, times, states, spec, repeat, rounds):
+    """Nanoseconds per ``evaluate`` call of a probe (:func:`_make_probe`) over ``states`` at
+    ``times`` with the run ``spec``'s tables: warmed on two states, then best of ``rounds``."""
     probe(times[:2], states[:2], spec.params, spec.road_table, spec.lateral_table, 1)
     best = math.inf
     for _ in range(rounds):

@@ -56,20 +56,13 @@ def rhs_cost_ns(vehicle, repeat=20, rounds=5):
     from rollplane import solve
     from rollplane.models import handling
 
-    from _kernel_probe import _make_probe
+    from _kernel_probe import _make_probe, probe_cost_ns
 
     result = rollplane.simulate(vehicle, **STEP_RUN)
     spec = solve.prepare(vehicle, **STEP_RUN)
     probe = _make_probe(handling.evaluate, handling.N_STATE, handling.WORK_SIZE)
-    times = np.ascontiguousarray(result["t"])
-    states = handling_states(result)
-    probe(times[:2], states[:2], spec.params, spec.road_table, spec.lateral_table, 1)
-    best = math.inf
-    for _ in range(rounds):
-        start = time.perf_counter()
-        probe(times, states, spec.params, spec.road_table, spec.lateral_table, repeat)
-        best = min(best, time.perf_counter() - start)
-    return best / (repeat * times.shape[0]) * 1e9
+    return probe_cost_ns(probe, np.ascontiguousarray(result["t"]), handling_states(result), spec,
+                         repeat, rounds)
 
 
 def run(quick, line=print):
