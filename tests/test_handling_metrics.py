@@ -211,6 +211,23 @@ def test_yawed_outline_corners():
     assert X[0, 3] == pytest.approx(-0.5) and Y[0, 3] == pytest.approx(-1.0)
 
 
+def test_steer_at_first_crossing_of_a_ramp():
+    """A ramp by hand: a_y = 0.2 m/s^2 per deg of steer, sampled every 0.5 deg: 4 m/s^2 at
+    20 deg exactly, between samples at 4.1 m/s^2 (20.5 deg); a left ramp keeps its sign; a run
+    that never gets there has no angle."""
+    steer = np.arange(0.0, 40.0, 0.5)
+    assert hm.steer_at_first_crossing(0.2 * steer, steer, 4.0) == pytest.approx(20.0)
+    assert hm.steer_at_first_crossing(0.2 * steer, steer, 4.1) == pytest.approx(20.5)
+    assert hm.steer_at_first_crossing(-0.2 * steer, -steer, 4.1) == pytest.approx(-20.5)
+    # the FIRST crossing: a car past its limit falls back below the level
+    rising_falling = np.concatenate([0.2 * steer, 0.2 * steer[::-1]])
+    doubled = np.concatenate([steer, steer + 40.0])
+    assert hm.steer_at_first_crossing(rising_falling, doubled, 4.0) == pytest.approx(20.0)
+    assert hm.steer_at_first_crossing(0.05 * steer, steer, 4.0) is None
+    with pytest.raises(ValueError, match="level"):
+        hm.steer_at_first_crossing(0.2 * steer, steer, 0.0)
+
+
 def test_rollover_ssf_and_first_lift():
     assert hm.static_stability_factor(1.5, 0.55) == pytest.approx(1.5 / 1.1)
     angle = np.linspace(0.0, 60.0, 61)                        # [deg], 1 deg steps

@@ -207,6 +207,32 @@ def steer_at_lateral_acceleration(a_y, delta_sw_deg, *, level_g=0.3,
     return sign * (slope * level + intercept)
 
 
+def steer_at_first_crossing(a_y, delta_sw_deg, level):
+    """The steering-wheel angle [deg, its sign] at which ``|a_y|`` first reaches ``level``
+    [m/s^2] in a quasi-steady ramp steer, linear between the two samples around the crossing
+    (ISO 7401 clause 10: a step's amplitude is the angle of the wanted steady lateral
+    acceleration); None if the run never reaches it.
+
+    Parameters
+    ----------
+    a_y : array_like
+        Lateral acceleration [m/s^2].
+    delta_sw_deg : array_like
+        Steering-wheel angle [deg].
+    level : float
+        The lateral acceleration [m/s^2] (> 0).
+    """
+    level = _real("level", level, 0.0, strict=True)
+    a, d = _pair("a_y", a_y, "delta_sw_deg", delta_sw_deg)
+    a = np.abs(a)
+    above = np.flatnonzero(a >= level)
+    if above.size == 0 or above[0] == 0:
+        return None
+    i = above[0]
+    w = (level - a[i - 1]) / (a[i] - a[i - 1])
+    return float(d[i - 1] + w * (d[i] - d[i - 1]))
+
+
 def max_lateral_acceleration(a_y):
     """The sample of largest magnitude of ``a_y``, signed [m/s^2] (ISO 4138: maximum a_y)."""
     a = _signal("a_y", a_y)

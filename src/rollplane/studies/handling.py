@@ -232,7 +232,12 @@ def handling_study(vehicle=None, *, dampers=DEFAULT_DAMPERS, tests=TESTS, vehicl
         raise ValueError("ramp steer: the run did not reach 0.3 g, so A (the steering-wheel angle "
                          "at 0.3 g) is not defined")
     a_deg = abs(a_deg)
-    step_deg = _steer_at_level(ramps[names[0]], STEP_TARGET_M_S2)
+    step_deg = hm.steer_at_first_crossing(_column(ramps[names[0]], "a_y"),
+                                          _column(ramps[names[0]], "delta_sw_deg"),
+                                          STEP_TARGET_M_S2)
+    if step_deg is None:
+        raise ValueError(f"ramp steer: the run did not reach {STEP_TARGET_M_S2:g} m/s^2, so the "
+                         "step steer's angle (ISO 7401: that of the steady level) is not defined")
     settings = {"A_deg": a_deg, "A_from": names[0], "test_speed_m_s": TEST_SPEED,
                 "ramp": {"steer_rate_deg_s": SLOW_RAMP_RATE_DEG_S,
                          "duration_s": SLOW_RAMP_DURATION_S},
@@ -425,21 +430,6 @@ def _try(compute):
         return compute()
     except ValueError:
         return None
-
-
-def _steer_at_level(result, level):
-    """The steering-wheel angle [deg, the ramp's sign] at which a quasi-steady ramp steer first
-    reaches ``|a_y| = level`` [m/s^2] (linear between the samples around the crossing): ISO 7401
-    clause 10's step amplitude, the angle of the wanted steady lateral acceleration."""
-    a_y = np.abs(_column(result, "a_y"))
-    steer = _column(result, "delta_sw_deg")
-    above = np.flatnonzero(a_y >= level)
-    if above.size == 0 or above[0] == 0:
-        raise ValueError(f"ramp steer: the run did not reach {level:g} m/s^2, so the step steer's "
-                         "angle (ISO 7401: that of the steady level) is not defined")
-    i = above[0]
-    w = (level - a_y[i - 1]) / (a_y[i] - a_y[i - 1])
-    return float(steer[i - 1] + w * (steer[i] - steer[i - 1]))
 
 
 def step_steer_metrics(result):
