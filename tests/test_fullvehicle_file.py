@@ -319,7 +319,6 @@ BAD_FILES = [
 ]
 
 
-_error_line = one_error_line
 
 
 @pytest.mark.parametrize("name, change, field", BAD_FILES, ids=[case[0] for case in BAD_FILES])
@@ -329,12 +328,12 @@ def test_bad_full_vehicle_file(tmp_path, capsys, name, change, field):
     path = tmp_path / f"{name}.toml"
     path.write_text(text.replace(change[0], change[1], 1))
     assert main(["info", "--vehicle", str(path)]) == 1
-    line = _error_line(capsys)
+    line = one_error_line(capsys)
     assert re.search(rf"{re.escape(str(path))}: {re.escape(field)}(:| \()", line), line
     out = tmp_path / "from_bad.toml"   # the same file as the half of --from-half: nothing written
     assert main(["init", "--model", "full", "--from-half", str(path), "--wheelbase", "2.7", "--a",
                  "1.25", "--pitch-inertia", "2700", str(out)]) == 1
-    assert "--from-half" in _error_line(capsys) and not out.exists()
+    assert "--from-half" in one_error_line(capsys) and not out.exists()
 
 
 @pytest.mark.parametrize("stations, field", [
@@ -347,7 +346,7 @@ def test_bad_stations(tmp_path, capsys, stations, field):
     path = tmp_path / "stations.toml"
     path.write_text(_replace_stations(stations))
     assert main(["info", "--vehicle", str(path)]) == 1
-    assert f"{path}: {field}:" in _error_line(capsys)
+    assert f"{path}: {field}:" in one_error_line(capsys)
 
 
 def test_missing_rear_axle(tmp_path, capsys):
@@ -355,7 +354,7 @@ def test_missing_rear_axle(tmp_path, capsys):
     path = tmp_path / "no_rear.toml"
     path.write_text(text[:text.index("[axles.rear]")])
     assert main(["info", "--vehicle", str(path)]) == 1
-    assert f"{path}: axles.rear:" in _error_line(capsys)
+    assert f"{path}: axles.rear:" in one_error_line(capsys)
 
 
 @pytest.mark.parametrize("options, option", [
@@ -382,7 +381,7 @@ def test_init_bad_options(tmp_path, capsys, options, option):
                for o in options]
     out = tmp_path / "out.toml"
     assert main(["init", *options, str(out)]) == 1
-    assert _error_line(capsys).startswith(f"rollplane init: error: {option}:")
+    assert one_error_line(capsys).startswith(f"rollplane init: error: {option}:")
     assert not out.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["full.toml", "half.toml"]
 

@@ -223,7 +223,6 @@ BAD = [
 ]
 
 
-_error_line = one_error_line
 
 
 @pytest.mark.parametrize("name, change, field", BAD, ids=[case[0] for case in BAD])
@@ -239,7 +238,7 @@ def test_bad_aero_table(tmp_path, capsys, name, change, field):
     assert re.search(rf"{re.escape(str(path))}: {re.escape(field)}(:| \(|\.| )", message), message
     assert main(["simulate", "--vehicle", str(path), "--model", "full", "--input", "step-steer",
                  "--out", str(tmp_path / "out")]) == 1
-    assert field in _error_line(capsys)
+    assert field in one_error_line(capsys)
     assert not (tmp_path / "out").exists()
 
 

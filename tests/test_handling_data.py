@@ -267,7 +267,6 @@ BAD = [
 ]
 
 
-_error_line = one_error_line
 
 
 @pytest.mark.parametrize("name, change, field", BAD, ids=[case[0] for case in BAD])
@@ -279,7 +278,7 @@ def test_bad_handling_tables(tmp_path, capsys, name, change, field):
     assert "\n" not in message
     assert re.search(rf"{re.escape(str(path))}: {re.escape(field)}(:| \(|\.| )", message), message
     assert main(["info", "--vehicle", str(path)]) == 1
-    assert field in _error_line(capsys)
+    assert field in one_error_line(capsys)
 
 
 def test_magic_formula_file_errors(tmp_path):

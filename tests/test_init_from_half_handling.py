@@ -25,7 +25,6 @@ def half_file(tmp_path):
     return path
 
 
-_error_line = one_error_line
 
 
 def test_from_half_writes_the_tables_and_runs_a_step_steer(tmp_path, capsys, half_file):
@@ -82,9 +81,9 @@ def test_from_half_yaw_inertia_option(tmp_path, capsys, half_file):
     for value in ("-3", "3 kg"):
         assert main(["init", "--model", "full", "--from-half", str(half_file), *OPTIONS,
                      "--yaw-inertia", value, str(bad)]) == 1
-        assert "--yaw-inertia" in _error_line(capsys) and not bad.exists()
+        assert "--yaw-inertia" in one_error_line(capsys) and not bad.exists()
     assert main(["init", "--model", "full", "--yaw-inertia", "3000", str(bad)]) == 1
-    assert "--yaw-inertia" in _error_line(capsys) and not bad.exists()
+    assert "--yaw-inertia" in one_error_line(capsys) and not bad.exists()
 
 
 def test_full_from_half_handling_keyword(half_file):
