@@ -42,30 +42,30 @@ def lateral_figure(table, name=""):
     return fig
 
 
-def longitudinal_figure(table, name=""):
-    """``F_x`` against longitudinal slip, one line per load."""
+def _family_figure(table, by, x, y, label, xlabel, ylabel, title):
+    """One line of ``y`` against ``x`` per value of the column ``by`` (``label`` formats it)."""
     fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
-    for i, (fz, curve) in enumerate(table.groupby("fz_N", sort=True)):
-        ax.plot(curve["kappa"], curve["fx_N"], color=LOAD_COLOURS[i % len(LOAD_COLOURS)],
-                lw=1.4, label=f"F_z {fz:.0f} N")
-    ax.set(xlabel="longitudinal slip kappa [-]", ylabel="longitudinal force F_x [N]",
-           title=f"{name}: pure longitudinal slip")
+    for i, (value, curve) in enumerate(table.groupby(by, sort=True)):
+        ax.plot(curve[x], curve[y], color=LOAD_COLOURS[i % len(LOAD_COLOURS)], lw=1.4,
+                label=label(value))
+    ax.set(xlabel=xlabel, ylabel=ylabel, title=title)
     _grid(ax)
     ax.legend(fontsize=8)
     return fig
+
+
+def longitudinal_figure(table, name=""):
+    """``F_x`` against longitudinal slip, one line per load."""
+    return _family_figure(table, "fz_N", "kappa", "fx_N", lambda fz: f"F_z {fz:.0f} N",
+                          "longitudinal slip kappa [-]", "longitudinal force F_x [N]",
+                          f"{name}: pure longitudinal slip")
 
 
 def combined_lateral_figure(table, name=""):
     """``F_y`` against slip angle at several longitudinal slips (nominal load)."""
-    fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
-    for i, (kappa, curve) in enumerate(table.groupby("kappa", sort=True)):
-        ax.plot(curve["alpha_deg"], curve["fy_N"], color=LOAD_COLOURS[i % len(LOAD_COLOURS)],
-                lw=1.4, label=f"kappa {kappa:g}")
-    ax.set(xlabel="slip angle alpha [deg]", ylabel="lateral force F_y [N]",
-           title=f"{name}: combined slip, nominal load")
-    _grid(ax)
-    ax.legend(fontsize=8)
-    return fig
+    return _family_figure(table, "kappa", "alpha_deg", "fy_N", lambda kappa: f"kappa {kappa:g}",
+                          "slip angle alpha [deg]", "lateral force F_y [N]",
+                          f"{name}: combined slip, nominal load")
 
 
 def combined_longitudinal_figure(table, name=""):
